@@ -1,0 +1,57 @@
+#include "app/cli/cli.h"
+
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli/commands.h"
+#include "engine/core/error.h"
+
+namespace sar::cli {
+
+int run(int argc, char** argv) {
+  CLI::App app{"sar: reinforcement-learning robot search and rescue (simulator and trainer)", "sar"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sar 0.1.0");
+  add_render_command(app);
+  add_demo_command(app);
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "error: unknown subcommand '" << argv[1] << "' (expected one of: " << names << ")\n";
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.version() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    // A subcommand's --help is raised as CallForHelp too, caught above; what is left is misuse.
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const RuntimeFailure& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal failure: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace sar::cli

@@ -1,0 +1,13 @@
+#pragma once
+/// The subcommands of `sar`, one add_* per file in app/cli.
+
+#include <CLI/CLI.hpp>
+
+namespace sar::cli {
+
+/// sar render
+void add_render_command(CLI::App& app);
+/// sar demo
+void add_demo_command(CLI::App& app);
+
+}  // namespace sar::cli

@@ -1,0 +1,38 @@
+#pragma once
+/// RenderSession: a headless EGL context with the scene uploaded, for CLI subcommands.
+
+#include <memory>
+#include <optional>
+
+#include "app/cli/common.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/sensors/rgbd_source.h"
+#include "render/egl_context.h"
+#include "render/kinect_renderer.h"
+#include "render/png_io.h"
+#include "render/scene_renderer.h"
+
+namespace sar::cli {
+
+/// Owns the GL context (created first, destroyed last) and the renderers that use it.
+class RenderSession {
+ public:
+  /// kinect_width/height > 0 re-size the Kinect keeping its field of view.
+  RenderSession(const Scene& scene, int kinect_width = 0, int kinect_height = 0);
+
+  /// The Kinect frame of a robot at pose.
+  const sensors::RgbdFrame& kinect(const Pose2& pose);
+  /// A third-person view of the world, with the robot drawn at `robot` when given.
+  render::Image overview(const std::optional<Pose2>& robot, int width, int height);
+  /// The Kinect model in use.
+  const sensors::CameraModel& camera() const { return camera_; }
+
+ private:
+  std::unique_ptr<render::EglContext> context_;
+  sensors::CameraModel camera_;
+  render::SceneRenderer scene_;
+  render::KinectRenderer kinect_;
+  sensors::RgbdFrame frame_;
+};
+
+}  // namespace sar::cli

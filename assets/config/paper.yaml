@@ -1,0 +1,55 @@
+# The paper's run configuration ("Learning to Save Lives"), every field of engine/config/config.h
+# with its built-in default; `sar` reads this file unless --config names another. Every key is
+# optional: a file that leaves one out gets the default below. SI units, angles as noted.
+
+robot:                        # TurtleBot 2 / Kobuki base (DESIGN.md §5)
+  radius: 0.176               # m, base cylinder (Kobuki datasheet)
+  base_height: 0.11           # m, base cylinder height
+  mass: 6.0                   # kg, base with the Kinect and plates
+  forward_speed: 0.3          # m/s while executing an action (DESIGN.md §5)
+  turn_rate: 1.0              # rad/s while executing an action (DESIGN.md §5)
+
+kinect:                       # Kinect v1 RGB-D camera (DESIGN.md §5, Kinect datasheet)
+  width: 640                  # px, image width
+  height: 480                 # px, image height
+  horizontal_fov_deg: 57.0    # deg; fx = (width / 2) / tan(hfov / 2) = 589.4 (datasheet)
+  mount_x: -0.087             # m, optical centre ahead of the base centre (negative = behind)
+  mount_y: 0.0                # m, optical centre left of the base centre
+  mount_z: 0.297              # m, optical centre above the floor
+  depth_min: 0.45             # m, nearer depth is invalid (datasheet)
+  depth_max: 5.0              # m, farther depth is invalid (the paper's 5 m range)
+  noise: false                # axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Nguyen et al. 2012)
+
+scan:                         # depthimage_to_laserscan and the learner's sectors (DESIGN.md §5)
+  scan_height: 10             # px, image rows centred on cy that make one scan
+  range_min: 0.45             # m, shorter returns are dropped
+  range_max: 5.0              # m, longer returns are dropped; also the sector scaling (DESIGN.md §6)
+  sectors: 11                 # equal angular sectors of the FOV, state inputs 3-13 (paper §III.III)
+
+detector:                     # AprilTag detector (DESIGN.md §5)
+  family: tag36h11            # the only family the tags are printed in
+  decimate: 2.0               # quad_decimate, image downsampling before quad detection
+  sigma: 0.0                  # quad_sigma, Gaussian blur in px (0 = none)
+  threads: 1                  # detector worker threads
+  refine_edges: true          # refine quad edges on the full-resolution image
+
+learning:                     # Q-learning with a neural network (paper §II, §III.III, §IV.II)
+  hidden: [26]                # hidden layer sizes: MLP 44-26-8, sigmoid (paper §III.III)
+  alpha_nn: 0.3               # back-propagation learning rate alpha_NN (paper §IV.II)
+  beta_nn: 0.1                # back-propagation momentum beta_NN (paper §IV.II)
+  alpha_rl: 0.1               # Q-update learning rate alpha_RL (paper §IV.II)
+  gamma: 0.15                 # discount factor gamma_RL (paper §IV.II)
+  tau_max: 0.8                # Boltzmann temperature at the start of training (paper §IV.II)
+  tau_min: 0.01               # ... at the end of training and in evaluation (paper §IV.II)
+  forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (DESIGN.md §6)
+  tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
+
+episode:                      # episode protocol (DESIGN.md §7)
+  coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
+  eval_max_steps: 1000        # steps per evaluation episode (paper §IV.III)
+  learn_during_eval: true     # the paper's agent keeps learning online during evaluation
+
+mapping:                      # cost map and exploration grid (paper §III.IV, DESIGN.md §6)
+  resolution: 0.05            # m per cost-map cell
+  grid_cells: 5               # exploration grid is 5 x 5 cells centred on the robot
+  grid_cell_size: 2.0         # m, side of one exploration grid cell (5 x 2 m = 10 m)

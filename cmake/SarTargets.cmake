@@ -1,0 +1,21 @@
+# Helpers shared by every sar target.
+
+# Warnings for our own code (not for third-party headers, which are SYSTEM includes).
+function(sar_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                                           -Wnull-dereference -Wdouble-promotion)
+endfunction()
+
+# Debian 12's Simbody 3.7 is built without -DNDEBUG; its headers change layout under NDEBUG and a
+# client compiled with it crashes in realizeTopology() (DESIGN.md §10). Every target whose sources
+# include Simbody headers calls this; engine/sim/simbody.h also refuses to compile under NDEBUG.
+function(sar_no_ndebug target)
+  target_compile_options(${target} PRIVATE -UNDEBUG)
+endfunction()
+
+# engine/ must never see OpenGL, EGL, GLFW or ImGui. The guard directory shadows those headers with
+# ones that stop the build with #error, so the layering is enforced by the compiler, not by review.
+function(sar_forbid_graphics_headers target)
+  target_include_directories(${target} BEFORE PRIVATE "${PROJECT_SOURCE_DIR}/cmake/engine_guard")
+endfunction()

@@ -1,0 +1,87 @@
+#pragma once
+/// Config: every tunable of a run (robot, Kinect, scan, detector, learning), paper defaults built in.
+
+#include <string>
+#include <vector>
+
+namespace sar {
+
+/// TurtleBot 2 (Kobuki) base.
+struct RobotConfig {
+  double radius = 0.176;         ///< m, base cylinder
+  double base_height = 0.11;     ///< m
+  double mass = 6.0;             ///< kg, with Kinect and plates
+  double forward_speed = 0.3;    ///< m/s while executing an action
+  double turn_rate = 1.0;        ///< rad/s while executing an action
+};
+
+/// Kinect v1 RGB-D camera: intrinsics, mount on the base, valid depth range, noise.
+struct KinectConfig {
+  int width = 640;                       ///< px
+  int height = 480;                      ///< px
+  double horizontal_fov_deg = 57.0;      ///< fx = (width / 2) / tan(hfov / 2)
+  double mount_x = -0.087;               ///< m, optical centre ahead of the base centre (negative = behind)
+  double mount_y = 0.0;                  ///< m, to the left
+  double mount_z = 0.297;                ///< m, above the floor
+  double depth_min = 0.45;               ///< m, nearer is invalid
+  double depth_max = 5.0;                ///< m, farther is invalid
+  bool noise = false;                    ///< axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2
+};
+
+/// depthimage_to_laserscan settings and the sector summary fed to the learner.
+struct ScanConfig {
+  int scan_height = 10;     ///< rows centred on cy
+  double range_min = 0.45;  ///< m
+  double range_max = 5.0;   ///< m
+  int sectors = 11;
+};
+
+/// AprilTag detector settings.
+struct DetectorConfig {
+  std::string family = "tag36h11";
+  double decimate = 2.0;   ///< quad_decimate
+  double sigma = 0.0;      ///< quad_sigma (blur)
+  int threads = 1;
+  bool refine_edges = true;
+};
+
+/// Q-learning with a neural network (paper §II–III) and the tabular learner.
+struct LearningConfig {
+  std::vector<int> hidden = {26};  ///< hidden layer sizes (44 inputs, 8 outputs fixed)
+  double alpha_nn = 0.3;           ///< back-propagation learning rate
+  double beta_nn = 0.1;            ///< momentum
+  double alpha_rl = 0.1;           ///< Q-update learning rate
+  double gamma = 0.15;             ///< discount
+  double tau_max = 0.8;            ///< Boltzmann temperature at the start of training
+  double tau_min = 0.01;           ///< ... at the end, and during evaluation
+  double forward_weight = 3.0;     ///< Boltzmann weight of the forward action
+  double tabular_proximity = 2.5;  ///< m, sector mean closer than this sets a proximity flag
+};
+
+/// Episode protocol (DESIGN.md §7).
+struct EpisodeConfig {
+  double coverage_complete = 0.98;  ///< coverage at which exploration counts as complete
+  int eval_max_steps = 1000;
+  bool learn_during_eval = true;    ///< the paper's agent keeps learning online
+};
+
+/// Cost-map and exploration grid geometry.
+struct MappingConfig {
+  double resolution = 0.05;  ///< m per costmap cell
+  int grid_cells = 5;        ///< exploration grid is grid_cells x grid_cells
+  double grid_cell_size = 2.0;  ///< m
+};
+
+/// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).
+struct Config {
+  std::string source;  ///< path it was loaded from ("" for built-in defaults)
+  RobotConfig robot;
+  KinectConfig kinect;
+  ScanConfig scan;
+  DetectorConfig detector;
+  LearningConfig learning;
+  EpisodeConfig episode;
+  MappingConfig mapping;
+};
+
+}  // namespace sar

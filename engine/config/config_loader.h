@@ -1,0 +1,20 @@
+#pragma once
+/// Config loader: reads a run configuration YAML file over the built-in paper defaults.
+///
+/// Every key is optional; the sections and field names are exactly those of config.h
+/// (`kinect.horizontal_fov_deg`, `learning.hidden: [26]`, ...). Unknown sections or keys, wrong
+/// types and values outside a physically sensible range are sar::Error "<file>:<line>: ...";
+/// assets/config/paper.yaml spells out every field with its default.
+
+#include <string>
+
+#include "engine/config/config.h"
+
+namespace sar {
+
+/// Loads the config file at path; a missing, unreadable, empty or binary file throws sar::Error.
+Config load_config(const std::string& path);
+/// Parses config YAML text; source_name is used in messages and stored as Config::source.
+Config parse_config(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace sar

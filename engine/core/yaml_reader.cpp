@@ -1,0 +1,268 @@
+#include "engine/core/yaml_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sar {
+namespace {
+
+/// How a node looks, for "expected X, got Y" messages.
+std::string describe(const YAML::Node& node) {
+  if (node.IsNull()) return "null";
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a mapping";
+  std::string text = node.Scalar();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  // yaml-cpp tags quoted scalars "!" and plain ones "?".
+  if (node.Tag() == "!") return "the string \"" + text + "\"";
+  return "'" + text + "'";
+}
+
+int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+
+int line_at(const std::string& text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+/// Byte offset of the first byte that cannot be in a YAML text (C0 control, DEL, bad UTF-8).
+std::optional<std::size_t> first_non_text_byte(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return i;
+      ++i;
+      continue;
+    }
+    const std::size_t len = c >= 0xf0 && c < 0xf5 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
+    if (len == 0 || (c >= 0xf0 && len != 4) || i + len > text.size()) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return i;
+    i += len;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool Range::contains(double x) const {
+  return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+}
+
+std::string Range::describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi)
+    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
+           (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
+  return "a finite number";
+}
+
+std::string format_number(double x) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+YamlValue::YamlValue(YAML::Node node, std::string source, int line, std::string label, bool named)
+    : node_(std::move(node)), source_(std::move(source)), line_(line), label_(std::move(label)),
+      named_(named) {}
+
+YamlValue YamlValue::named(std::string label) const {
+  return YamlValue(node_, source_, line_, std::move(label), true);
+}
+
+Error YamlValue::error(const std::string& message) const {
+  return input_error(source_, line_, label_.empty() ? message : label_ + ": " + message);
+}
+
+void YamlValue::fail(const std::string& message) const { throw error(message); }
+
+void YamlValue::fail_range(const std::string& condition, const std::string& got) const {
+  // "tag 7: size must be > 0, got -0.5" reads better than "tag 7: size: must be ...".
+  throw input_error(source_, line_, (label_.empty() ? "value" : label_) + " must be " + condition +
+                                        ", got " + got);
+}
+
+void YamlValue::expect_map() const {
+  if (!node_.IsMap()) fail("expected a mapping, got " + describe(node_));
+}
+
+void YamlValue::expect_scalar(const char* expected) const {
+  if (!node_.IsScalar()) fail(std::string("expected ") + expected + ", got " + describe(node_));
+}
+
+std::string YamlValue::child_label(const std::string& key) const {
+  if (label_.empty()) return key;
+  return label_ + (named_ ? ": " : ".") + key;
+}
+
+YamlValue YamlValue::child(const YAML::Node& key, const YAML::Node& value) const {
+  // A null value's mark points past its key, so a child is located at its key.
+  return YamlValue(value, source_, line_of(key), child_label(key.Scalar()));
+}
+
+void YamlValue::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  expect_map();
+  std::vector<std::pair<std::string, int>> seen;
+  for (const auto& kv : node_) {
+    const YamlValue key(kv.first, source_, line_of(kv.first), label_, named_);
+    if (!kv.first.IsScalar()) key.fail("a key must be a plain name, got " + describe(kv.first));
+    const std::string& name = kv.first.Scalar();
+    for (const auto& [other, other_line] : seen)
+      if (other == name)
+        key.fail("duplicate key '" + name + "' (first at line " + std::to_string(other_line) + ")");
+    bool known = false;
+    for (const std::string_view a : allowed) known = known || a == name;
+    if (!known) {
+      std::string list;
+      for (const std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      key.fail("unknown key '" + name + "' (expected one of: " + list + ")");
+    }
+    seen.emplace_back(name, key.line());
+  }
+}
+
+std::optional<YamlValue> YamlValue::find(const std::string& key) const {
+  expect_map();
+  std::optional<YamlValue> found;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
+    if (found)
+      YamlValue(kv.first, source_, line_of(kv.first), label_, named_)
+          .fail("duplicate key '" + key + "' (first at line " + std::to_string(found->line()) + ")");
+    found = child(kv.first, kv.second);
+  }
+  return found;
+}
+
+YamlValue YamlValue::at(const std::string& key) const {
+  auto value = find(key);
+  if (!value) fail("missing key '" + key + "'");
+  return *value;
+}
+
+std::vector<YamlValue> YamlValue::items() const {
+  if (!node_.IsSequence()) fail("expected a sequence, got " + describe(node_));
+  std::vector<YamlValue> out;
+  std::size_t i = 0;
+  for (const auto& item : node_) {
+    const int line = item.IsNull() ? line_ : line_of(item);
+    out.emplace_back(item, source_, line, label_ + "[" + std::to_string(i++) + "]");
+  }
+  return out;
+}
+
+std::vector<YamlValue> YamlValue::items_of(const std::string& key) const {
+  const auto value = find(key);
+  return value ? value->items() : std::vector<YamlValue>{};
+}
+
+double YamlValue::as_number(Range range) const {
+  expect_scalar("a number");
+  double x = 0.0;
+  if (node_.Tag() == "!" || !YAML::convert<double>::decode(node_, x))
+    fail("expected a number, got " + describe(node_));
+  if (!std::isfinite(x)) fail_range("a finite number", describe(node_));
+  if (!range.contains(x)) fail_range(range.describe(), format_number(x));
+  return x;
+}
+
+int YamlValue::as_int(Range range) const {
+  expect_scalar("an integer");
+  long long x = 0;
+  if (node_.Tag() == "!" || !YAML::convert<long long>::decode(node_, x) ||
+      x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+    fail("expected an integer, got " + describe(node_));
+  if (!range.contains(static_cast<double>(x))) fail_range(range.describe(), std::to_string(x));
+  return static_cast<int>(x);
+}
+
+bool YamlValue::as_bool() const {
+  expect_scalar("true or false");
+  const std::string& s = node_.Scalar();
+  if (node_.Tag() != "!") {
+    if (s == "true" || s == "True" || s == "TRUE") return true;
+    if (s == "false" || s == "False" || s == "FALSE") return false;
+  }
+  fail("expected true or false, got " + describe(node_));
+}
+
+std::string YamlValue::as_string() const {
+  expect_scalar("a string");
+  return node_.Scalar();
+}
+
+std::vector<double> YamlValue::as_numbers(std::size_t count, Range range) const {
+  if (!node_.IsSequence() || node_.size() != count)
+    fail("expected a list of " + std::to_string(count) + " numbers, got " +
+         (node_.IsSequence() ? std::to_string(node_.size()) + " items" : describe(node_)));
+  std::vector<double> out;
+  for (const YamlValue& item : items()) out.push_back(item.as_number(range));
+  return out;
+}
+
+void YamlValue::read(const std::string& key, double& out, Range range) const {
+  if (const auto v = find(key)) out = v->as_number(range);
+}
+
+void YamlValue::read(const std::string& key, int& out, Range range) const {
+  if (const auto v = find(key)) out = v->as_int(range);
+}
+
+void YamlValue::read(const std::string& key, bool& out) const {
+  if (const auto v = find(key)) out = v->as_bool();
+}
+
+void YamlValue::read(const std::string& key, std::string& out) const {
+  if (const auto v = find(key)) out = v->as_string();
+}
+
+YamlValue parse_yaml(const std::string& text, const std::string& source_name) {
+  if (const auto bad = first_non_text_byte(text))
+    throw input_error(source_name, line_at(text, *bad),
+                      "not a text file (binary byte at offset " + std::to_string(*bad) + ")");
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw yaml_error(source_name, e);
+  }
+  // yaml-cpp gives no document at all for blank or comment-only text.
+  if (docs.empty())
+    throw input_error(source_name, 0, text.find_first_not_of(" \t\r\n") == std::string::npos
+                                          ? "empty file"
+                                          : "empty file (nothing but comments)");
+  if (docs.size() > 1)
+    throw input_error(source_name, line_of(docs[1]),
+                      "unexpected second YAML document (a '---' line, or bad indentation)");
+  // A null document's mark lies past its end: keep the line inside the file.
+  const int last_line = line_at(text, text.size() - (text.back() == '\n' ? 1 : 0));
+  return YamlValue(docs[0], source_name, std::min(line_of(docs[0]), last_line), "");
+}
+
+std::string read_text_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;  // a status that cannot be read counts as a missing file
+  const auto status = fs::status(path, ec);
+  if (!fs::exists(status)) throw input_error(path, 0, "no such file");
+  if (fs::is_directory(status)) throw input_error(path, 0, "is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw input_error(path, 0, "cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw input_error(path, 0, "read error");
+  return text.str();
+}
+
+Error yaml_error(const std::string& source_name, const YAML::Exception& e) {
+  const std::string message = e.msg.empty() ? std::string(e.what()) : e.msg;
+  return input_error(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML error: " + message);
+}
+
+}  // namespace sar

@@ -1,0 +1,54 @@
+#pragma once
+/// SceneRenderer: draws a World (floor, walls, boxes, textured tags) and the robot into the current
+/// GL context. It owns GPU buffers only; the caller owns the context and the target framebuffer.
+
+#include <memory>
+#include <optional>
+
+#include "engine/config/config.h"
+#include "engine/core/pose2.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/world/world.h"
+#include "render/gl.h"
+#include "render/mesh_builder.h"
+#include "render/shader_program.h"
+#include "render/view_camera.h"
+
+namespace sar::render {
+
+/// Colour of everything that is not geometry (what the Kinect sees above the walls).
+inline constexpr float kBackground[3] = {0.72f, 0.78f, 0.84f};
+
+/// GPU copy of one static world plus the robot model. Build once, draw many frames.
+class SceneRenderer {
+ public:
+  /// Uploads the world's meshes and tag textures; needs a current GL 3.3 context.
+  SceneRenderer(const world::World& world, const RobotConfig& robot,
+                const sensors::CameraModel& camera);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Draws the world, and the robot at `robot` when given, into the bound framebuffer.
+  void draw(const ViewCamera& camera, const std::optional<Pose2>& robot) const;
+
+  /// The world this renderer was built for.
+  const world::World& world() const { return world_; }
+
+ private:
+  struct Mesh {
+    GLuint vao = 0;
+    GLuint vbo = 0;
+    GLsizei count = 0;
+  };
+  static Mesh upload(const std::vector<Vertex>& vertices);
+  static void destroy(Mesh& m);
+
+  const world::World& world_;
+  ShaderProgram program_;
+  Mesh world_mesh_;
+  Mesh robot_mesh_;
+  GLuint tag_textures_ = 0;
+};
+
+}  // namespace sar::render

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The README's quick start. `quickstart.sh` sets up, builds and runs the main job: the GUI trainer
+# when a display is there and the GUI is built, otherwise the headless demo (PNG frames in out/).
+# `quickstart.sh test` sets up, builds and runs the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+case "${1:-run}" in
+  test)
+    ctest --preset release
+    ;;
+  run)
+    if [ -n "${DISPLAY:-}" ] && ./build/sar gui --help >/dev/null 2>&1; then
+      exec ./build/sar gui
+    fi
+    ./build/sar demo --out out
+    ;;
+  *)
+    echo "error: unknown mode '$1' (expected: run or test)" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,65 @@
+# Tests mirror the tree: tests/unit/<module>/<type>_test.cpp. Engine-only tests link sar_engine;
+# tests that need OpenGL (unit/render, screenshot, integration) use the headless EGL context.
+include(GoogleTest)
+
+file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
+list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/render/")
+file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/unit/render/*_test.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/screenshot/*_test.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/integration/*_test.cpp")
+file(GLOB SAR_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+
+add_library(sar_test_support STATIC ${SAR_TEST_SUPPORT_SOURCES})
+target_link_libraries(sar_test_support PUBLIC sar::render GTest::gtest)
+target_compile_definitions(sar_test_support PUBLIC
+  SAR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+sar_warnings(sar_test_support)
+
+add_executable(sar_engine_tests ${SAR_ENGINE_TEST_SOURCES})
+target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main
+                      SimTKsimbody SimTKmath SimTKcommon apriltag::apriltag apriltag::apriltag-utils
+                      yaml-cpp opencv_core opencv_imgproc)
+sar_warnings(sar_engine_tests)
+sar_no_ndebug(sar_engine_tests)
+sar_forbid_graphics_headers(sar_engine_tests)
+gtest_discover_tests(sar_engine_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(sar_gl_tests ${SAR_GL_TEST_SOURCES})
+target_link_libraries(sar_gl_tests PRIVATE sar_test_support sar::render GTest::gtest_main
+                      apriltag::apriltag apriltag::apriltag-utils)
+sar_warnings(sar_gl_tests)
+sar_no_ndebug(sar_gl_tests)
+gtest_discover_tests(sar_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+# The layering guard itself: a file that includes a GL header must not compile with engine's flags.
+add_test(NAME Build.EngineRefusesGraphicsHeaders
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+                 -I "${PROJECT_SOURCE_DIR}/cmake/engine_guard" -I "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/build/includes_gl.cpp")
+set_tests_properties(Build.EngineRefusesGraphicsHeaders PROPERTIES
+                     PASS_REGULAR_EXPRESSION "engine/ must not include <GL/gl.h>")
+# And no engine source names a graphics header at all (catches an include the guard lacks).
+add_test(NAME Build.EngineSourcesNameNoGraphicsHeaders
+         COMMAND sh -c "! grep -rnE '#include *[<\"](GL|EGL|GLES[0-9]*|GLFW|KHR|epoxy)/|#include *[<\"](imgui|backends/imgui)' '${PROJECT_SOURCE_DIR}/engine'")
+
+# The CLI's contract (DESIGN.md §8): bad input is one "error: ..." line and exit status 2.
+set(SAR_EXPECT "${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh")
+set(SAR_CLI_OUT "${PROJECT_BINARY_DIR}/test-output/cli")
+function(sar_cli_test name rc pattern)
+  add_test(NAME Cli.${name} COMMAND ${SAR_EXPECT} ${rc} "${pattern}" $<TARGET_FILE:sar> ${ARGN})
+endfunction()
+sar_cli_test(UnknownSubcommandIsAnError 2 "^error: unknown subcommand 'frobnicate'" frobnicate)
+sar_cli_test(UnknownFlagIsAnError 2 "^error: .*--bogus" render --out ${SAR_CLI_OUT}/x.png --bogus)
+sar_cli_test(MissingOutIsAnError 2 "^error: --out is required" render)
+sar_cli_test(PoseWithTwoNumbersIsAnError 2 "^error: --pose: '1,2' is not X,Y,YAW" render --pose 1,2 --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(PoseWithNaNIsAnError 2 "^error: --pose: .* is not X,Y,YAW" render --pose nan,0,0 --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(PoseInsideTheBoxIsAnError 2 "^error: --pose: \\(0, 0\\) puts the robot inside an obstacle" render --pose 0,0,0 --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(PoseOutsideTheWorldIsAnError 2 "^error: --pose: .* is outside the world" render --pose 20,0,0 --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(UnknownViewIsAnError 2 "^error: --view: foo not in" render --view foo --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(RawRgbIsAnError 2 "^error: --raw: only applies to --view depth" render --raw --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(MissingWorldFileIsAnError 2 "^error: .*nonexistent.yaml" render --world ${SAR_CLI_OUT}/nonexistent.yaml --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(RenderRgbWritesAPng 0 "wrote .*rgb.png" render --pose -4,-4,0.785 --view rgb --out ${SAR_CLI_OUT}/rgb.png)
+sar_cli_test(RenderRawDepthWritesAPng 0 "wrote .*depth16.png" render --view depth --raw --out ${SAR_CLI_OUT}/depth16.png)
+sar_cli_test(RenderOverviewWritesAPng 0 "wrote .*overview.png" render --view overview --width 320 --height 240 --out ${SAR_CLI_OUT}/overview.png)

@@ -1,0 +1,37 @@
+#include "tests/support/gl_scene.h"
+
+#include "engine/config/config_loader.h"
+#include "engine/world/world_loader.h"
+#include "render/overview_renderer.h"
+
+namespace sar::test {
+
+std::string asset_path(const std::string& relative) {
+  return std::string(SAR_SOURCE_DIR) + "/assets/" + relative;
+}
+
+GlScene& gl_scene() {
+  static GlScene* s = [] {
+    auto* g = new GlScene();
+    g->context = render::EglContext::create_headless();
+    g->config = load_config(asset_path("config/paper.yaml"));
+    g->world = world::load_world(asset_path("worlds/paper_room.yaml"), g->config.robot.radius);
+    g->camera = sensors::CameraModel::from_config(g->config.kinect);
+    g->scene = std::make_unique<render::SceneRenderer>(g->world, g->config.robot, g->camera);
+    g->kinect = std::make_unique<render::KinectRenderer>(*g->scene, g->camera);
+    return g;
+  }();
+  return *s;
+}
+
+render::Image GlScene::rgb(const Pose2& pose) {
+  sensors::RgbdFrame f;
+  kinect->capture(pose, f);
+  return render::Image{f.width, f.height, 3, f.rgb};
+}
+
+render::Image GlScene::overview(const Pose2& pose, int width, int height) {
+  return render::render_overview(*scene, pose, width, height);
+}
+
+}  // namespace sar::test

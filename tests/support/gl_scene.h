@@ -1,0 +1,37 @@
+#pragma once
+/// GlScene: one headless EGL context and the paper room uploaded once, shared by the GL tests.
+
+#include <memory>
+
+#include "engine/config/config.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/world/world.h"
+#include "render/egl_context.h"
+#include "render/kinect_renderer.h"
+#include "render/png_io.h"
+#include "render/scene_renderer.h"
+
+namespace sar::test {
+
+/// The paper's world, config and Kinect, rendered headless.
+struct GlScene {
+  std::unique_ptr<render::EglContext> context;
+  Config config;
+  world::World world;
+  sensors::CameraModel camera;
+  std::unique_ptr<render::SceneRenderer> scene;
+  std::unique_ptr<render::KinectRenderer> kinect;
+
+  /// RGB of the Kinect at pose, as an Image.
+  render::Image rgb(const Pose2& pose);
+  /// Overview image with the robot at pose.
+  render::Image overview(const Pose2& pose, int width = 800, int height = 600);
+};
+
+/// The process-wide scene (created on first use, on the calling thread).
+GlScene& gl_scene();
+
+/// Path of a file under the repository's assets/.
+std::string asset_path(const std::string& relative);
+
+}  // namespace sar::test

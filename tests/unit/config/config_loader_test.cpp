@@ -1,0 +1,222 @@
+// The config loader: paper.yaml is the built-in defaults; bad keys and values are located errors.
+#include "engine/config/config_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "engine/core/error.h"
+
+namespace sar {
+namespace {
+
+const std::string kPaperConfig = std::string(SAR_SOURCE_DIR) + "/assets/config/paper.yaml";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_config(text, "c.yaml");
+  } catch (const Error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a sar::Error: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+/// Every field of a Config except `source`, compared one by one so a failure names the field.
+void expect_same(const Config& a, const Config& b) {
+  EXPECT_EQ(a.robot.radius, b.robot.radius);
+  EXPECT_EQ(a.robot.base_height, b.robot.base_height);
+  EXPECT_EQ(a.robot.mass, b.robot.mass);
+  EXPECT_EQ(a.robot.forward_speed, b.robot.forward_speed);
+  EXPECT_EQ(a.robot.turn_rate, b.robot.turn_rate);
+  EXPECT_EQ(a.kinect.width, b.kinect.width);
+  EXPECT_EQ(a.kinect.height, b.kinect.height);
+  EXPECT_EQ(a.kinect.horizontal_fov_deg, b.kinect.horizontal_fov_deg);
+  EXPECT_EQ(a.kinect.mount_x, b.kinect.mount_x);
+  EXPECT_EQ(a.kinect.mount_y, b.kinect.mount_y);
+  EXPECT_EQ(a.kinect.mount_z, b.kinect.mount_z);
+  EXPECT_EQ(a.kinect.depth_min, b.kinect.depth_min);
+  EXPECT_EQ(a.kinect.depth_max, b.kinect.depth_max);
+  EXPECT_EQ(a.kinect.noise, b.kinect.noise);
+  EXPECT_EQ(a.scan.scan_height, b.scan.scan_height);
+  EXPECT_EQ(a.scan.range_min, b.scan.range_min);
+  EXPECT_EQ(a.scan.range_max, b.scan.range_max);
+  EXPECT_EQ(a.scan.sectors, b.scan.sectors);
+  EXPECT_EQ(a.detector.family, b.detector.family);
+  EXPECT_EQ(a.detector.decimate, b.detector.decimate);
+  EXPECT_EQ(a.detector.sigma, b.detector.sigma);
+  EXPECT_EQ(a.detector.threads, b.detector.threads);
+  EXPECT_EQ(a.detector.refine_edges, b.detector.refine_edges);
+  EXPECT_EQ(a.learning.hidden, b.learning.hidden);
+  EXPECT_EQ(a.learning.alpha_nn, b.learning.alpha_nn);
+  EXPECT_EQ(a.learning.beta_nn, b.learning.beta_nn);
+  EXPECT_EQ(a.learning.alpha_rl, b.learning.alpha_rl);
+  EXPECT_EQ(a.learning.gamma, b.learning.gamma);
+  EXPECT_EQ(a.learning.tau_max, b.learning.tau_max);
+  EXPECT_EQ(a.learning.tau_min, b.learning.tau_min);
+  EXPECT_EQ(a.learning.forward_weight, b.learning.forward_weight);
+  EXPECT_EQ(a.learning.tabular_proximity, b.learning.tabular_proximity);
+  EXPECT_EQ(a.episode.coverage_complete, b.episode.coverage_complete);
+  EXPECT_EQ(a.episode.eval_max_steps, b.episode.eval_max_steps);
+  EXPECT_EQ(a.episode.learn_during_eval, b.episode.learn_during_eval);
+  EXPECT_EQ(a.mapping.resolution, b.mapping.resolution);
+  EXPECT_EQ(a.mapping.grid_cells, b.mapping.grid_cells);
+  EXPECT_EQ(a.mapping.grid_cell_size, b.mapping.grid_cell_size);
+}
+
+TEST(ConfigLoader, PaperYamlIsExactlyTheBuiltInDefaults) {
+  const Config c = load_config(kPaperConfig);
+  EXPECT_EQ(c.source, kPaperConfig);
+  expect_same(c, Config{});
+}
+
+TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
+  // The same field list expect_same() compares: paper.yaml leaves none to the defaults.
+  const std::map<std::string, std::set<std::string>> fields = {
+      {"robot", {"radius", "base_height", "mass", "forward_speed", "turn_rate"}},
+      {"kinect", {"width", "height", "horizontal_fov_deg", "mount_x", "mount_y", "mount_z", "depth_min", "depth_max", "noise"}},
+      {"scan", {"scan_height", "range_min", "range_max", "sectors"}},
+      {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
+      {"learning", {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min", "forward_weight",
+                    "tabular_proximity"}},
+      {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
+      {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
+  };
+  const YAML::Node root = YAML::LoadFile(kPaperConfig);
+  std::map<std::string, std::set<std::string>> found;
+  for (const auto& section : root)
+    for (const auto& key : section.second) found[section.first.Scalar()].insert(key.first.Scalar());
+  EXPECT_EQ(found, fields);
+}
+
+TEST(ConfigLoader, StartsFromTheDefaultsAndOverridesWhatTheFileGives) {
+  const Config c = parse_config("learning:\n  gamma: 0.5\n  hidden: [64, 32]\nkinect: {noise: true, width: 320}\n",
+                                "c.yaml");
+  EXPECT_EQ(c.source, "c.yaml");
+  EXPECT_DOUBLE_EQ(c.learning.gamma, 0.5);
+  EXPECT_EQ(c.learning.hidden, (std::vector<int>{64, 32}));
+  EXPECT_TRUE(c.kinect.noise);
+  EXPECT_EQ(c.kinect.width, 320);
+  EXPECT_EQ(c.kinect.height, 480);
+  EXPECT_DOUBLE_EQ(c.learning.alpha_nn, 0.3);
+  EXPECT_EQ(c.detector.family, "tag36h11");
+}
+
+TEST(ConfigLoader, RejectsAnEmptyFile) { EXPECT_EQ(error_of(""), "c.yaml: empty file"); }
+
+TEST(ConfigLoader, RejectsAFileOfOnlyComments) {
+  EXPECT_EQ(error_of("# nothing\n# set\n"), "c.yaml: empty file (nothing but comments)");
+}
+
+TEST(ConfigLoader, RejectsAMissingFileNamingThePath) {
+  const auto path = (std::filesystem::path(testing::TempDir()) / "sar_config_nowhere.yaml").string();
+  try {
+    load_config(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": no such file");
+  }
+}
+
+TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "sar_config_loader";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "bad.yaml").string();
+  std::ofstream(path) << "# tuned\nlearning:\n  gamma: 1.5\n";
+  try {
+    load_config(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), path + ":3: learning.gamma must be in [0, 1), got 1.5");
+  }
+}
+
+TEST(ConfigLoader, RejectsAnUnknownSection) {
+  EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
+            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping)");
+}
+
+TEST(ConfigLoader, RejectsAnUnknownKey) {
+  EXPECT_EQ(error_of("kinect:\n  width: 640\n  fov: 57\n"),
+            "c.yaml:3: kinect: unknown key 'fov' (expected one of: width, height, horizontal_fov_deg, mount_x, "
+            "mount_y, mount_z, depth_min, depth_max, noise)");
+}
+
+TEST(ConfigLoader, RejectsADuplicateKey) {
+  EXPECT_EQ(error_of("scan:\n  sectors: 11\n  sectors: 12\n"), "c.yaml:3: scan: duplicate key 'sectors' (first at line 2)");
+}
+
+TEST(ConfigLoader, RejectsAGammaOfOneOrMore) {
+  EXPECT_EQ(error_of("learning:\n  gamma: 1.5\n"), "c.yaml:2: learning.gamma must be in [0, 1), got 1.5");
+}
+
+TEST(ConfigLoader, RejectsTauMinAboveTauMax) {
+  EXPECT_EQ(error_of("learning:\n  tau_max: 0.1\n  tau_min: 0.2\n"),
+            "c.yaml:3: learning.tau_min (0.2) must be <= learning.tau_max (0.1)");
+  EXPECT_EQ(error_of("learning:\n  tau_max: 0.005\n"), "c.yaml:2: learning.tau_min (0.01) must be <= learning.tau_max (0.005)");
+  EXPECT_EQ(error_of("learning:\n  tau_min: 0\n"), "c.yaml:2: learning.tau_min must be > 0, got 0");
+}
+
+TEST(ConfigLoader, RejectsAnotherTagFamily) {
+  EXPECT_EQ(error_of("detector:\n  family: tag25h9\n"),
+            "c.yaml:2: detector.family: 'tag25h9' is not supported (the tags are tag36h11)");
+}
+
+TEST(ConfigLoader, RejectsAFieldOfViewOutsideZeroTo180) {
+  EXPECT_EQ(error_of("kinect: {horizontal_fov_deg: 180}\n"),
+            "c.yaml:1: kinect.horizontal_fov_deg must be in (0, 180), got 180");
+}
+
+TEST(ConfigLoader, RejectsADepthRangeThatIsEmpty) {
+  EXPECT_EQ(error_of("kinect:\n  depth_min: 6\n"), "c.yaml:2: kinect.depth_min (6) must be < kinect.depth_max (5)");
+}
+
+TEST(ConfigLoader, RejectsImageSizesOutside16To8192) {
+  EXPECT_EQ(error_of("kinect:\n  width: 8\n"), "c.yaml:2: kinect.width must be in [16, 8192], got 8");
+  EXPECT_EQ(error_of("kinect:\n  height: 640.5\n"), "c.yaml:2: kinect.height: expected an integer, got '640.5'");
+}
+
+TEST(ConfigLoader, RejectsAScanTallerThanTheImage) {
+  EXPECT_EQ(error_of("kinect:\n  height: 32\nscan:\n  scan_height: 40\n"),
+            "c.yaml:4: scan.scan_height (40) must be <= kinect.height (32)");
+  EXPECT_EQ(error_of("scan: {scan_height: 0}\n"), "c.yaml:1: scan.scan_height must be >= 1, got 0");
+}
+
+TEST(ConfigLoader, RejectsBadHiddenLayers) {
+  EXPECT_EQ(error_of("learning:\n  hidden: []\n"), "c.yaml:2: learning.hidden: must list at least one hidden layer size");
+  EXPECT_EQ(error_of("learning:\n  hidden: [26, 0]\n"), "c.yaml:2: learning.hidden[1] must be in [1, 4096], got 0");
+  EXPECT_EQ(error_of("learning:\n  hidden: 26\n"), "c.yaml:2: learning.hidden: expected a sequence, got '26'");
+}
+
+TEST(ConfigLoader, RejectsOtherOutOfRangeValues) {
+  EXPECT_EQ(error_of("learning: {alpha_rl: 0}\n"), "c.yaml:1: learning.alpha_rl must be in (0, 1], got 0");
+  EXPECT_EQ(error_of("episode: {coverage_complete: 1.01}\n"),
+            "c.yaml:1: episode.coverage_complete must be in (0, 1], got 1.01");
+  EXPECT_EQ(error_of("detector: {decimate: 0.5}\n"), "c.yaml:1: detector.decimate must be >= 1, got 0.5");
+  EXPECT_EQ(error_of("scan: {sectors: 0}\n"), "c.yaml:1: scan.sectors must be >= 1, got 0");
+  EXPECT_EQ(error_of("robot: {radius: -0.1}\n"), "c.yaml:1: robot.radius must be > 0, got -0.1");
+  EXPECT_EQ(error_of("mapping: {grid_cells: 4}\n"),
+            "c.yaml:1: mapping.grid_cells: must be odd (the robot sits in the centre cell), got 4");
+}
+
+TEST(ConfigLoader, RejectsWrongTypes) {
+  EXPECT_EQ(error_of("kinect: {noise: 1}\n"), "c.yaml:1: kinect.noise: expected true or false, got '1'");
+  EXPECT_EQ(error_of("robot: [1, 2]\n"), "c.yaml:1: robot: expected a mapping, got a sequence");
+  EXPECT_EQ(error_of("robot:\n"), "c.yaml:1: robot: expected a mapping, got null");
+  EXPECT_EQ(error_of("robot: {mass: .nan}\n"), "c.yaml:1: robot.mass must be a finite number, got '.nan'");
+}
+
+TEST(ConfigLoader, RejectsYamlSyntaxErrors) {
+  EXPECT_EQ(error_of("robot:\n  radius: [0.1\n"), "c.yaml:3: YAML error: end of sequence flow not found");
+}
+
+}  // namespace
+}  // namespace sar
