@@ -19,3 +19,11 @@ endfunction()
 function(sar_forbid_graphics_headers target)
   target_include_directories(${target} BEFORE PRIVATE "${PROJECT_SOURCE_DIR}/cmake/engine_guard")
 endfunction()
+
+# Simbody 3.7's headers do not compile as C++20 (its index types' operator== overloads become
+# ambiguous with C++20's reversed comparison candidates), so the few translation units that include
+# engine/sim/simbody.h compile as C++17. They sit behind a Simbody-free interface (pimpl), and the
+# engine headers they include stay C++17-clean. GCC takes the last -std flag, which is this one.
+function(sar_simbody_sources)
+  set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "-std=c++17")
+endfunction()

@@ -2,6 +2,9 @@
 # Sources are collected per module directory so that adding a file needs no edit here.
 file(GLOB_RECURSE SAR_ENGINE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 
+file(GLOB SAR_SIMBODY_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp")
+sar_simbody_sources(${SAR_SIMBODY_SOURCES})
+
 add_library(sar_engine STATIC ${SAR_ENGINE_SOURCES})
 add_library(sar::engine ALIAS sar_engine)
 target_include_directories(sar_engine PUBLIC "${PROJECT_SOURCE_DIR}")

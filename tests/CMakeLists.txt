@@ -17,6 +17,8 @@ target_compile_definitions(sar_test_support PUBLIC
   SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_test_support)
 
+file(GLOB SAR_SIMBODY_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/sim/*_test.cpp")
+sar_simbody_sources(${SAR_SIMBODY_TEST_SOURCES})
 add_executable(sar_engine_tests ${SAR_ENGINE_TEST_SOURCES})
 target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main
                       SimTKsimbody SimTKmath SimTKcommon apriltag::apriltag apriltag::apriltag-utils
@@ -40,6 +42,12 @@ add_test(NAME Build.EngineRefusesGraphicsHeaders
                  "${CMAKE_CURRENT_SOURCE_DIR}/build/includes_gl.cpp")
 set_tests_properties(Build.EngineRefusesGraphicsHeaders PROPERTIES
                      PASS_REGULAR_EXPRESSION "engine/ must not include <GL/gl.h>")
+# Simbody code refuses NDEBUG at compile time (DESIGN.md §10), rather than crashing at run time.
+add_test(NAME Build.SimbodyRefusesNdebug
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -DNDEBUG -fsyntax-only -I "${PROJECT_SOURCE_DIR}"
+                 -I "${Simbody_INCLUDE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/build/includes_simbody_ndebug.cpp")
+set_tests_properties(Build.SimbodyRefusesNdebug PROPERTIES
+                     PASS_REGULAR_EXPRESSION "Simbody must not be compiled with NDEBUG")
 # And no engine source names a graphics header at all (catches an include the guard lacks).
 add_test(NAME Build.EngineSourcesNameNoGraphicsHeaders
          COMMAND sh -c "! grep -rnE '#include *[<\"](GL|EGL|GLES[0-9]*|GLFW|KHR|epoxy)/|#include *[<\"](imgui|backends/imgui)' '${PROJECT_SOURCE_DIR}/engine'")

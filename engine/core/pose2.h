@@ -1,12 +1,15 @@
 #pragma once
 /// Pose2: a planar pose (x, y on the floor, yaw about z), REP-103 world frame, metres and radians.
+/// (Kept C++17-clean: the Simbody translation units that include it compile as C++17.)
 
 #include <cmath>
-#include <numbers>
 
 #include <Eigen/Core>
 
 namespace sar {
+
+/// pi, for headers that C++17 code includes too (std::numbers is C++20).
+inline constexpr double kPi = 3.14159265358979323846;
 
 /// Planar pose of a body in the world frame.
 struct Pose2 {
@@ -27,8 +30,8 @@ struct Pose2 {
 
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  if (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  a = std::remainder(a, 2.0 * kPi);
+  if (a <= -kPi) a += 2.0 * kPi;
   return a;
 }
 
