@@ -1,0 +1,201 @@
+#include "engine/sensors/tag_detector.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <utility>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+extern "C" {
+#include <apriltag/apriltag.h>
+#include <apriltag/apriltag_pose.h>
+#include <apriltag/common/image_u8.h>
+#include <apriltag/common/matd.h>
+#include <apriltag/tag36h11.h>
+}
+
+#include "engine/core/error.h"
+
+namespace sar::sensors {
+namespace {
+
+/// Frees a pose matrix. Debian's libapriltag 3.3 does not export matd_destroy; a matd_t is one
+/// calloc'd block (header plus flexible array, see matd.h), which matd_destroy just free()s.
+void destroy_matrix(matd_t* m) { std::free(m); }
+
+/// Debian's libapriltag is built without NDEBUG, so its debug_print() writes diagnostics such as
+/// "fix_pose_ambiguities(): Error, more than one new minimum found." to stderr for ordinary
+/// fronto-parallel tags. Nothing of the library's may reach the user's terminal, so stderr is
+/// pointed at /dev/null around the pose estimate (one process-wide lock; other threads' stderr
+/// output during those microseconds would be lost too, and sar's own threads do not write then).
+class LibraryStderrMuted {
+ public:
+  LibraryStderrMuted() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, STDERR_FILENO);
+    if (null_fd >= 0) ::close(null_fd);
+  }
+  ~LibraryStderrMuted() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  LibraryStderrMuted(const LibraryStderrMuted&) = delete;
+  LibraryStderrMuted& operator=(const LibraryStderrMuted&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
+
+/// apriltag's pixel (0, 0) spans [0, 1)^2, OpenCV's and CameraModel's is centred on (0, 0).
+constexpr double kApriltagPixelOffset = 0.5;
+
+}  // namespace
+
+struct TagDetector::Impl {
+  apriltag_family_t* family = nullptr;
+  apriltag_detector_t* detector = nullptr;
+  TagDetectorLimits limits;
+  std::vector<std::uint8_t> grey;  ///< reused between frames; resized only when the size changes
+
+  Impl(const DetectorConfig& config, const TagDetectorLimits& l) : limits(l) {
+    if (config.family != "tag36h11")
+      throw Error("detector: family '" + config.family + "' is not supported (only tag36h11)");
+    if (config.decimate < 1.0) throw Error("detector: decimate must be >= 1");
+    if (config.threads < 1) throw Error("detector: threads must be >= 1");
+    family = tag36h11_create();
+    detector = apriltag_detector_create();
+    // The decode table only needs the bits we accept; apriltag supports up to 3.
+    const int bits = std::clamp(limits.max_hamming, 0, 3);
+    apriltag_detector_add_family_bits(detector, family, bits);
+    detector->quad_decimate = static_cast<float>(config.decimate);
+    detector->quad_sigma = static_cast<float>(config.sigma);
+    detector->nthreads = config.threads;
+    detector->refine_edges = config.refine_edges ? 1 : 0;
+    detector->debug = 0;
+  }
+
+  ~Impl() {
+    apriltag_detector_destroy(detector);
+    tag36h11_destroy(family);
+  }
+
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  /// Converts the frame's RGB to the reused grey buffer (OpenCV's BT.601 weights).
+  void to_grey(const RgbdFrame& frame) {
+    assert(frame.rgb.size() == static_cast<std::size_t>(frame.width) * frame.height * 3);
+    grey.resize(static_cast<std::size_t>(frame.width) * frame.height);
+    // cv::Mat only wraps the buffers; cvtColor writes in place since dst has the right shape.
+    const cv::Mat rgb(frame.height, frame.width, CV_8UC3,
+                      const_cast<std::uint8_t*>(frame.rgb.data()));
+    cv::Mat dst(frame.height, frame.width, CV_8UC1, grey.data());
+    cv::cvtColor(rgb, dst, cv::COLOR_RGB2GRAY);
+  }
+
+  /// Fills one detection from apriltag's, estimating the pose; false when it is to be dropped.
+  bool convert(apriltag_detection_t* det, const CameraModel& camera, const world::World& world,
+               TagDetection& out) const {
+    if (det->hamming > limits.max_hamming) return false;
+    const world::Tag* tag = world.find_tag(det->id);
+    if (tag == nullptr) return false;
+    // apriltag puts pixel centres at +0.5 (AprilRobotics/apriltag#121); the pose must use the
+    // principal point in its coordinates, the output is shifted to CameraModel's.
+    const Intrinsics& in = camera.intrinsics;
+    apriltag_detection_info_t info{det,
+                                   tag->black_size(),
+                                   in.fx,
+                                   in.fy,
+                                   in.cx + kApriltagPixelOffset,
+                                   in.cy + kApriltagPixelOffset};
+    apriltag_pose_t pose{nullptr, nullptr};
+    {
+      const LibraryStderrMuted muted;
+      estimate_tag_pose(&info, &pose);
+    }
+    const Eigen::Vector3d t(MATD_EL(pose.t, 0, 0), MATD_EL(pose.t, 1, 0), MATD_EL(pose.t, 2, 0));
+    destroy_matrix(pose.R);
+    destroy_matrix(pose.t);
+    if (!(t.norm() <= limits.max_distance)) return false;
+
+    out.id = det->id;
+    out.pair = tag->pair;
+    out.role = tag->role;
+    const Eigen::Vector2d offset(kApriltagPixelOffset, kApriltagPixelOffset);
+    out.center_px = Eigen::Vector2d(det->c[0], det->c[1]) - offset;
+    for (std::size_t i = 0; i < 4; ++i)
+      out.corners_px[i] = Eigen::Vector2d(det->p[i][0], det->p[i][1]) - offset;
+    out.position_optical = t;
+    out.distance = t.norm();
+    out.bearing = std::atan2(-t.x(), t.z());
+    out.decision_margin = static_cast<double>(det->decision_margin);
+    out.hamming = det->hamming;
+    return true;
+  }
+};
+
+TagDetector::TagDetector(const DetectorConfig& config, const TagDetectorLimits& limits)
+    : impl_(std::make_unique<Impl>(config, limits)) {}
+
+TagDetector::~TagDetector() = default;
+TagDetector::TagDetector(TagDetector&&) noexcept = default;
+TagDetector& TagDetector::operator=(TagDetector&&) noexcept = default;
+
+const TagDetectorLimits& TagDetector::limits() const { return impl_->limits; }
+
+std::vector<TagDetection> TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
+                                              const world::World& world) {
+  std::vector<TagDetection> out;
+  detect(frame, camera, world, out);
+  return out;
+}
+
+void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
+                         const world::World& world, std::vector<TagDetection>& out) {
+  out.clear();
+  if (frame.width <= 0 || frame.height <= 0) return;
+  impl_->to_grey(frame);
+  image_u8_t image{frame.width, frame.height, frame.width, impl_->grey.data()};
+  zarray_t* detections = apriltag_detector_detect(impl_->detector, &image);
+  for (int i = 0; i < zarray_size(detections); ++i) {
+    apriltag_detection_t* det = nullptr;
+    zarray_get(detections, i, &det);
+    TagDetection d;
+    if (impl_->convert(det, camera, world, d)) out.push_back(d);
+  }
+  apriltag_detections_destroy(detections);
+}
+
+std::vector<int> pairs_in_view(const std::vector<TagDetection>& detections,
+                               const world::World& world) {
+  const auto seen = [&](int id) {
+    return std::any_of(detections.begin(), detections.end(),
+                       [id](const TagDetection& d) { return d.id == id; });
+  };
+  std::vector<int> pairs;
+  for (std::size_t p = 0; p < world.pairs.size(); ++p)
+    if (seen(world.pairs[p].feature_id) && seen(world.pairs[p].target_id))
+      pairs.push_back(static_cast<int>(p));
+  return pairs;
+}
+
+}  // namespace sar::sensors

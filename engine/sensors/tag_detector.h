@@ -1,0 +1,93 @@
+#pragma once
+/// TagDetector: finds the world's tag36h11 AprilTags in a Kinect RGB frame, with their poses.
+///
+/// Wraps the apriltag C library; apriltag types stay in the .cpp. Conventions of the output:
+/// - Pixel coordinates are CameraModel's (OpenCV's): (0, 0) is the centre of the top-left pixel,
+///   x right, y down. apriltag itself puts pixel centres at +0.5; the detector shifts its output
+///   by -0.5 and gives the pose estimate the principal point in apriltag's coordinates. On a
+///   sharp synthetic edge the corners still come out about 0.125 px up-left of the true edge
+///   (a known bias of apriltag's edge refinement, AprilRobotics/apriltag#334).
+/// - corners_px are the corners of the black square (8 of the 10 printed cells), in apriltag's
+///   order: counter-clockwise in the tag's own frame, which on the upright tag seen in the
+///   (y-down) image is bottom-left, bottom-right, top-right, top-left — i.e. they turn
+///   clockwise on screen. World's Tag::corners() order (TL, TR, BR, BL) is
+///   corners_px[3], [2], [1], [0].
+/// - The pose comes from estimate_tag_pose with tagsize = Tag::black_size() of the world's tag
+///   with that id; position_optical is the tag centre in the optical frame (z forward, x right,
+///   y down), distance its norm, bearing atan2(-x, z) (left positive, as the laser scan).
+/// Detections are dropped when their hamming distance exceeds max_hamming, when the id is not
+/// a tag of the world, and when the estimated distance exceeds max_distance (the sensing range
+/// the geometric sensor applies too, so both backends see the same tags).
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/config/config.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/sensors/rgbd_source.h"
+#include "engine/world/world.h"
+
+namespace sar::sensors {
+
+/// Corrected bits accepted by default: 2 lets through too many false decodes (apriltag's note).
+inline constexpr int kDefaultMaxHamming = 1;
+/// Tag sensing range, m: the paper's 5 m Kinect range, shared with TagVisibilityParams so the
+/// rendered and geometric sensors agree (the detector itself finds 0.4 m tags beyond 10 m).
+inline constexpr double kTagMaxDistance = 5.0;
+
+/// One world tag found in an image.
+struct TagDetection {
+  int id = -1;    ///< tag36h11 id
+  int pair = -1;  ///< index into World::pairs, -1 when the tag is unpaired
+  world::TagRole role = world::TagRole::Feature;  ///< its half of the pair
+  Eigen::Vector2d center_px{0.0, 0.0};            ///< projected centre (homography), pixels
+  std::array<Eigen::Vector2d, 4> corners_px{};    ///< black-square corners, apriltag order (above)
+  double distance = 0.0;  ///< m, optical centre to tag centre, from the pose
+  double bearing = 0.0;   ///< rad, left positive: atan2(-x, z) in the optical frame
+  Eigen::Vector3d position_optical{0.0, 0.0, 0.0};  ///< tag centre in the optical frame, m
+  double decision_margin = 0.0;                     ///< apriltag's mean bit contrast of the decode
+  int hamming = 0;                                  ///< bits corrected
+};
+
+/// Acceptance limits applied after decoding.
+struct TagDetectorLimits {
+  int max_hamming = kDefaultMaxHamming;   ///< drop decodes that corrected more bits
+  double max_distance = kTagMaxDistance;  ///< m, drop tags estimated farther (infinity: none)
+};
+
+/// The AprilTag detector of one sensor; owns apriltag's detector, family and a grey buffer.
+class TagDetector {
+ public:
+  /// Creates the detector; throws sar::Error for a family other than tag36h11.
+  explicit TagDetector(const DetectorConfig& config = {}, const TagDetectorLimits& limits = {});
+  /// Destroys the apriltag detector and family.
+  ~TagDetector();
+  TagDetector(const TagDetector&) = delete;
+  TagDetector& operator=(const TagDetector&) = delete;
+  /// Moves the apriltag objects; the moved-from detector must not be used.
+  TagDetector(TagDetector&&) noexcept;
+  /// Moves the apriltag objects; the moved-from detector must not be used.
+  TagDetector& operator=(TagDetector&&) noexcept;
+
+  /// The world tags visible in frame's RGB image, in apriltag's order.
+  std::vector<TagDetection> detect(const RgbdFrame& frame, const CameraModel& camera,
+                                   const world::World& world);
+  /// As detect(), into out (cleared first) to reuse its storage.
+  void detect(const RgbdFrame& frame, const CameraModel& camera, const world::World& world,
+              std::vector<TagDetection>& out);
+  /// The limits it applies.
+  const TagDetectorLimits& limits() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Indices of the world's pairs with both tags among the detections, ascending.
+std::vector<int> pairs_in_view(const std::vector<TagDetection>& detections,
+                               const world::World& world);
+
+}  // namespace sar::sensors
