@@ -64,6 +64,9 @@ const ExactCase kExact[] = {
     {"empty_corner", Pose2{4.0, 4.0, std::numbers::pi / 4}, {}},
 };
 
+/// Names the case in test output instead of a byte dump.
+void PrintTo(const ExactCase& c, std::ostream* os) { *os << c.name; }
+
 class ExactDetection : public ::testing::TestWithParam<ExactCase> {};
 
 TEST_P(ExactDetection, FindsExactlyTheTagsInView) {

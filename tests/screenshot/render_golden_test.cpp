@@ -31,6 +31,9 @@ const GoldenPose kPoses[] = {
 /// tag 5 m away covers only ~0.1 % of the frame, so the default 0.5 % would miss a changed tag id.
 constexpr GoldenTolerance kKinectRgbTolerance{16, 0.0002};
 
+/// Names the pose in test output instead of a byte dump.
+void PrintTo(const GoldenPose& p, std::ostream* os) { *os << p.name; }
+
 class RenderGolden : public ::testing::TestWithParam<GoldenPose> {};
 
 TEST_P(RenderGolden, KinectRgbMatchesGolden) {

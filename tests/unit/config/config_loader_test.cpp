@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "engine/core/error.h"
+#include "tests/support/error_message.h"
 
 namespace sar {
 namespace {
@@ -17,16 +18,7 @@ namespace {
 const std::string kPaperConfig = std::string(SAR_SOURCE_DIR) + "/assets/config/paper.yaml";
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_config(text, "c.yaml");
-  } catch (const Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a sar::Error: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return "";
+  return test::error_message_of([&] { parse_config(text, "c.yaml"); }, text);
 }
 
 /// Every field of a Config except `source`, compared one by one so a failure names the field.

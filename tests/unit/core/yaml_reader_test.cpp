@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/error_message.h"
 
 namespace sar {
 namespace {
@@ -14,16 +17,7 @@ namespace {
 /// The message of the sar::Error that f throws ("" plus a failure when none).
 template <class F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a sar::Error: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error thrown";
-  return "";
+  return test::error_message_of(std::forward<F>(f), "(a yaml_reader call)");
 }
 
 YamlValue doc(const std::string& text) { return parse_yaml(text, "t.yaml"); }

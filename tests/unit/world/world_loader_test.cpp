@@ -12,6 +12,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/yaml_reader.h"
+#include "tests/support/error_message.h"
 
 namespace sar::world {
 namespace {
@@ -45,26 +46,11 @@ std::string at(const std::string& text, const std::string& needle) {
 
 /// The message of the sar::Error that parsing text throws ("" plus a failure when none).
 std::string error_of(const std::string& text, double robot_radius = kDefaultRobotRadius) {
-  try {
-    parse_world(text, kName, robot_radius);
-  } catch (const Error& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a sar::Error: " << e.what();
-    return "";
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return "";
+  return test::error_message_of([&] { parse_world(text, kName, robot_radius); }, text);
 }
 
 std::string load_error_of(const std::string& path) {
-  try {
-    load_world(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for " << path;
-  return "";
+  return test::error_message_of([&] { load_world(path); }, path);
 }
 
 ::testing::AssertionResult starts_with(const std::string& text, const std::string& prefix) {
