@@ -53,3 +53,16 @@ mapping:                      # cost map and exploration grid (paper §III.IV, D
   resolution: 0.05            # m per cost-map cell
   grid_cells: 5               # exploration grid is 5 x 5 cells centred on the robot
   grid_cell_size: 2.0         # m, side of one exploration grid cell (5 x 2 m = 10 m)
+
+sim:                          # Simbody and the action controller (DESIGN.md §5, §10)
+  accuracy: 0.001             # integrator accuracy (RK3; 1e-3 was robust and cheap, DESIGN.md §10)
+  max_step: 0.01              # s, largest integrator step, so thin walls are never tunnelled
+  control_period: 0.02        # s of sim time between updates of the action controller
+  sensor_period: 0.6          # s of sim time between Kinect frames during an action (and one at its end)
+  forward_distance: 0.5       # m, the forward action (paper §III.III)
+  timeout_factor: 3.0         # an action gives up after 3 x its nominal duration + 1 s
+  bump_force: 2.0             # N, contact force on a bumper arc (left/front/right) that presses it
+  contact_stiffness: 200000.0 # N/m^1.5, Hunt-Crossley stiffness between the base and obstacles
+  contact_dissipation: 1.0    # s/m, Hunt-Crossley dissipation
+  contact_friction: 0.3       # Coulomb friction coefficient between the base and obstacles
+  traction: 0.6               # wheel-floor friction coefficient: the drive force is at most 0.6 m g

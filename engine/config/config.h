@@ -72,6 +72,21 @@ struct MappingConfig {
   double grid_cell_size = 2.0;  ///< m
 };
 
+/// Simbody integration, the action controller and contact (DESIGN.md §5, §10).
+struct SimConfig {
+  double accuracy = 1e-3;             ///< error-controlled integrator accuracy (RK3)
+  double max_step = 0.01;             ///< s, largest integrator step (no tunnelling, §10)
+  double control_period = 0.02;       ///< s of sim time between action-controller updates
+  double sensor_period = 0.6;         ///< s of sim time between Kinect frames during an action
+  double forward_distance = 0.5;      ///< m, the forward action (paper §III.III)
+  double timeout_factor = 3.0;        ///< an action times out after factor x nominal time + 1 s
+  double bump_force = 2.0;            ///< N, contact force on a bumper arc that presses it
+  double contact_stiffness = 2.0e5;   ///< N/m^1.5, Hunt-Crossley stiffness of base vs obstacles
+  double contact_dissipation = 1.0;   ///< s/m, Hunt-Crossley dissipation
+  double contact_friction = 0.3;      ///< Coulomb coefficient, base vs obstacles
+  double traction = 0.6;              ///< wheel-floor friction: drive force <= traction m g
+};
+
 /// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).
 struct Config {
   std::string source;  ///< path it was loaded from ("" for built-in defaults)
@@ -82,6 +97,7 @@ struct Config {
   LearningConfig learning;
   EpisodeConfig episode;
   MappingConfig mapping;
+  SimConfig sim;
 };
 
 }  // namespace sar

@@ -111,9 +111,26 @@ void read_mapping(const YamlValue& s, MappingConfig& c) {
   s.read("grid_cell_size", c.grid_cell_size, Range::positive());
 }
 
+void read_sim(const YamlValue& s, SimConfig& c) {
+  s.expect_keys({"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
+                 "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
+                 "contact_friction", "traction"});
+  s.read("accuracy", c.accuracy, Range{0.0, 0.1, true, false});
+  s.read("max_step", c.max_step, Range{0.0, 0.05, true, false});
+  s.read("control_period", c.control_period, Range{0.0, 0.5, true, false});
+  s.read("sensor_period", c.sensor_period, Range::positive());
+  s.read("forward_distance", c.forward_distance, Range{0.0, 10.0, true, false});
+  s.read("timeout_factor", c.timeout_factor, Range::at_least(1.0));
+  s.read("bump_force", c.bump_force, Range::positive());
+  s.read("contact_stiffness", c.contact_stiffness, Range::positive());
+  s.read("contact_dissipation", c.contact_dissipation, Range::at_least(0.0));
+  s.read("contact_friction", c.contact_friction, Range::at_least(0.0));
+  s.read("traction", c.traction, Range::positive());
+}
+
 Config parse(const std::string& text, const std::string& source) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping"});
+  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping", "sim"});
   Config c;
   c.source = source;
   if (const auto s = root.find("robot")) read_robot(*s, c.robot);
@@ -123,6 +140,7 @@ Config parse(const std::string& text, const std::string& source) {
   if (const auto s = root.find("learning")) read_learning(*s, c.learning);
   if (const auto s = root.find("episode")) read_episode(*s, c.episode);
   if (const auto s = root.find("mapping")) read_mapping(*s, c.mapping);
+  if (const auto s = root.find("sim")) read_sim(*s, c.sim);
 
   const KinectConfig& k = c.kinect;
   require(k.depth_min < k.depth_max, root, "kinect.depth_min", "kinect.depth_max",
@@ -139,6 +157,9 @@ Config parse(const std::string& text, const std::string& source) {
   const LearningConfig& l = c.learning;
   require(l.tau_min <= l.tau_max, root, "learning.tau_max", "learning.tau_min",
           "learning.tau_min (" + num(l.tau_min) + ") must be <= learning.tau_max (" + num(l.tau_max) + ")");
+  require(c.sim.max_step <= c.sim.control_period, root, "sim.control_period", "sim.max_step",
+          "sim.max_step (" + num(c.sim.max_step) + ") must be <= sim.control_period (" +
+              num(c.sim.control_period) + ")");
   return c;
 }
 

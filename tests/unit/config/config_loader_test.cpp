@@ -61,6 +61,17 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.mapping.resolution, b.mapping.resolution);
   EXPECT_EQ(a.mapping.grid_cells, b.mapping.grid_cells);
   EXPECT_EQ(a.mapping.grid_cell_size, b.mapping.grid_cell_size);
+  EXPECT_EQ(a.sim.accuracy, b.sim.accuracy);
+  EXPECT_EQ(a.sim.max_step, b.sim.max_step);
+  EXPECT_EQ(a.sim.control_period, b.sim.control_period);
+  EXPECT_EQ(a.sim.sensor_period, b.sim.sensor_period);
+  EXPECT_EQ(a.sim.forward_distance, b.sim.forward_distance);
+  EXPECT_EQ(a.sim.timeout_factor, b.sim.timeout_factor);
+  EXPECT_EQ(a.sim.bump_force, b.sim.bump_force);
+  EXPECT_EQ(a.sim.contact_stiffness, b.sim.contact_stiffness);
+  EXPECT_EQ(a.sim.contact_dissipation, b.sim.contact_dissipation);
+  EXPECT_EQ(a.sim.contact_friction, b.sim.contact_friction);
+  EXPECT_EQ(a.sim.traction, b.sim.traction);
 }
 
 TEST(ConfigLoader, PaperYamlIsExactlyTheBuiltInDefaults) {
@@ -80,6 +91,9 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
                     "tabular_proximity"}},
       {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
       {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
+      {"sim", {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
+               "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
+               "contact_friction", "traction"}},
   };
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
@@ -133,7 +147,7 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
-            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping)");
+            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {
