@@ -1,0 +1,43 @@
+#pragma once
+/// GeometricSensors: the fast backend — the same SensorFrame from exact 2D ray casting and a tag
+/// visibility model matched to the detector, with no rendering at all.
+
+#include <cstdint>
+#include <optional>
+
+#include "engine/config/config.h"
+#include "engine/sensors/kinect_noise.h"
+#include "engine/sensors/sensor_frame.h"
+#include "engine/sensors/tag_visibility.h"
+#include "engine/world/ray_cast.h"
+#include "engine/world/world.h"
+
+namespace sar::sensors {
+
+/// Ray-cast scan (one beam per image column, the Kinect's depth and range limits applied as the
+/// rendered pipeline does) and tags seen when every visibility criterion passes (no bands).
+class GeometricSensors : public Sensors {
+ public:
+  /// noise_seed is used when config.kinect.noise is on.
+  GeometricSensors(const world::World& world, const CameraModel& camera, const Config& config,
+                   std::uint64_t noise_seed);
+
+  void capture(const Pose2& pose, SensorFrame& frame) override;
+  const char* name() const override { return "geometric"; }
+
+  /// The visibility thresholds in use (detector-matched minimum size, no borderline bands).
+  const TagVisibilityParams& visibility() const { return visibility_; }
+
+ private:
+  void detect_tags(const Pose2& pose, std::vector<TagDetection>& out) const;
+
+  const world::World& world_;
+  CameraModel camera_;
+  ScanConfig scan_config_;
+  ScanGeometry scan_;
+  world::RayCaster caster_;
+  TagVisibilityParams visibility_;
+  std::optional<KinectNoise> noise_;
+};
+
+}  // namespace sar::sensors
