@@ -30,7 +30,10 @@ gtest_discover_tests(sar_engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(sar_gl_tests ${SAR_GL_TEST_SOURCES})
 target_link_libraries(sar_gl_tests PRIVATE sar_test_support sar::render GTest::gtest_main
-                      apriltag::apriltag apriltag::apriltag-utils)
+                      apriltag::apriltag apriltag::apriltag-utils nlohmann_json::nlohmann_json)
+# CLI tests run the real executable and parse what it prints.
+target_compile_definitions(sar_gl_tests PRIVATE SAR_BINARY="$<TARGET_FILE:sar>")
+add_dependencies(sar_gl_tests sar)
 sar_warnings(sar_gl_tests)
 sar_no_ndebug(sar_gl_tests)
 gtest_discover_tests(sar_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
@@ -71,3 +74,6 @@ sar_cli_test(MissingWorldFileIsAnError 2 "^error: .*nonexistent.yaml" render --w
 sar_cli_test(RenderRgbWritesAPng 0 "wrote .*rgb.png" render --pose -4,-4,0.785 --view rgb --out ${SAR_CLI_OUT}/rgb.png)
 sar_cli_test(RenderRawDepthWritesAPng 0 "wrote .*depth16.png" render --view depth --raw --out ${SAR_CLI_OUT}/depth16.png)
 sar_cli_test(RenderOverviewWritesAPng 0 "wrote .*overview.png" render --view overview --width 320 --height 240 --out ${SAR_CLI_OUT}/overview.png)
+sar_cli_test(DriveUnknownActionIsAnError 2 "^error: --actions: 'X' is not an action" drive --actions F,X --sensors geometric)
+sar_cli_test(SenseUnknownBackendIsAnError 2 "^error: --sensors: fast not in" sense --sensors fast)
+sar_cli_test(SensePoseInsideTheBoxIsAnError 2 "^error: --pose: .* inside an obstacle" sense --pose 0.5,0.5,0 --sensors geometric)

@@ -15,6 +15,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "sar 0.1.0");
   add_render_command(app);
+  add_sense_command(app);
+  add_drive_command(app);
   add_demo_command(app);
   std::string names;
   bool known = false;

@@ -7,6 +7,10 @@ namespace sar::cli {
 
 /// sar render
 void add_render_command(CLI::App& app);
+/// sar sense
+void add_sense_command(CLI::App& app);
+/// sar drive
+void add_drive_command(CLI::App& app);
 /// sar demo
 void add_demo_command(CLI::App& app);
 

@@ -24,6 +24,8 @@ class RenderSession {
   const sensors::RgbdFrame& kinect(const Pose2& pose);
   /// A third-person view of the world, with the robot drawn at `robot` when given.
   render::Image overview(const std::optional<Pose2>& robot, int width, int height);
+  /// The Kinect renderer, as the rendered sensor backend's frame source.
+  render::KinectRenderer& kinect_source() { return kinect_; }
   /// The Kinect model in use.
   const sensors::CameraModel& camera() const { return camera_; }
 

@@ -56,7 +56,7 @@ mapping:                      # cost map and exploration grid (paper §III.IV, D
 
 sim:                          # Simbody and the action controller (DESIGN.md §5, §10)
   accuracy: 0.001             # integrator accuracy (RK3; 1e-3 was robust and cheap, DESIGN.md §10)
-  max_step: 0.01              # s, largest integrator step, so thin walls are never tunnelled
+  max_step: 0.02              # s, largest integrator step (one per control period; error control shortens it in contact)
   control_period: 0.02        # s of sim time between updates of the action controller
   sensor_period: 0.6          # s of sim time between Kinect frames during an action (and one at its end)
   forward_distance: 0.5       # m, the forward action (paper §III.III)
@@ -66,3 +66,11 @@ sim:                          # Simbody and the action controller (DESIGN.md §5
   contact_dissipation: 1.0    # s/m, Hunt-Crossley dissipation
   contact_friction: 0.3       # Coulomb friction coefficient between the base and obstacles
   traction: 0.6               # wheel-floor friction coefficient: the drive force is at most 0.6 m g
+
+rewards:                      # reward terms (paper §III.III-§III.V give their shape, not their sizes)
+  bump: -1.0                  # collision: a bumper pressed during the step
+  proximity_distance: 1.0     # m: forward with the nearest sector mean closer than this is penalised ...
+  proximity_penalty: -0.5     # ... by this much at 0 m, linearly less up to proximity_distance
+  forward: 0.05               # forward otherwise: small positive, so the policy does not just spin
+  exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
+  victim: 1.0                 # a valid pair discovered for the first time in the episode

@@ -72,10 +72,21 @@ struct MappingConfig {
   double grid_cell_size = 2.0;  ///< m
 };
 
+/// The three reward terms (DESIGN.md §6). The paper gives their shape, not their sizes; these
+/// sizes are ours and keep a step's total reward within about [-1.5, 1.5].
+struct RewardConfig {
+  double bump = -1.0;               ///< collision: a bumper pressed during the step
+  double proximity_distance = 1.0;  ///< m: forward with the nearest sector mean below this is penalised
+  double proximity_penalty = -0.5;  ///< ... by this at distance 0, rising linearly to 0 at proximity_distance
+  double forward = 0.05;            ///< forward otherwise (keeps the policy from spinning, paper §III.III)
+  double exploration = 1.0;         ///< per grid cell's worth of (exploring decrease + sensing increase)
+  double victim = 1.0;              ///< a valid pair discovered for the first time in the episode
+};
+
 /// Simbody integration, the action controller and contact (DESIGN.md §5, §10).
 struct SimConfig {
   double accuracy = 1e-3;             ///< error-controlled integrator accuracy (RK3)
-  double max_step = 0.01;             ///< s, largest integrator step (no tunnelling, §10)
+  double max_step = 0.02;             ///< s, largest integrator step (no tunnelling, §10)
   double control_period = 0.02;       ///< s of sim time between action-controller updates
   double sensor_period = 0.6;         ///< s of sim time between Kinect frames during an action
   double forward_distance = 0.5;      ///< m, the forward action (paper §III.III)
@@ -98,6 +109,7 @@ struct Config {
   EpisodeConfig episode;
   MappingConfig mapping;
   SimConfig sim;
+  RewardConfig rewards;
 };
 
 }  // namespace sar

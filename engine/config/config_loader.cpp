@@ -128,9 +128,19 @@ void read_sim(const YamlValue& s, SimConfig& c) {
   s.read("traction", c.traction, Range::positive());
 }
 
+void read_rewards(const YamlValue& s, RewardConfig& c) {
+  s.expect_keys({"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"});
+  s.read("bump", c.bump);
+  s.read("proximity_distance", c.proximity_distance, Range::at_least(0.0));
+  s.read("proximity_penalty", c.proximity_penalty);
+  s.read("forward", c.forward);
+  s.read("exploration", c.exploration);
+  s.read("victim", c.victim);
+}
+
 Config parse(const std::string& text, const std::string& source) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping", "sim"});
+  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping", "sim", "rewards"});
   Config c;
   c.source = source;
   if (const auto s = root.find("robot")) read_robot(*s, c.robot);
@@ -141,6 +151,7 @@ Config parse(const std::string& text, const std::string& source) {
   if (const auto s = root.find("episode")) read_episode(*s, c.episode);
   if (const auto s = root.find("mapping")) read_mapping(*s, c.mapping);
   if (const auto s = root.find("sim")) read_sim(*s, c.sim);
+  if (const auto s = root.find("rewards")) read_rewards(*s, c.rewards);
 
   const KinectConfig& k = c.kinect;
   require(k.depth_min < k.depth_max, root, "kinect.depth_min", "kinect.depth_max",

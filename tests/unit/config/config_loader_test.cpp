@@ -72,6 +72,12 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.sim.contact_dissipation, b.sim.contact_dissipation);
   EXPECT_EQ(a.sim.contact_friction, b.sim.contact_friction);
   EXPECT_EQ(a.sim.traction, b.sim.traction);
+  EXPECT_EQ(a.rewards.bump, b.rewards.bump);
+  EXPECT_EQ(a.rewards.proximity_distance, b.rewards.proximity_distance);
+  EXPECT_EQ(a.rewards.proximity_penalty, b.rewards.proximity_penalty);
+  EXPECT_EQ(a.rewards.forward, b.rewards.forward);
+  EXPECT_EQ(a.rewards.exploration, b.rewards.exploration);
+  EXPECT_EQ(a.rewards.victim, b.rewards.victim);
 }
 
 TEST(ConfigLoader, PaperYamlIsExactlyTheBuiltInDefaults) {
@@ -94,6 +100,7 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"sim", {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
                "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
                "contact_friction", "traction"}},
+      {"rewards", {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"}},
   };
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
@@ -147,7 +154,7 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
-            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim)");
+            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim, rewards)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {

@@ -1,0 +1,67 @@
+#include "app/cli/json_output.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace sar::cli {
+
+using nlohmann::json;
+
+namespace {
+
+/// A float as the double of its shortest decimal form (2.1f -> 2.1, not 2.0999999046),
+/// and non-finite values as null.
+json float_json(float v) {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::strtod(std::string(buf, end).c_str(), nullptr);
+}
+
+}  // namespace
+
+json to_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}}; }
+
+json to_json(const sim::Bumps& b) {
+  return {{"left", b.left}, {"front", b.front}, {"right", b.right}};
+}
+
+json to_json(const sensors::LaserScan& s) {
+  json ranges = json::array();
+  for (float r : s.ranges) ranges.push_back(float_json(r));
+  return {{"angle_min", s.angle_min},   {"angle_max", s.angle_max},
+          {"angle_increment", s.angle_increment}, {"range_min", s.range_min},
+          {"range_max", s.range_max},   {"ranges", ranges}};
+}
+
+json tags_json(const std::vector<sensors::TagDetection>& tags) {
+  json out = json::array();
+  for (const auto& t : tags) {
+    json corners = json::array();
+    for (const auto& c : t.corners_px) corners.push_back({c.x(), c.y()});
+    out.push_back({{"id", t.id},
+                   {"pair", t.pair},
+                   {"role", world::role_name(t.role)},
+                   {"center_px", {t.center_px.x(), t.center_px.y()}},
+                   {"corners_px", corners},
+                   {"distance", t.distance},
+                   {"bearing", t.bearing}});
+  }
+  return out;
+}
+
+json pairs_json(const std::vector<int>& pairs, const world::World& world) {
+  json out = json::array();
+  for (int p : pairs) out.push_back({{"pair", p}, {"valid", world.pairs[static_cast<std::size_t>(p)].valid}});
+  return out;
+}
+
+json to_json(const sim::ActionResult& r) {
+  return {{"action", sim::action_name(r.action)}, {"distance", r.distance},
+          {"turned", r.turned},                   {"sim_time", r.sim_time},
+          {"bumped", to_json(r.bumped)},          {"timed_out", r.timed_out}};
+}
+
+}  // namespace sar::cli

@@ -1,0 +1,27 @@
+#pragma once
+/// JSON forms of the engine's data for `--json` output (DESIGN.md §8; non-finite numbers -> null).
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/pose2.h"
+#include "engine/sensors/sensor_frame.h"
+#include "engine/sim/bumps.h"
+#include "engine/sim/robot.h"
+#include "engine/world/world.h"
+
+namespace sar::cli {
+
+/// {x, y, yaw}
+nlohmann::json to_json(const Pose2& p);
+/// {left, front, right}
+nlohmann::json to_json(const sim::Bumps& b);
+/// {angle_min, angle_max, angle_increment, range_min, range_max, ranges[]}
+nlohmann::json to_json(const sensors::LaserScan& s);
+/// [{id, pair, role, center_px, corners_px, distance, bearing}]
+nlohmann::json tags_json(const std::vector<sensors::TagDetection>& tags);
+/// [{pair, valid}]
+nlohmann::json pairs_json(const std::vector<int>& pairs, const world::World& world);
+/// {action, distance, turned, sim_time, bumped, timed_out}
+nlohmann::json to_json(const sim::ActionResult& r);
+
+}  // namespace sar::cli

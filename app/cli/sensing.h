@@ -1,0 +1,39 @@
+#pragma once
+/// The sensor backend a CLI subcommand chose (--sensors), with the GL context it needs.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli/common.h"
+#include "app/cli/render_session.h"
+#include "engine/sensors/sensor_frame.h"
+
+namespace sar::cli {
+
+/// --sensors and --seed (DESIGN.md §8).
+struct SimOptions {
+  std::string sensors = "rendered";
+  std::uint64_t seed = 1;
+};
+
+/// Adds --sensors rendered|geometric and --seed to a subcommand.
+void add_sim_options(CLI::App& app, SimOptions& options);
+
+/// The sensors of a scene; the headless GL context exists only for the rendered backend.
+class SensorStack {
+ public:
+  /// Builds the chosen backend; scene must outlive the stack.
+  SensorStack(const Scene& scene, const SimOptions& options);
+
+  sensors::Sensors& sensors() { return *sensors_; }
+
+ private:
+  std::optional<RenderSession> render_;
+  std::unique_ptr<sensors::Sensors> sensors_;
+};
+
+}  // namespace sar::cli

@@ -1,0 +1,54 @@
+#include "engine/experiment/step_sensing.h"
+
+#include <algorithm>
+
+namespace sar::experiment {
+
+StepSensing::StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config)
+    : robot_(robot), sensors_(sensors), sectors_(config.scan.sectors) {}
+
+void StepSensing::begin(Observation& out) {
+  out.tags.clear();
+  out.pairs.clear();
+  out.frames = 0;
+  out.bumps = {};
+}
+
+void StepSensing::take_frame(const Pose2& pose, Observation& out, const FrameCallback& on_frame) {
+  sensors_.capture(pose, frame_);
+  ++out.frames;
+  for (const auto& t : frame_.tags) {
+    auto it = std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& s) { return s.id == t.id; });
+    if (it == out.tags.end()) out.tags.push_back(t);
+    else *it = t;
+  }
+  for (int p : frame_.pairs)
+    if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
+  if (on_frame) on_frame(frame_);
+}
+
+void StepSensing::finish(Observation& out) {
+  out.pose = robot_.pose();
+  out.scan = frame_.scan;
+  sensors::sector_means(out.scan, sectors_, out.sectors);
+  std::sort(out.tags.begin(), out.tags.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::sort(out.pairs.begin(), out.pairs.end());
+}
+
+sim::ActionResult StepSensing::step(sim::Action action, Observation& out, const FrameCallback& on_frame) {
+  begin(out);
+  const sim::ActionResult r =
+      robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, on_frame); });
+  out.bumps = r.bumped;
+  finish(out);
+  return r;
+}
+
+void StepSensing::observe(Observation& out, const FrameCallback& on_frame) {
+  begin(out);
+  take_frame(robot_.pose(), out, on_frame);
+  out.bumps = robot_.bumps();
+  finish(out);
+}
+
+}  // namespace sar::experiment

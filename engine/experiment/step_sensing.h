@@ -1,0 +1,50 @@
+#pragma once
+/// StepSensing: one step of DESIGN.md §1 up to the Observation — the robot executes an action in
+/// Simbody while the sensors take a frame every sensor period and at its end.
+
+#include <functional>
+#include <vector>
+
+#include "engine/config/config.h"
+#include "engine/sensors/sensor_frame.h"
+#include "engine/sim/robot.h"
+#include "engine/world/world.h"
+
+namespace sar::experiment {
+
+/// What the learner sees after a step.
+struct Observation {
+  Pose2 pose;                                ///< base pose at the end of the step
+  sim::Bumps bumps;                          ///< arcs pressed during the step
+  sensors::LaserScan scan;                   ///< the last frame's scan
+  std::vector<double> sectors;               ///< its sector means (config.scan.sectors)
+  std::vector<sensors::TagDetection> tags;   ///< tags seen in any frame of the step (latest sighting)
+  std::vector<int> pairs;                    ///< pairs with both tags in one frame, ascending
+  int frames = 0;                            ///< Kinect frames taken during the step
+};
+
+/// Called with every frame of a step, for the cost-map and displays.
+using FrameCallback = std::function<void(const sensors::SensorFrame&)>;
+
+/// Couples a robot with a sensor backend; both must outlive it.
+class StepSensing {
+ public:
+  StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config);
+
+  /// Executes action, sensing along the way, and fills out.
+  sim::ActionResult step(sim::Action action, Observation& out, const FrameCallback& on_frame = {});
+  /// One frame at the robot's current pose (the start of an episode).
+  void observe(Observation& out, const FrameCallback& on_frame = {});
+
+ private:
+  void begin(Observation& out);
+  void take_frame(const Pose2& pose, Observation& out, const FrameCallback& on_frame);
+  void finish(Observation& out);
+
+  sim::Robot& robot_;
+  sensors::Sensors& sensors_;
+  int sectors_;
+  sensors::SensorFrame frame_;
+};
+
+}  // namespace sar::experiment

@@ -1,0 +1,30 @@
+#pragma once
+/// Action: the discrete motions of the paper (forward 0.5 m, six turns) and the tabular set.
+/// (C++17-clean: included by the Simbody translation units.)
+
+#include <optional>
+#include <string>
+
+namespace sar::sim {
+
+/// The motions. The Q-network's outputs 0-6 are Forward, R60, R30, R15, L15, L30, L60
+/// (turns -pi/3 ... +pi/3, DESIGN.md §6); the tabular learner uses L90, Forward, R90.
+enum class Action { Forward, R60, R30, R15, L15, L30, L60, L90, R90 };
+
+/// What an action asks of the base: drive `distance` metres straight, or turn by `angle` radians
+/// (left positive) on the spot.
+struct ActionTarget {
+  double distance = 0.0;
+  double angle = 0.0;
+};
+
+/// "F", "L15", "L30", "L60", "R15", "R30", "R60", "L90", "R90".
+const char* action_name(Action a);
+/// The action with that name, or nullopt.
+std::optional<Action> parse_action(const std::string& name);
+/// The target of an action; forward_distance is the forward action's length.
+ActionTarget action_target(Action a, double forward_distance);
+/// Action for Q-network motion output index 0..6.
+Action network_action(int index);
+
+}  // namespace sar::sim

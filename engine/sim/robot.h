@@ -1,0 +1,67 @@
+#pragma once
+/// Robot: the TurtleBot 2 as a Simbody multibody system, driven through discrete actions.
+/// (C++17-clean and Simbody-free: the Simbody model lives behind a pimpl in robot.cpp.)
+
+#include <functional>
+#include <memory>
+
+#include "engine/config/config.h"
+#include "engine/core/pose2.h"
+#include "engine/sim/action.h"
+#include "engine/sim/bumps.h"
+#include "engine/world/world.h"
+
+namespace sar::sim {
+
+/// What executing one action did.
+struct ActionResult {
+  Action action = Action::Forward;
+  double distance = 0.0;  ///< m travelled by the base centre (path length)
+  double turned = 0.0;    ///< rad, signed yaw change (left positive)
+  double sim_time = 0.0;  ///< s of simulated time the action took
+  Bumps bumped;           ///< arcs pressed at any moment of the action
+  bool timed_out = false; ///< the controller gave up before reaching the target
+  Pose2 end_pose;         ///< where the base came to rest
+};
+
+/// Called with the base pose and the simulated time at every Kinect frame of an action.
+using SensorCallback = std::function<void(const Pose2& pose, double sim_time)>;
+
+/// The base on a planar mobilizer with mass and inertia of a TurtleBot 2, compliant contact
+/// against every obstacle of the world, and a differential-drive force tracking (v, omega) with
+/// no lateral slip. The pose always comes from the Simbody state. One Robot per episode runner:
+/// reset() starts a new episode without rebuilding the system.
+class Robot {
+ public:
+  /// Builds the Simbody system for world (kept by reference: must outlive the Robot) and config.
+  Robot(const world::World& world, const Config& config);
+  ~Robot();
+  Robot(const Robot&) = delete;
+  Robot& operator=(const Robot&) = delete;
+
+  /// Puts the base at rest at pose, sim time 0.
+  void reset(const Pose2& pose);
+  /// The base pose from the Simbody state.
+  Pose2 pose() const;
+  /// Simulated seconds since reset().
+  double time() const;
+  /// Base velocity in its own frame: forward (m/s), lateral (m/s), yaw rate (rad/s).
+  Eigen::Vector3d velocity() const;
+  /// Bumper arcs whose contact force exceeds sim.bump_force right now.
+  Bumps bumps() const;
+  /// Total contact force on the base right now (N, world frame, floor plane).
+  Eigen::Vector2d contact_force() const;
+
+  /// Runs the action closed-loop in sim time until it is done, a bumper is pressed, or it times
+  /// out. on_sensor (optional) is called every sim.sensor_period and once at the end.
+  ActionResult execute(Action action, const SensorCallback& on_sensor = {});
+
+  /// Low level, for teleoperation and tests: hold a (v, omega) command for dt seconds.
+  void drive(double v, double omega, double dt);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sar::sim
