@@ -1,0 +1,279 @@
+#include "engine/learning/checkpoint.h"
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/core/atomic_file.h"
+#include "engine/core/error.h"
+#include "engine/learning/crc32.h"
+
+namespace sar::learning {
+
+namespace {
+
+constexpr std::string_view kMagic = "SARCKPT\n";
+constexpr std::size_t kVersionEnd = 12;  // magic, u32 version
+constexpr std::size_t kSizeEnd = 20;     // ..., u64 file size
+constexpr std::size_t kCrcBytes = 4;
+
+/// Appends little-endian fixed-width fields to a byte string.
+class Writer {
+ public:
+  void u(std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFFU));
+  }
+  void f64(double v) { u(std::bit_cast<std::uint64_t>(v), 8); }
+  void str(const std::string& s) {
+    u(s.size(), 8);
+    out_ += s;
+  }
+  void ints(const std::vector<int>& v) {
+    u(v.size(), 8);
+    for (int x : v) u(static_cast<std::uint32_t>(x), 4);
+  }
+  void doubles(const std::vector<double>& v) {
+    u(v.size(), 8);
+    for (double x : v) f64(x);
+  }
+  std::string& bytes() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+/// Reads little-endian fields from [begin, end) of a byte string; every overrun is corruption,
+/// since the file size and checksum have been verified before parsing starts.
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t begin, std::size_t end, const std::string& path)
+      : bytes_(bytes), pos_(begin), end_(end), path_(path) {}
+
+  std::uint64_t u(int n, const char* what) {
+    if (end_ - pos_ < static_cast<std::size_t>(n)) fail(std::string("'") + what + "' runs past the end");
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i)
+      v |= std::uint64_t{static_cast<unsigned char>(bytes_[pos_ + i])} << (8 * i);
+    pos_ += n;
+    return v;
+  }
+  double f64(const char* what) { return std::bit_cast<double>(u(8, what)); }
+  std::uint64_t count(const char* what, std::size_t element_bytes) {
+    const std::uint64_t n = u(8, what);
+    if (n > (end_ - pos_) / element_bytes)
+      fail(std::string("'") + what + "' claims " + std::to_string(n) +
+           " entries, longer than the file");
+    return n;
+  }
+  std::string str(const char* what) {
+    const std::uint64_t n = count(what, 1);
+    std::string s = bytes_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  std::vector<int> ints(const char* what) {
+    std::vector<int> v(count(what, 4));
+    for (int& x : v) x = static_cast<std::int32_t>(static_cast<std::uint32_t>(u(4, what)));
+    return v;
+  }
+  std::vector<double> doubles(const char* what) {
+    std::vector<double> v(count(what, 8));
+    for (double& x : v) x = f64(what);
+    return v;
+  }
+  std::size_t left() const { return end_ - pos_; }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw input_error(path_, 0, "corrupt checkpoint: " + message);
+  }
+
+ private:
+  const std::string& bytes_;
+  std::size_t pos_;
+  std::size_t end_;
+  const std::string& path_;
+};
+
+std::uint64_t read_le(const std::string& bytes, std::size_t at, int n) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < n; ++i)
+    v |= std::uint64_t{static_cast<unsigned char>(bytes[at + i])} << (8 * i);
+  return v;
+}
+
+/// Why a checkpoint's contents cannot belong together, or "" when they can.
+std::string inconsistency(const Checkpoint& c) {
+  if (c.layers.empty()) {
+    if (!c.parameters.empty() || !c.momentum.empty())
+      return "network parameters but no layer sizes";
+    return "";
+  }
+  const std::int64_t expected = Mlp::parameter_count_for(c.layers);
+  if (expected < 0) return "layer sizes " + describe_layers(c.layers) + " are not a network";
+  if (static_cast<std::uint64_t>(expected) != c.parameters.size())
+    return "layer sizes " + describe_layers(c.layers) + " need " + std::to_string(expected) +
+           " parameters, found " + std::to_string(c.parameters.size());
+  if (c.momentum.size() != c.parameters.size())
+    return std::to_string(c.parameters.size()) + " parameters but " +
+           std::to_string(c.momentum.size()) + " momentum entries";
+  return "";
+}
+
+}  // namespace
+
+std::string encode_checkpoint(const Checkpoint& c) {
+  if (const std::string why = inconsistency(c); !why.empty())
+    throw Error("cannot save an inconsistent checkpoint: " + why);
+  Writer w;
+  w.bytes() += kMagic;
+  w.u(kCheckpointVersion, 4);
+  w.u(0, 8);  // the file size, patched below
+  w.u(c.config_hash, 8);
+  w.u(c.step, 8);
+  w.u(c.episode, 8);
+  w.f64(c.tau_max);
+  w.f64(c.tau_min);
+  w.u(static_cast<std::uint64_t>(c.schedule_steps), 8);
+  w.str(c.policy);
+  w.ints(c.layers);
+  w.doubles(c.parameters);
+  w.doubles(c.momentum);
+  w.doubles(c.tabular);
+  w.str(c.rng_state);
+  std::string& bytes = w.bytes();
+  const std::uint64_t size = bytes.size() + kCrcBytes;
+  for (int i = 0; i < 8; ++i) bytes[kVersionEnd + i] = static_cast<char>((size >> (8 * i)) & 0xFFU);
+  w.u(crc32(bytes), 4);
+  return bytes;
+}
+
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) {
+  const std::size_t n = bytes.size();
+  auto error = [&](const std::string& message) { return input_error(path, 0, message); };
+  auto truncated = [&](std::uint64_t expected) {
+    return error("checkpoint truncated (" + std::to_string(n) + " of " + std::to_string(expected) +
+                 " bytes)");
+  };
+  if (n == 0) throw error("empty file, not a sar checkpoint");
+  if (bytes.compare(0, std::min(n, kMagic.size()), kMagic.substr(0, std::min(n, kMagic.size()))))
+    throw error("not a sar checkpoint (no SARCKPT header)");
+  if (n < kVersionEnd) throw truncated(kVersionEnd);
+  const auto version = static_cast<std::uint32_t>(read_le(bytes, kMagic.size(), 4));
+  if (version != kCheckpointVersion)
+    throw error("checkpoint format version " + std::to_string(version) + ", this sar reads version " +
+                std::to_string(kCheckpointVersion));
+  if (n < kSizeEnd) throw truncated(kSizeEnd);
+  const std::uint64_t declared = read_le(bytes, kVersionEnd, 8);
+  if (n < declared) throw truncated(declared);
+  if (n > declared || declared < kSizeEnd + kCrcBytes)
+    throw error("corrupt checkpoint (" + std::to_string(n) + " bytes, the header says " +
+                std::to_string(declared) + ")");
+  const std::size_t body = n - kCrcBytes;
+  if (crc32(std::string_view(bytes).substr(0, body)) != read_le(bytes, body, 4))
+    throw error("corrupt checkpoint (checksum mismatch)");
+
+  Reader r(bytes, kSizeEnd, body, path);
+  Checkpoint c;
+  c.config_hash = r.u(8, "config_hash");
+  c.step = r.u(8, "step");
+  c.episode = r.u(8, "episode");
+  c.tau_max = r.f64("tau_max");
+  c.tau_min = r.f64("tau_min");
+  c.schedule_steps = static_cast<std::int64_t>(r.u(8, "schedule_steps"));
+  c.policy = r.str("policy");
+  c.layers = r.ints("layers");
+  c.parameters = r.doubles("parameters");
+  c.momentum = r.doubles("momentum");
+  c.tabular = r.doubles("tabular");
+  c.rng_state = r.str("rng_state");
+  if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
+  if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);
+  return c;
+}
+
+void save_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
+  const std::string bytes = encode_checkpoint(checkpoint);
+  AtomicFile file(path);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file.stream()) != bytes.size())
+    throw RuntimeFailure("cannot write " + path + ": " + std::strerror(errno));
+  file.commit();
+}
+
+Checkpoint load_checkpoint(const std::string& path) {
+  std::error_code ec;  // a status that cannot be read counts as a missing file
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw input_error(path, 0, "no such checkpoint file");
+  if (std::filesystem::is_directory(status))
+    throw input_error(path, 0, "is a directory, not a checkpoint file");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr)
+    throw input_error(path, 0, std::string("cannot read checkpoint: ") + std::strerror(errno));
+  std::string bytes;
+  char buffer[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, got);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw input_error(path, 0, "cannot read checkpoint: read error");
+  return decode_checkpoint(bytes, path);
+}
+
+void check_compatible(const Checkpoint& checkpoint, const std::vector<int>& expected_layers,
+                      const std::string& path) {
+  if (checkpoint.layers != expected_layers)
+    throw input_error(path, 0,
+                      "layer sizes " +
+                          (checkpoint.layers.empty() ? std::string("(none)")
+                                                     : describe_layers(checkpoint.layers)) +
+                          " do not match the config's " + describe_layers(expected_layers));
+}
+
+void pack_mlp(const Mlp& network, Checkpoint& checkpoint) {
+  checkpoint.layers = network.layers();
+  const Eigen::VectorXd& p = network.parameters();
+  const Eigen::VectorXd& m = network.momentum();
+  checkpoint.parameters.assign(p.data(), p.data() + p.size());
+  checkpoint.momentum.assign(m.data(), m.data() + m.size());
+}
+
+Mlp unpack_mlp(const Checkpoint& checkpoint) {
+  Mlp network(checkpoint.layers, 0);
+  unpack_mlp(checkpoint, network);
+  return network;
+}
+
+void unpack_mlp(const Checkpoint& checkpoint, Mlp& network) {
+  check_compatible(checkpoint, network.layers(), "checkpoint");
+  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+  const auto np = static_cast<Eigen::Index>(checkpoint.parameters.size());
+  const auto nm = static_cast<Eigen::Index>(checkpoint.momentum.size());
+  network.set_parameters(ConstVector(checkpoint.parameters.data(), np));
+  network.set_momentum(ConstVector(checkpoint.momentum.data(), nm));
+}
+
+void pack_tabular(const TabularQ& learner, Checkpoint& checkpoint) {
+  checkpoint.tabular.assign(learner.table().begin(), learner.table().end());
+}
+
+void unpack_tabular(const Checkpoint& checkpoint, TabularQ& learner) {
+  learner.set_table(checkpoint.tabular);
+}
+
+std::string rng_state(const std::mt19937_64& rng) {
+  std::ostringstream out;
+  out << rng;
+  return out.str();
+}
+
+void restore_rng(const std::string& state, std::mt19937_64& rng) {
+  std::istringstream in(state);
+  std::mt19937_64 restored;
+  in >> restored;
+  if (in.fail()) throw Error("checkpoint: the rng state is not a std::mt19937_64 state");
+  rng = restored;
+}
+
+}  // namespace sar::learning

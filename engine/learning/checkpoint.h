@@ -1,0 +1,71 @@
+#pragma once
+/// Checkpoint: everything a training run needs to resume, in one versioned, checksummed binary file.
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/learning/mlp.h"
+#include "engine/learning/tabular_q.h"
+
+namespace sar::learning {
+
+/// The state of a training run. File format version 1, all fields little-endian:
+///   "SARCKPT\n", u32 version, u64 file size (all bytes, checksum included), u64 config_hash,
+///   u64 step, u64 episode, f64 tau_max, f64 tau_min, i64 schedule_steps, str policy,
+///   [i32] layers, [f64] parameters, [f64] momentum, [f64] tabular, str rng_state,
+///   u32 CRC-32 of every byte before it;
+/// where str and [T] are a u64 count followed by that many bytes / values.
+struct Checkpoint {
+  std::uint64_t config_hash = 0;     ///< hash of the run's config, to refuse a mismatched resume
+  std::uint64_t step = 0;            ///< training steps done
+  std::uint64_t episode = 0;         ///< episodes started
+  std::vector<int> layers;           ///< network layer sizes, empty for a tabular learner
+  std::vector<double> parameters;    ///< Mlp::parameters()
+  std::vector<double> momentum;      ///< Mlp::momentum(), same length as parameters
+  std::vector<double> tabular;       ///< TabularQ::table(), empty for a network learner
+  std::string rng_state;             ///< the action-selection generator (rng_state())
+  double tau_max = 0.0;              ///< temperature schedule
+  double tau_min = 0.0;              ///< ...
+  std::int64_t schedule_steps = 0;   ///< ... steps it decays over
+  std::string policy;                ///< learner name ("nn", "tabular", ...)
+};
+
+/// The format version this build writes and reads.
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+/// The file's bytes (what save_checkpoint writes); throws sar::Error if the checkpoint is
+/// inconsistent (layer sizes vs parameter count, momentum length).
+std::string encode_checkpoint(const Checkpoint& checkpoint);
+/// Parses bytes read from path (named in messages); throws sar::Error as load_checkpoint does.
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path);
+
+/// Writes the checkpoint to path atomically (a temporary file renamed into place).
+void save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
+/// Reads a checkpoint; throws sar::Error naming path for a missing file, a file that is not a
+/// checkpoint, another format version, truncation, a checksum mismatch or inconsistent contents.
+Checkpoint load_checkpoint(const std::string& path);
+
+/// Throws sar::Error "<path>: layer sizes A do not match the config's B" unless they match.
+void check_compatible(const Checkpoint& checkpoint, const std::vector<int>& expected_layers,
+                      const std::string& path);
+
+/// Stores the network's layer sizes, parameters and momentum in the checkpoint.
+void pack_mlp(const Mlp& network, Checkpoint& checkpoint);
+/// A network with the checkpoint's layer sizes, parameters and momentum.
+Mlp unpack_mlp(const Checkpoint& checkpoint);
+/// Restores parameters and momentum into network; throws sar::Error if the layer sizes differ.
+void unpack_mlp(const Checkpoint& checkpoint, Mlp& network);
+
+/// Stores the table in the checkpoint.
+void pack_tabular(const TabularQ& learner, Checkpoint& checkpoint);
+/// Restores the table; throws sar::Error if the checkpoint holds no 64 x 3 table.
+void unpack_tabular(const Checkpoint& checkpoint, TabularQ& learner);
+
+/// The generator's full state as text (the standard stream format).
+std::string rng_state(const std::mt19937_64& rng);
+/// Restores a generator from rng_state(); throws sar::Error if the text is not such a state.
+void restore_rng(const std::string& state, std::mt19937_64& rng);
+
+}  // namespace sar::learning

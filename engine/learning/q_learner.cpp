@@ -1,0 +1,54 @@
+#include "engine/learning/q_learner.h"
+
+#include <cassert>
+#include <string>
+#include <vector>
+
+#include "engine/core/error.h"
+
+namespace sar::learning {
+
+namespace {
+
+std::vector<int> network_layers(const LearningConfig& config, int inputs, int outputs) {
+  if (outputs < 2)
+    throw Error("Q-network: need at least one motion output and the victim output, got " +
+                std::to_string(outputs) + " outputs");
+  std::vector<int> layers{inputs};
+  layers.insert(layers.end(), config.hidden.begin(), config.hidden.end());
+  layers.push_back(outputs);
+  return layers;
+}
+
+}  // namespace
+
+QLearner::QLearner(const LearningConfig& config, std::uint64_t seed, int inputs, int outputs)
+    : config_(config),
+      network_(network_layers(config, inputs, outputs), seed),
+      target_(Eigen::VectorXd::Zero(outputs)) {}
+
+const Eigen::VectorXd& QLearner::q(const Eigen::VectorXd& s) { return network_.forward(s); }
+
+double QLearner::q_target(double q_sa, double reward, double max_next) const {
+  return (1.0 - config_.alpha_rl) * q_sa + config_.alpha_rl * (reward + config_.gamma * max_next);
+}
+
+QUpdate QLearner::update(const Eigen::VectorXd& s, int action, double reward,
+                         const Eigen::VectorXd& s_next, std::optional<double> victim_target) {
+  assert(action >= 0 && action < motion_actions());
+  QUpdate out;
+  out.max_next = network_.forward(s_next).head(motion_actions()).maxCoeff();
+
+  // Every output not being taught keeps its current value as target, so it adds no error.
+  target_ = network_.forward(s);
+  out.q_before = target_[action];
+  out.target = q_target(out.q_before, reward, out.max_next);
+  target_[action] = out.target;
+  if (victim_target) target_[victim_index()] = *victim_target;
+
+  network_.train(s, target_, config_.alpha_nn, config_.beta_nn);
+  out.q_after = network_.forward(s)[action];
+  return out;
+}
+
+}  // namespace sar::learning

@@ -1,0 +1,31 @@
+#include "engine/mapping/exploration_tracker.h"
+
+namespace sar::mapping {
+
+ExplorationTracker::ExplorationTracker(const MappingConfig& config) : grid_(config) {}
+
+void ExplorationTracker::reset() { has_previous_ = false; }
+
+ExplorationStep ExplorationTracker::update(const Costmap& map, const Eigen::AlignedBox2d& bounds,
+                                           const Eigen::Vector2d& robot) {
+  ExplorationStep step;
+  step.state = grid_.compute(map, bounds, robot);
+  // A map on another grid than the last one starts over, like a reset.
+  if (has_previous_ && previous_geometry_ == map.geometry()) {
+    const ExplorationGridState before =
+        grid_.compute(previous_geometry_, previous_cells_.data(), bounds, robot);
+    const double area = grid_.cell_area();
+    step.exploring_decrease =
+        (before.exploring_unknown_area - step.state.exploring_unknown_area) / area;
+    step.sensing_increase =
+        (before.sensing_unknown_area - previous_state_.sensing_unknown_area) / area;
+  }
+  // assign() reuses the buffer: no allocation after the first update on a grid this size.
+  previous_geometry_ = map.geometry();
+  previous_cells_.assign(map.data(), map.data() + map.geometry().cells());
+  previous_state_ = step.state;
+  has_previous_ = true;
+  return step;
+}
+
+}  // namespace sar::mapping

@@ -1,0 +1,231 @@
+// Checkpoint files: exact round trips, and a clear error for every kind of bad file.
+#include "engine/learning/checkpoint.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "engine/learning/crc32.h"
+#include "tests/support/error_message.h"
+
+namespace sar::learning {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kPolicyAt = 68;  // magic, version, size, hash, step, episode, 2 taus, steps
+
+/// A checkpoint of a small trained network, with awkward doubles among its parameters.
+Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
+  Mlp net(layers, 21);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(layers.front(), 0.1, 0.9);
+  const Eigen::VectorXd t = Eigen::VectorXd::Constant(layers.back(), 0.5);
+  for (int i = 0; i < 3; ++i) net.train(x, t, 0.3, 0.1);
+  Checkpoint c;
+  pack_mlp(net, c);
+  c.parameters[0] = -0.0;
+  c.parameters[1] = std::numeric_limits<double>::denorm_min();
+  c.parameters[2] = std::nextafter(1.0, 2.0);
+  c.config_hash = 0xFEDCBA9876543210ULL;
+  c.step = 123456789012ULL;
+  c.episode = 17;
+  c.tabular.assign(TabularQ::kStates * TabularQ::kActions, 0.25);
+  c.tabular[5] = -1e-300;
+  std::mt19937_64 rng(99);
+  rng.discard(1000);
+  c.rng_state = rng_state(rng);
+  c.tau_max = 0.8;
+  c.tau_min = 0.01;
+  c.schedule_steps = -1;
+  c.policy = "nn";
+  return c;
+}
+
+/// Recomputes the trailing CRC-32 so that a deliberately edited file passes the checksum.
+void reseal(std::string& bytes) {
+  const std::uint32_t crc = crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<char>((crc >> (8 * i)) & 0xFF);
+}
+
+void put_u64(std::string& bytes, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+
+std::string load_error(const std::string& bytes) {
+  return test::error_message_of([&] { decode_checkpoint(bytes, "run.ckpt"); }, "a bad checkpoint");
+}
+
+class CheckpointFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("sar_checkpoint_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST(CheckpointCrc32, MatchesTheStandardCheckValue) {
+  EXPECT_EQ(crc32("123456789"), 0xCBF43926U);
+  EXPECT_EQ(crc32(""), 0U);
+}
+
+TEST_F(CheckpointFile, RoundTripIsBitwiseExact) {
+  const Checkpoint c = sample();
+  save_checkpoint(path("a.ckpt"), c);
+  const Checkpoint r = load_checkpoint(path("a.ckpt"));
+  EXPECT_EQ(r.config_hash, c.config_hash);
+  EXPECT_EQ(r.step, c.step);
+  EXPECT_EQ(r.episode, c.episode);
+  EXPECT_EQ(r.layers, c.layers);
+  ASSERT_EQ(r.parameters.size(), c.parameters.size());
+  for (std::size_t i = 0; i < c.parameters.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.parameters[i]), std::bit_cast<std::uint64_t>(c.parameters[i]));
+  ASSERT_EQ(r.momentum.size(), c.momentum.size());
+  for (std::size_t i = 0; i < c.momentum.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.momentum[i]), std::bit_cast<std::uint64_t>(c.momentum[i]));
+  ASSERT_EQ(r.tabular.size(), c.tabular.size());
+  for (std::size_t i = 0; i < c.tabular.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.tabular[i]), std::bit_cast<std::uint64_t>(c.tabular[i]));
+  EXPECT_EQ(r.rng_state, c.rng_state);
+  EXPECT_EQ(r.tau_max, c.tau_max);
+  EXPECT_EQ(r.tau_min, c.tau_min);
+  EXPECT_EQ(r.schedule_steps, c.schedule_steps);
+  EXPECT_EQ(r.policy, c.policy);
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));
+}
+
+TEST_F(CheckpointFile, SavingLeavesNoTemporaryFileAndReplacesAnOldOne) {
+  Checkpoint c = sample();
+  save_checkpoint(path("a.ckpt"), c);
+  c.step = 5;
+  save_checkpoint(path("a.ckpt"), c);
+  EXPECT_EQ(load_checkpoint(path("a.ckpt")).step, 5U);
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir_)) ++files;
+  EXPECT_EQ(files, 1);
+}
+
+TEST_F(CheckpointFile, AResumedNetworkComputesIdenticalOutputsAndTrainsIdentically) {
+  Mlp net({44, 26, 8}, 4);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(44, 0.0, 1.0);
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(8, -1.0, 1.0);
+  for (int i = 0; i < 5; ++i) net.train(x, t, 0.3, 0.1);
+  Checkpoint c;
+  pack_mlp(net, c);
+  save_checkpoint(path("net.ckpt"), c);
+  Mlp resumed = unpack_mlp(load_checkpoint(path("net.ckpt")));
+  EXPECT_EQ(resumed.forward(x), net.forward(x));
+  net.train(x, t, 0.3, 0.1);
+  resumed.train(x, t, 0.3, 0.1);
+  EXPECT_EQ(resumed.parameters(), net.parameters());
+}
+
+TEST(Checkpoint, TabularAndRngStatesRoundTrip) {
+  TabularQ learner;
+  learner.update(3, TabularQ::kForward, 1.0, 4);
+  Checkpoint c;
+  pack_tabular(learner, c);
+  TabularQ restored;
+  unpack_tabular(decode_checkpoint(encode_checkpoint(c), "t.ckpt"), restored);
+  EXPECT_EQ(restored.table(), learner.table());
+
+  std::mt19937_64 rng(5);
+  rng.discard(77);
+  std::mt19937_64 other;
+  restore_rng(rng_state(rng), other);
+  EXPECT_EQ(other(), rng());
+  EXPECT_THROW(restore_rng("not a state", other), Error);
+  EXPECT_THROW(unpack_tabular(Checkpoint{}, restored), Error);
+}
+
+TEST_F(CheckpointFile, AMissingFileIsNamed) {
+  const std::string message =
+      test::error_message_of([&] { load_checkpoint(path("none.ckpt")); }, "missing");
+  EXPECT_NE(message.find(path("none.ckpt")), std::string::npos) << message;
+  EXPECT_NE(message.find("no such checkpoint file"), std::string::npos) << message;
+}
+
+TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
+  std::string bytes = encode_checkpoint(sample());
+  bytes[3] = 'X';
+  EXPECT_EQ(load_error(bytes), "run.ckpt: not a sar checkpoint (no SARCKPT header)");
+  EXPECT_EQ(load_error("hello"), "run.ckpt: not a sar checkpoint (no SARCKPT header)");
+  EXPECT_EQ(load_error(""), "run.ckpt: empty file, not a sar checkpoint");
+}
+
+TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
+  std::string bytes = encode_checkpoint(sample());
+  bytes[8] = 7;
+  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads version 1");
+}
+
+TEST(Checkpoint, EveryTruncationIsReportedAsTruncated) {
+  const std::string bytes = encode_checkpoint(sample());
+  for (std::size_t n = 1; n < bytes.size(); ++n) {
+    const std::string message = load_error(bytes.substr(0, n));
+    ASSERT_NE(message.find("checkpoint truncated"), std::string::npos) << n << ": " << message;
+  }
+}
+
+TEST(Checkpoint, AnyFlippedByteIsAnErrorAndAContentFlipIsAChecksumMismatch) {
+  const std::string bytes = encode_checkpoint(sample());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string bad = bytes;
+    bad[i] = static_cast<char>(bad[i] ^ 0x10);
+    ASSERT_FALSE(load_error(bad).empty()) << "byte " << i;
+  }
+  std::string bad = bytes;
+  bad[bytes.size() / 2] = static_cast<char>(bad[bytes.size() / 2] ^ 0x01);
+  EXPECT_EQ(load_error(bad), "run.ckpt: corrupt checkpoint (checksum mismatch)");
+}
+
+TEST(Checkpoint, AnArrayLongerThanTheFileIsRejected) {
+  std::string bytes = encode_checkpoint(sample());
+  const std::size_t layers_at = kPolicyAt + 8 + 2;  // after the policy "nn"
+  const std::size_t parameters_at = layers_at + 8 + 3 * 4;
+  put_u64(bytes, parameters_at, std::uint64_t{1} << 60);
+  reseal(bytes);
+  EXPECT_EQ(load_error(bytes),
+            "run.ckpt: corrupt checkpoint: 'parameters' claims 1152921504606846976 entries, longer "
+            "than the file");
+}
+
+TEST(Checkpoint, LayerSizesThatDoNotMatchTheParameterCountAreRejected) {
+  std::string bytes = encode_checkpoint(sample());
+  const std::size_t hidden_at = kPolicyAt + 8 + 2 + 8 + 4;
+  ASSERT_EQ(bytes[hidden_at], 4);
+  bytes[hidden_at] = 5;
+  reseal(bytes);
+  EXPECT_EQ(load_error(bytes),
+            "run.ckpt: corrupt checkpoint: layer sizes 3-5-2 need 32 parameters, found 26");
+}
+
+TEST(Checkpoint, AnInconsistentCheckpointIsNotSaved) {
+  Checkpoint c = sample();
+  c.momentum.pop_back();
+  EXPECT_THROW(encode_checkpoint(c), Error);
+}
+
+TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
+  Checkpoint c;
+  c.layers = {44, 30, 8};
+  const std::string message = test::error_message_of(
+      [&] { check_compatible(c, {44, 26, 8}, "runs/a.ckpt"); }, "mismatched layers");
+  EXPECT_EQ(message, "runs/a.ckpt: layer sizes 44-30-8 do not match the config's 44-26-8");
+  EXPECT_NO_THROW(check_compatible(c, {44, 30, 8}, "runs/a.ckpt"));
+  Mlp other({44, 26, 8}, 0);
+  EXPECT_THROW(unpack_mlp(sample({44, 30, 8}), other), Error);
+}
+
+}  // namespace
+}  // namespace sar::learning
