@@ -77,3 +77,9 @@ sar_cli_test(RenderOverviewWritesAPng 0 "wrote .*overview.png" render --view ove
 sar_cli_test(DriveUnknownActionIsAnError 2 "^error: --actions: 'X' is not an action" drive --actions F,X --sensors geometric)
 sar_cli_test(SenseUnknownBackendIsAnError 2 "^error: --sensors: fast not in" sense --sensors fast)
 sar_cli_test(SensePoseInsideTheBoxIsAnError 2 "^error: --pose: .* inside an obstacle" sense --pose 0.5,0.5,0 --sensors geometric)
+add_test(NAME Cli.TrainSavesResumesAndEvalLoads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_eval_roundtrip.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/roundtrip)
+sar_cli_test(EvalRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar checkpoint" eval --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt --sensors geometric)
+sar_cli_test(EvalRejectsATabularCheckpointForRl 2 "^error: .*a checkpoint of a 'tabular' learner" eval --policy rl --load ${SAR_CLI_OUT}/roundtrip/t.ckpt --sensors geometric)
+set_tests_properties(Cli.EvalRejectsATabularCheckpointForRl PROPERTIES DEPENDS Cli.TrainSavesResumesAndEvalLoads)
+sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)

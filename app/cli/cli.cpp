@@ -17,6 +17,8 @@ int run(int argc, char** argv) {
   add_render_command(app);
   add_sense_command(app);
   add_drive_command(app);
+  add_train_command(app);
+  add_eval_command(app);
   add_demo_command(app);
   std::string names;
   bool known = false;

@@ -11,6 +11,10 @@ void add_render_command(CLI::App& app);
 void add_sense_command(CLI::App& app);
 /// sar drive
 void add_drive_command(CLI::App& app);
+/// sar train
+void add_train_command(CLI::App& app);
+/// sar eval
+void add_eval_command(CLI::App& app);
 /// sar demo
 void add_demo_command(CLI::App& app);
 

@@ -219,10 +219,12 @@ ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
 
   ActionResult result;
   result.action = action;
-  result.bumped = m.bumps();
-  // A turn may start against a wall: only arcs that get pressed during it stop it. A forward
-  // action stops on any pressed arc.
-  const Bumps ignored = forward ? Bumps{} : result.bumped;
+  // An action may start in contact. A turn is stopped only by arcs that get pressed during it;
+  // forward by the front arc or a newly pressed side arc (a side already touching a wall lets
+  // the base slide along it, as a Kobuki does). `bumped` reports arcs newly pressed during the
+  // action and arcs still pressed at its end: a turn away from a wall is no collision.
+  const Bumps at_start = m.bumps();
+  const Bumps ignored = forward ? Bumps{at_start.left, false, at_start.right} : at_start;
   m.path = 0.0;
   double next_sensor = t0 + sc.sensor_period;
   const double coast = 1.0 / kServoGain + 0.5 * sc.control_period;
@@ -273,7 +275,7 @@ ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
     while (m.time() < t_next - kEps) {
       m.step_towards(std::min(t_next, next_sensor));
       const Bumps b = m.bumps();
-      result.bumped |= b;
+      result.bumped |= Bumps{b.left && !ignored.left, b.front && !ignored.front, b.right && !ignored.right};
       if (!settling && newly_pressed(b, ignored)) {
         settling = true;
         settle_start = m.time();
@@ -287,6 +289,7 @@ ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
     }
   }
 
+  result.bumped |= m.bumps();
   result.distance = m.path;
   result.turned = m.q()[0] - q0[0];
   result.sim_time = m.time() - t0;

@@ -1,0 +1,110 @@
+// sar eval: one evaluation episode of a policy from the start pose (DESIGN.md §7).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/cli/learning_run.h"
+#include "app/cli/progress.h"
+#include "app/cli/sensing.h"
+#include "engine/core/error.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/experiment/step_csv.h"
+
+namespace sar::cli {
+namespace {
+
+struct EvalOptions {
+  SceneOptions scene;
+  SimOptions sim;
+  std::string policy = "rl";
+  std::string load;
+  long max_steps = 0;
+  std::string out;
+  bool json = false;
+};
+
+void run_eval(const EvalOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  if (!o.out.empty()) ensure_parent_dir(o.out);
+  if (o.policy == "random" && !o.load.empty()) throw Error("--load: the random walk takes no checkpoint");
+  const bool learn = scene.config.episode.learn_during_eval;
+  Agent agent = make_agent(scene, o.policy, o.sim.seed, learn);
+  SensorStack stack(scene, o.sim);
+  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
+  if (!o.load.empty()) {
+    const learning::Checkpoint ckpt = learning::load_checkpoint(o.load);
+    experiment::AgentState st = agent.state(runner.rng());
+    st.rng = nullptr;  // the evaluation's own seed drives action selection
+    experiment::restore_checkpoint(ckpt, o.load, scene.config, st, false);
+  } else if (o.policy != "random") {
+    std::fprintf(stderr, "warning: no --load: evaluating an untrained %s agent\n", o.policy.c_str());
+  }
+
+  const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
+  const double tau = scene.config.learning.tau_min;  // the random walk fixes its own tau = 1
+  std::unique_ptr<experiment::StepCsv> csv;
+  if (!o.out.empty()) csv = std::make_unique<experiment::StepCsv>(o.out);
+  runner.reset_episode();
+  long explored_at = -1, victims_at = -1, steps = 0, bumps = 0;
+  Progress progress("eval " + o.policy, max_steps);
+  for (long step = 1; step <= max_steps; ++step) {
+    const experiment::StepRecord r = runner.step(step, tau);
+    steps = step;
+    if (csv) csv->write(r);
+    if (r.bumps.any()) ++bumps;
+    if (explored_at < 0 && r.exploration_complete) explored_at = step;
+    if (victims_at < 0 && runner.all_victims_found()) victims_at = step;
+    char extra[80];
+    std::snprintf(extra, sizeof extra, "coverage %.2f  victims %d/%d", r.coverage, r.victims,
+                  scene.world.valid_pair_count());
+    progress.update(step, extra);
+    if (explored_at > 0 && victims_at > 0) break;
+  }
+  progress.finish();
+  if (csv) csv->close();
+  const nlohmann::json summary = {
+      {"policy", o.policy},
+      {"sensors", stack.sensors().name()},
+      {"seed", o.sim.seed},
+      {"learning_during_eval", learn},
+      {"steps", steps},
+      {"steps_to_explore", explored_at > 0 ? nlohmann::json(explored_at) : nlohmann::json(nullptr)},
+      {"steps_to_victims", victims_at > 0 ? nlohmann::json(victims_at) : nlohmann::json(nullptr)},
+      {"coverage", runner.coverage()},
+      {"victims", runner.victims()},
+      {"valid_pairs", scene.world.valid_pair_count()},
+      {"bumped_steps", bumps}};
+  if (o.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::printf("%s (%s sensors, learning %s): %ld steps, coverage %.3f, victims %d/%d, explored at %s, all victims at %s\n",
+                o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps, runner.coverage(),
+                runner.victims(), scene.world.valid_pair_count(),
+                explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
+                victims_at > 0 ? std::to_string(victims_at).c_str() : "never");
+  }
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a policy for one episode from the start pose");
+  add_scene_options(*cmd, o->scene);
+  add_sim_options(*cmd, o->sim);
+  cmd->add_option("--policy", o->policy, "Policy")
+      ->check(CLI::IsMember({"rl", "random", "tabular"}))
+      ->capture_default_str();
+  cmd->add_option("--load", o->load, "Checkpoint of a trained agent")->check(CLI::ExistingFile);
+  cmd->add_option("--max-steps", o->max_steps, "Step limit (default: episode.eval_max_steps)")
+      ->check(CLI::Range(1L, 100000000L));
+  cmd->add_option("--out", o->out, "Per-step CSV log");
+  cmd->add_flag("--json", o->json, "Print the summary as JSON on stdout");
+  cmd->callback([o] { run_eval(*o); });
+}
+
+}  // namespace sar::cli

@@ -1,0 +1,101 @@
+// sar train: Q-learning in the world for N steps, with a per-step CSV, checkpoints and resume.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/cli/learning_run.h"
+#include "app/cli/progress.h"
+#include "app/cli/sensing.h"
+#include "engine/core/error.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/experiment/step_csv.h"
+
+namespace sar::cli {
+namespace {
+
+struct TrainOptions {
+  SceneOptions scene;
+  SimOptions sim;
+  long steps = 1000;
+  std::string save;
+  std::string log;
+  long checkpoint_every = 0;
+  std::string resume;
+  std::string policy = "rl";
+};
+
+void save(const std::string& path, const Scene& scene, Agent& agent, std::mt19937_64& rng,
+          const learning::TauSchedule& schedule, long step, int episode) {
+  learning::save_checkpoint(path, experiment::make_checkpoint(scene.config, agent.state(rng), schedule, step, episode));
+}
+
+void run_train(const TrainOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
+  Agent agent = make_agent(scene, o.policy, o.sim.seed, true);
+  SensorStack stack(scene, o.sim);
+  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
+  learning::TauSchedule schedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps);
+
+  long first = 1;
+  if (!o.resume.empty()) {
+    const learning::Checkpoint ckpt = learning::load_checkpoint(o.resume);
+    experiment::AgentState st = agent.state(runner.rng());
+    experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
+    if (static_cast<long>(ckpt.step) >= o.steps)
+      throw Error("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
+                  " steps; ask for more with --steps");
+    first = static_cast<long>(ckpt.step) + 1;
+    std::fprintf(stderr, "resuming %s at step %ld\n", o.resume.c_str(), first);
+  }
+
+  std::unique_ptr<experiment::StepCsv> csv;
+  if (!o.log.empty()) csv = std::make_unique<experiment::StepCsv>(o.log);
+  runner.reset_episode();
+  Progress progress("train", o.steps);
+  int completed = 0;
+  for (long step = first; step <= o.steps; ++step) {
+    const experiment::StepRecord r = runner.step(step, schedule.at(step - 1));
+    if (csv) csv->write(r);
+    if (r.exploration_complete) {
+      ++completed;
+      runner.reset_episode();  // map and pose reset, training goes on (DESIGN.md §7)
+    }
+    if (o.checkpoint_every > 0 && step % o.checkpoint_every == 0 && !o.save.empty())
+      save(o.save, scene, agent, runner.rng(), schedule, step, runner.episode());
+    char extra[96];
+    std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  victims %d", runner.episode(),
+                  runner.coverage(), runner.victims());
+    progress.update(step, extra);
+  }
+  progress.finish();
+  if (csv) csv->close();
+  if (!o.save.empty()) save(o.save, scene, agent, runner.rng(), schedule, o.steps, runner.episode());
+  std::fprintf(stderr, "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s\n",
+               o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
+               o.save.empty() ? "" : "; saved ", o.save.c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* cmd = app.add_subcommand("train", "Train the Q-learning agent (or the tabular learner)");
+  add_scene_options(*cmd, o->scene);
+  add_sim_options(*cmd, o->sim);
+  cmd->add_option("--steps", o->steps, "Training steps")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  cmd->add_option("--save", o->save, "Checkpoint to write at the end (and every --checkpoint-every steps)");
+  cmd->add_option("--log", o->log, "Per-step CSV log");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Write the checkpoint every K steps")
+      ->check(CLI::Range(1L, 100000000L));
+  cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint")->check(CLI::ExistingFile);
+  cmd->add_option("--policy", o->policy, "Learner")->check(CLI::IsMember({"rl", "tabular"}))->capture_default_str();
+  cmd->callback([o] {
+    if (o->checkpoint_every > 0 && o->save.empty()) throw Error("--checkpoint-every: needs --save CKPT");
+    run_train(*o);
+  });
+}
+
+}  // namespace sar::cli

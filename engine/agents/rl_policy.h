@@ -1,0 +1,40 @@
+#pragma once
+/// RlPolicy: the paper's agent — a Q-network (QLearner) with Boltzmann selection over the seven
+/// motion outputs (forward weighted 3), trained online; with a fixed τ = 1 it is the random walk.
+
+#include <optional>
+
+#include "engine/agents/policy.h"
+#include "engine/config/config.h"
+#include "engine/learning/q_learner.h"
+#include "engine/world/world.h"
+
+namespace sar::agents {
+
+/// The Q-network agent. `learner` is shared (not owned) so a trainer can checkpoint it.
+class RlPolicy : public Policy {
+ public:
+  /// fixed_tau set: that temperature always (the random walk uses 1); learning on or off.
+  RlPolicy(learning::QLearner& learner, const world::World& world, const LearningConfig& config,
+           std::optional<double> fixed_tau, bool learn, const char* name = "rl");
+
+  const char* name() const override { return name_; }
+  Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
+  void learn(const Transition& t) override;
+  bool confirms_victim(const Eigen::VectorXd& state) override;
+
+ private:
+  learning::QLearner& learner_;
+  const world::World& world_;
+  std::optional<double> fixed_tau_;
+  bool learn_;
+  const char* name_;
+  double weights_[7];
+  double probabilities_[7];
+};
+
+/// Victim output target for a state whose observation saw these pairs (DESIGN.md §6): 1 when a
+/// valid pair is in view, 0 when only invalid ones are, none when no pair is.
+std::optional<double> victim_target(const experiment::Observation& obs, const world::World& world);
+
+}  // namespace sar::agents

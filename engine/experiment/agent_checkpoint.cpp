@@ -1,0 +1,39 @@
+#include "engine/experiment/agent_checkpoint.h"
+
+#include "engine/config/config_hash.h"
+#include "engine/core/error.h"
+
+namespace sar::experiment {
+
+learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
+                                     const learning::TauSchedule& schedule, long step, int episode) {
+  learning::Checkpoint c;
+  c.config_hash = config_hash(config);
+  c.step = static_cast<std::uint64_t>(step);
+  c.episode = static_cast<std::uint64_t>(episode);
+  c.policy = agent.policy;
+  if (agent.policy == "tabular") learning::pack_tabular(*agent.table, c);
+  else learning::pack_mlp(agent.network->network(), c);
+  if (agent.rng != nullptr) c.rng_state = learning::rng_state(*agent.rng);
+  c.tau_max = schedule.tau_max();
+  c.tau_min = schedule.tau_min();
+  c.schedule_steps = schedule.total_steps();
+  return c;
+}
+
+void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& path,
+                        const Config& config, AgentState& agent, bool require_same_config) {
+  if (ckpt.policy != agent.policy)
+    throw Error(path + ": a checkpoint of a '" + ckpt.policy + "' learner, not '" + agent.policy + "'");
+  if (require_same_config && ckpt.config_hash != config_hash(config))
+    throw Error(path + ": written with a different config; resume with the config it was trained with");
+  if (agent.policy == "tabular") {
+    learning::unpack_tabular(ckpt, *agent.table);
+  } else {
+    learning::check_compatible(ckpt, agent.network->network().layers(), path);
+    learning::unpack_mlp(ckpt, agent.network->network());
+  }
+  if (agent.rng != nullptr && !ckpt.rng_state.empty()) learning::restore_rng(ckpt.rng_state, *agent.rng);
+}
+
+}  // namespace sar::experiment

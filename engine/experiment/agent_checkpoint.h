@@ -1,0 +1,32 @@
+#pragma once
+/// Packing a learning agent (Q-network or table, action RNG, τ schedule, counters) into a
+/// Checkpoint and back, with the checks that keep a resume honest.
+
+#include <random>
+#include <string>
+
+#include "engine/config/config.h"
+#include "engine/learning/boltzmann.h"
+#include "engine/learning/checkpoint.h"
+#include "engine/learning/q_learner.h"
+#include "engine/learning/tabular_q.h"
+
+namespace sar::experiment {
+
+/// The learner a run trains: "rl" (the Q-network) or "tabular".
+struct AgentState {
+  std::string policy = "rl";
+  learning::QLearner* network = nullptr;  ///< used when policy == "rl"
+  learning::TabularQ* table = nullptr;    ///< used when policy == "tabular"
+  std::mt19937_64* rng = nullptr;         ///< action-selection generator
+};
+
+/// A checkpoint of the agent after `step` steps of `episode` episodes under schedule.
+learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
+                                     const learning::TauSchedule& schedule, long step, int episode);
+/// Restores a checkpoint into agent; throws sar::Error naming path when it does not fit: another
+/// policy, other layer sizes, or (when require_same_config) a run made with another config.
+void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& path,
+                        const Config& config, AgentState& agent, bool require_same_config);
+
+}  // namespace sar::experiment

@@ -1,0 +1,99 @@
+#include "engine/experiment/episode_runner.h"
+
+#include <algorithm>
+
+namespace sar::experiment {
+
+EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
+                             sensors::Sensors& sensors, agents::Policy& policy, std::uint64_t seed)
+    : world_(world),
+      config_(config),
+      camera_(sensors::CameraModel::from_config(config.kinect)),
+      robot_(world, config),
+      sensing_(robot_, sensors, config),
+      policy_(policy),
+      costmap_(world, config.mapping),
+      ground_truth_(world, costmap_),
+      tracker_(config.mapping),
+      encoder_(world, config),
+      rewards_(config.rewards),
+      rng_(seed) {}
+
+EpisodeRunner::~EpisodeRunner() = default;
+
+void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
+  const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
+  costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
+}
+
+void EpisodeRunner::after_sensing() {
+  costmap_.clear_footprint(robot_.pose().position(), config_.robot.radius);
+  coverage_ = ground_truth_.coverage(costmap_);
+}
+
+void EpisodeRunner::reset_episode() {
+  ++episode_;
+  costmap_.reset();
+  tracker_.reset();
+  discovered_.clear();
+  robot_.reset(world_.start);
+  policy_.reset_episode();
+  sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
+  after_sensing();
+  grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
+  encoder_.encode(obs_, grid_, state_);
+}
+
+StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_frame) {
+  const agents::Choice choice = policy_.choose({state_, obs_, tau}, rng_);
+  sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
+    map_frame(f);
+    if (on_frame) on_frame(f);
+  });
+  after_sensing();
+  const mapping::ExplorationStep next_grid = tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
+  encoder_.encode(next_obs_, next_grid, next_state_);
+
+  // A valid pair seen this step is discovered the first time — for the RL agent only when its
+  // victim output says "victim here" in the new state (DESIGN.md §7).
+  int new_victims = 0;
+  bool confirmed = false, asked = false;
+  for (int p : next_obs_.pairs) {
+    if (!world_.pairs[static_cast<std::size_t>(p)].valid) continue;
+    if (std::find(discovered_.begin(), discovered_.end(), p) != discovered_.end()) continue;
+    if (!asked) {
+      confirmed = policy_.confirms_victim(next_state_);
+      asked = true;
+    }
+    if (!confirmed) break;
+    discovered_.push_back(p);
+    ++new_victims;
+  }
+  const Reward reward = rewards_.evaluate(choice.action, next_obs_, next_grid, new_victims);
+  const agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
+  const agents::Transition learn_t{state_, obs_, choice, policy_.learning_reward(reward.total(), t),
+                                   next_state_, next_obs_};
+  policy_.learn(learn_t);
+
+  std::swap(obs_, next_obs_);
+  std::swap(state_, next_state_);
+  grid_ = next_grid;
+
+  StepRecord r;
+  r.step = step;
+  r.episode = episode_;
+  r.action = choice.action;
+  r.tau = tau;
+  r.reward = reward;
+  r.q = choice.q;
+  r.victim_output = choice.victim_output;
+  r.coverage = coverage_;
+  r.victims = victims();
+  r.pose = obs_.pose;
+  r.bumps = obs_.bumps;
+  r.frames = obs_.frames;
+  r.exploration_complete = exploration_complete();
+  return r;
+}
+
+}  // namespace sar::experiment

@@ -1,0 +1,28 @@
+#include "engine/experiment/reward_model.h"
+
+#include <algorithm>
+
+namespace sar::experiment {
+
+Reward RewardModel::evaluate(sim::Action action, const Observation& obs,
+                             const mapping::ExplorationStep& grid, int new_victims) const {
+  Reward r;
+  if (obs.bumps.any()) {
+    r.collision = config_.bump;
+  } else if (action == sim::Action::Forward) {
+    const double nearest = obs.sectors.empty() ? config_.proximity_distance
+                                               : *std::min_element(obs.sectors.begin(), obs.sectors.end());
+    r.collision = nearest < config_.proximity_distance
+                      ? config_.proximity_penalty * (1.0 - nearest / config_.proximity_distance)
+                      : config_.forward;
+  }
+  // Rewarded for gains only: a step that moves the grid back over explored space (or toward the
+  // world's edge) loses sensing-ring unknown area, and punishing that would punish every forward
+  // move near a wall far more than the collision terms do. The state inputs keep the signed deltas.
+  r.exploration = config_.exploration * (std::max(0.0, grid.exploring_decrease) +
+                                         std::max(0.0, grid.sensing_increase));
+  r.victim = config_.victim * new_victims;
+  return r;
+}
+
+}  // namespace sar::experiment

@@ -1,0 +1,45 @@
+#pragma once
+/// RewardModel: the paper's three reward terms for one step, kept apart for the logs.
+///
+/// - collision: `bump` when any bumper was pressed during the step; otherwise, for a forward
+///   action, `proximity_penalty * (1 - d / proximity_distance)` when the nearest sector mean d
+///   after the step is below proximity_distance, else `forward` (paper §III.III: negative for
+///   collision and for approaching one, positive for moving forward so it does not just spin).
+/// - exploration: `exploration * (max(0, exploring_decrease) + max(0, sensing_increase))`
+///   (paper §III.IV: proportional to the decrease of unexplored cells in the exploring ring and
+///   the increase in the sensing ring; losses are not punished).
+/// - victim: `victim` for each valid pair discovered for the first time in the episode.
+
+#include <vector>
+
+#include "engine/config/config.h"
+#include "engine/experiment/step_sensing.h"
+#include "engine/mapping/exploration_tracker.h"
+#include "engine/sim/action.h"
+
+namespace sar::experiment {
+
+/// One step's reward, by term.
+struct Reward {
+  double collision = 0.0;
+  double exploration = 0.0;
+  double victim = 0.0;
+
+  /// The sum the learner sees.
+  double total() const { return collision + exploration + victim; }
+};
+
+/// Computes the terms from what a step did and saw.
+class RewardModel {
+ public:
+  explicit RewardModel(const RewardConfig& config) : config_(config) {}
+
+  /// new_victims: valid pairs discovered for the first time this step.
+  Reward evaluate(sim::Action action, const Observation& obs, const mapping::ExplorationStep& grid,
+                  int new_victims) const;
+
+ private:
+  RewardConfig config_;
+};
+
+}  // namespace sar::experiment

@@ -1,0 +1,66 @@
+#include "engine/experiment/step_csv.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "engine/core/error.h"
+
+namespace sar::experiment {
+namespace {
+
+/// Fixed-format number; NaN (a policy with no Q-value) is an empty field.
+void field(std::FILE* f, double v, const char* fmt) {
+  std::fputc(',', f);
+  if (!std::isnan(v)) std::fprintf(f, fmt, v);
+}
+
+}  // namespace
+
+const char* StepCsv::header() {
+  return "step,episode,action,tau,r_collision,r_exploration,r_victim,reward,q,victim_output,"
+         "coverage,victims,x,y,yaw,bump_left,bump_front,bump_right,frames";
+}
+
+StepCsv::StepCsv(std::string path) {
+  file_.emplace(std::move(path));
+  std::fprintf(file_->stream(), "%s\n", header());
+}
+
+StepCsv::~StepCsv() {
+  try {
+    close();  // a run that ends early keeps the rows it wrote
+  } catch (const Error&) {
+    // Destructors must not throw; the log is lost only when the disk failed.
+  }
+}
+
+void StepCsv::write(const StepRecord& r) {
+  std::FILE* f = file_->stream();
+  std::fprintf(f, "%ld,%d,%s", r.step, r.episode, sim::action_name(r.action));
+  field(f, r.tau, "%.6f");
+  field(f, r.reward.collision, "%.6f");
+  field(f, r.reward.exploration, "%.6f");
+  field(f, r.reward.victim, "%.6f");
+  field(f, r.reward.total(), "%.6f");
+  field(f, r.q, "%.6f");
+  field(f, r.victim_output, "%.6f");
+  field(f, r.coverage, "%.6f");
+  std::fprintf(f, ",%d", r.victims);
+  field(f, r.pose.x, "%.4f");
+  field(f, r.pose.y, "%.4f");
+  field(f, r.pose.yaw, "%.4f");
+  std::fprintf(f, ",%d,%d,%d,%d\n", r.bumps.left, r.bumps.front, r.bumps.right, r.frames);
+}
+
+void StepCsv::close() {
+  if (!file_) return;
+  try {
+    file_->commit();
+  } catch (...) {
+    file_.reset();
+    throw;
+  }
+  file_.reset();
+}
+
+}  // namespace sar::experiment

@@ -1,0 +1,88 @@
+// Whole training runs in geometric mode: the tabular learner learns collision avoidance, and a
+// run is reproducible to the byte.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/agents/rl_policy.h"
+#include "engine/agents/tabular_policy.h"
+#include "engine/config/config.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/experiment/step_csv.h"
+#include "engine/learning/boltzmann.h"
+#include "engine/sensors/geometric_sensors.h"
+#include "engine/world/world_loader.h"
+#include "engine/core/yaml_reader.h"
+
+namespace sar::experiment {
+namespace {
+
+world::World paper_room(double start_yaw) {
+  world::World w = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  w.start.yaw = start_yaw;
+  return w;
+}
+
+/// Bumped steps among the first and the last 200 of a 1000-step tabular training run.
+std::pair<int, int> tabular_bumps(std::uint64_t seed) {
+  // Facing east: the 90-degree turns keep the robot axis-aligned, so it meets walls head-on.
+  const world::World w = paper_room(0.0);
+  const Config config;
+  learning::TabularQ table(config.learning);
+  agents::TabularPolicy policy(table, config, true);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  EpisodeRunner runner(w, config, sensors, policy, seed);
+  const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 1000);
+  runner.reset_episode();
+  int first = 0, last = 0;
+  for (long step = 1; step <= 1000; ++step) {
+    const StepRecord r = runner.step(step, tau.at(step - 1));
+    if (r.exploration_complete) runner.reset_episode();
+    if (!r.bumps.any()) continue;
+    if (step <= 200) ++first;
+    if (step > 800) ++last;
+  }
+  return {first, last};
+}
+
+TEST(TrainingRun, TabularLearnerBumpsLessAtTheEndThanAtTheStart) {
+  int first = 0, last = 0;
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    const auto [f, l] = tabular_bumps(seed);
+    EXPECT_LE(l, f) << "seed " << seed;
+    first += f;
+    last += l;
+  }
+  EXPECT_LT(last, first) << "bumps in the first 200 steps " << first << ", in the last 200 " << last;
+  EXPECT_GT(first, 0) << "the run never bumped: the test shows nothing";
+}
+
+std::string train_log(std::uint64_t seed, const std::string& name) {
+  const world::World w = paper_room(kPi / 4);
+  const Config config;
+  learning::QLearner q(config.learning, seed);
+  agents::RlPolicy policy(q, w, config.learning, std::nullopt, true);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  EpisodeRunner runner(w, config, sensors, policy, seed);
+  const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 150);
+  const std::string path = (std::filesystem::path(testing::TempDir()) / name).string();
+  {
+    StepCsv csv(path);
+    runner.reset_episode();
+    for (long step = 1; step <= 150; ++step) csv.write(runner.step(step, tau.at(step - 1)));
+  }
+  return read_text_file(path);
+}
+
+TEST(TrainingRun, SameSeedAndConfigGiveAByteIdenticalLog) {
+  const std::string a = train_log(9, "det_a.csv"), b = train_log(9, "det_b.csv");
+  EXPECT_GT(a.size(), 150u * 50u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, train_log(10, "det_c.csv")) << "another seed should give another run";
+}
+
+}  // namespace
+}  // namespace sar::experiment
