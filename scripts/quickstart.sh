@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's quick start. `quickstart.sh` sets up, builds and runs the main job: the GUI trainer
-# when a display is there and the GUI is built, otherwise the headless demo (PNG frames in out/).
+# when a display is there and the GUI is built, otherwise the headless demo: PNG frames, a short
+# training run and an evaluation, with their CSVs and the checkpoint, in out/.
 # `quickstart.sh test` sets up, builds and runs the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,6 +16,8 @@ case "${1:-run}" in
       exec ./build/sar gui
     fi
     ./build/sar demo --out out
+    ./build/sar train --steps 300 --sensors geometric --seed 1 --save out/agent.ckpt --log out/train.csv
+    ./build/sar eval --policy rl --load out/agent.ckpt --max-steps 300 --sensors geometric --seed 1 --out out/eval.csv
     ;;
   *)
     echo "error: unknown mode '$1' (expected: run or test)" >&2
