@@ -29,8 +29,7 @@ class RlPolicy : public Policy {
   std::optional<double> fixed_tau_;
   bool learn_;
   const char* name_;
-  double weights_[7];
-  double probabilities_[7];
+  double weights_[7];  ///< Boltzmann weights of the motion outputs (forward first)
 };
 
 /// Victim output target for a state whose observation saw these pairs (DESIGN.md §6): 1 when a

@@ -22,8 +22,7 @@ double tag_input(const Observation& obs, world::TagRole role, int pairs) {
 }  // namespace
 
 StateEncoder::StateEncoder(const world::World& world, const Config& config)
-    : world_(world),
-      range_max_(config.scan.range_max),
+    : range_max_(config.scan.range_max),
       centre_(world.bounds.center()),
       r_max_(0.5 * world.bounds.sizes().norm()),
       pairs_(static_cast<int>(world.pairs.size())),
@@ -51,7 +50,6 @@ void StateEncoder::encode(const Observation& obs, const mapping::ExplorationStep
   s[i++] = tag_input(obs, world::TagRole::Feature, pairs_);
   s[i++] = tag_input(obs, world::TagRole::Target, pairs_);
   assert(i == kStateSize);
-  (void)world_;
 }
 
 }  // namespace sar::experiment

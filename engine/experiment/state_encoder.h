@@ -29,14 +29,13 @@ inline constexpr int kStateSize = 44;
 /// Turns one step's observation and exploration grid into the network's input vector.
 class StateEncoder {
  public:
-  /// world must outlive the encoder.
+  /// Scales from the world's bounds and pair count.
   StateEncoder(const world::World& world, const Config& config);
 
   /// Fills state (resized to kStateSize once).
   void encode(const Observation& obs, const mapping::ExplorationStep& grid, Eigen::VectorXd& state) const;
 
  private:
-  const world::World& world_;
   double range_max_;
   Eigen::Vector2d centre_;
   double r_max_;
