@@ -63,12 +63,15 @@ void check_pose_free(const Scene& scene, const Pose2& pose, const std::string& f
     throw Error(where.str() + " puts the robot inside an obstacle of " + scene.world.name);
 }
 
-void ensure_parent_dir(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) return;
+void ensure_dir(const std::string& dir) {
+  if (dir.empty()) return;
   std::error_code ec;
-  std::filesystem::create_directories(parent, ec);
-  if (ec) throw Error("cannot create directory " + parent.string() + ": " + ec.message());
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("cannot create directory " + dir + ": " + ec.message());
+}
+
+void ensure_parent_dir(const std::string& path) {
+  ensure_dir(std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace sar::cli

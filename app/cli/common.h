@@ -37,6 +37,8 @@ void check_pose_free(const Scene& scene, const Pose2& pose, const std::string& f
 /// The repository's assets directory: $SAR_ASSET_DIR, else the source tree's assets/.
 std::string asset_dir();
 
+/// Creates a directory (and its parents) when it is missing; throws sar::Error when it cannot.
+void ensure_dir(const std::string& dir);
 /// Creates the parent directory of an output file when it is missing.
 void ensure_parent_dir(const std::string& path);
 

@@ -2,8 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 
 namespace sar::cli {
 
@@ -17,7 +15,9 @@ json float_json(float v) {
   if (!std::isfinite(v)) return nullptr;
   char buf[32];
   const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::strtod(std::string(buf, end).c_str(), nullptr);
+  double d = 0.0;
+  std::from_chars(buf, end, d);
+  return d;
 }
 
 }  // namespace

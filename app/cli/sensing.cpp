@@ -13,13 +13,13 @@ void add_sim_options(CLI::App& app, SimOptions& options) {
 }
 
 SensorStack::SensorStack(const Scene& scene, const SimOptions& options) {
-  const auto camera = sensors::CameraModel::from_config(scene.config.kinect);
   if (options.sensors == "rendered") {
     render_.emplace(scene);
     sensors_ = std::make_unique<sensors::RenderedSensors>(render_->kinect_source(), scene.world,
-                                                          camera, scene.config, options.seed);
+                                                          render_->camera(), scene.config, options.seed);
   } else {
-    sensors_ = std::make_unique<sensors::GeometricSensors>(scene.world, camera, scene.config, options.seed);
+    sensors_ = std::make_unique<sensors::GeometricSensors>(
+        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, options.seed);
   }
 }
 

@@ -51,9 +51,9 @@ class Policy {
   virtual bool confirms_victim(const Eigen::VectorXd& /*state*/) { return true; }
   /// Called at the start of every episode.
   virtual void reset_episode() {}
-  /// The reward the policy learns from, given the shared reward model's total. The tabular
+  /// The reward the policy learns from; t.reward is the shared reward model's total. The tabular
   /// learner replaces it with the paper's collision-only reward.
-  virtual double learning_reward(double total, const Transition& /*t*/) const { return total; }
+  virtual double learning_reward(const Transition& t) const { return t.reward; }
 };
 
 }  // namespace sar::agents

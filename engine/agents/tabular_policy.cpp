@@ -31,7 +31,7 @@ Choice TabularPolicy::choose(const PolicyInput& input, std::mt19937_64& rng) {
   return c;
 }
 
-double TabularPolicy::learning_reward(double /*total*/, const Transition& t) const {
+double TabularPolicy::learning_reward(const Transition& t) const {
   const auto& b = t.next_obs.bumps;
   if (b.any()) return rewards_.bump;
   if (t.choice.action != sim::Action::Forward) return 0.0;

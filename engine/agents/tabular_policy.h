@@ -18,7 +18,7 @@ class TabularPolicy : public Policy {
   Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
   void learn(const Transition& t) override;
   /// The paper's reward: bump negative, forward into proximity negative, forward otherwise positive.
-  double learning_reward(double total, const Transition& t) const override;
+  double learning_reward(const Transition& t) const override;
 
   /// The table state of an observation.
   int state_of(const experiment::Observation& obs) const;

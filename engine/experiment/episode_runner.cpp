@@ -70,10 +70,9 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
     ++new_victims;
   }
   const Reward reward = rewards_.evaluate(choice.action, next_obs_, next_grid, new_victims);
-  const agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
-  const agents::Transition learn_t{state_, obs_, choice, policy_.learning_reward(reward.total(), t),
-                                   next_state_, next_obs_};
-  policy_.learn(learn_t);
+  agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
+  t.reward = policy_.learning_reward(t);
+  policy_.learn(t);
 
   std::swap(obs_, next_obs_);
   std::swap(state_, next_state_);
