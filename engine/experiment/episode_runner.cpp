@@ -69,7 +69,7 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
     discovered_.push_back(p);
     ++new_victims;
   }
-  const Reward reward = rewards_.evaluate(choice.action, next_obs_, next_grid, new_victims);
+  const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
   agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
   t.reward = policy_.learning_reward(t);
   policy_.learn(t);

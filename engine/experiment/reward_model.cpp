@@ -4,14 +4,14 @@
 
 namespace sar::experiment {
 
-Reward RewardModel::evaluate(sim::Action action, const Observation& obs,
+Reward RewardModel::evaluate(sim::Action action, const Observation& before, const Observation& after,
                              const mapping::ExplorationStep& grid, int new_victims) const {
   Reward r;
-  if (obs.bumps.any()) {
+  if (after.bumps.any()) {
     r.collision = config_.bump;
   } else if (action == sim::Action::Forward) {
-    const double nearest = obs.sectors.empty() ? config_.proximity_distance
-                                               : *std::min_element(obs.sectors.begin(), obs.sectors.end());
+    const auto& s = before.sectors;
+    const double nearest = s.empty() ? config_.proximity_distance : *std::min_element(s.begin(), s.end());
     r.collision = nearest < config_.proximity_distance
                       ? config_.proximity_penalty * (1.0 - nearest / config_.proximity_distance)
                       : config_.forward;

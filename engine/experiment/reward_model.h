@@ -2,9 +2,10 @@
 /// RewardModel: the paper's three reward terms for one step, kept apart for the logs.
 ///
 /// - collision: `bump` when any bumper was pressed during the step; otherwise, for a forward
-///   action, `proximity_penalty * (1 - d / proximity_distance)` when the nearest sector mean d
-///   after the step is below proximity_distance, else `forward` (paper §III.III: negative for
-///   collision and for approaching one, positive for moving forward so it does not just spin).
+///   action, `proximity_penalty * (1 - d / proximity_distance)` when the nearest sector mean d of
+///   the state the action was chosen in is below proximity_distance, else `forward` (paper
+///   §III.III: negative for a collision and for "a move forward action in a state where the
+///   proximity variable ... was true", positive for moving forward so it does not just spin).
 /// - exploration: `exploration * (max(0, exploring_decrease) + max(0, sensing_increase))`
 ///   (paper §III.IV: proportional to the decrease of unexplored cells in the exploring ring and
 ///   the increase in the sensing ring; losses are not punished).
@@ -34,9 +35,10 @@ class RewardModel {
  public:
   explicit RewardModel(const RewardConfig& config) : config_(config) {}
 
+  /// before: the observation the action was chosen on; after: what the step observed;
   /// new_victims: valid pairs discovered for the first time this step.
-  Reward evaluate(sim::Action action, const Observation& obs, const mapping::ExplorationStep& grid,
-                  int new_victims) const;
+  Reward evaluate(sim::Action action, const Observation& before, const Observation& after,
+                  const mapping::ExplorationStep& grid, int new_victims) const;
 
  private:
   RewardConfig config_;

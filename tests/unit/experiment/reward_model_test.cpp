@@ -15,17 +15,17 @@ TEST(RewardModel, ABumpIsTheCollisionPenaltyWhateverTheAction) {
   const RewardConfig c;
   Observation o = open_space();
   o.bumps.front = true;
-  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, {}, 0).collision, c.bump);
-  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::L30, o, {}, 0).collision, c.bump);
+  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, c.bump);
+  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::L30, o, o, {}, 0).collision, c.bump);
 }
 
 TEST(RewardModel, ForwardIsRewardedInTheOpenAndPenalisedLinearlyNearAWall) {
   const RewardConfig c;  // proximity 1 m, penalty -0.5 at 0 m
   Observation o = open_space();
-  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, {}, 0).collision, c.forward);
+  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, c.forward);
   o.sectors[5] = 0.4;
-  EXPECT_NEAR(RewardModel(c).evaluate(sim::Action::Forward, o, {}, 0).collision, -0.5 * 0.6, 1e-12);
-  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::R15, o, {}, 0).collision, 0.0);
+  EXPECT_NEAR(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, -0.5 * 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::R15, o, o, {}, 0).collision, 0.0);
 }
 
 TEST(RewardModel, ExplorationRewardsGainsOnlyAndVictimsCountEach) {
@@ -33,7 +33,7 @@ TEST(RewardModel, ExplorationRewardsGainsOnlyAndVictimsCountEach) {
   mapping::ExplorationStep g;
   g.exploring_decrease = 0.25;
   g.sensing_increase = -0.5;  // moving back over explored space is not punished
-  const Reward r = RewardModel(c).evaluate(sim::Action::Forward, open_space(), g, 2);
+  const Reward r = RewardModel(c).evaluate(sim::Action::Forward, open_space(), open_space(), g, 2);
   EXPECT_DOUBLE_EQ(r.exploration, 0.25);
   EXPECT_DOUBLE_EQ(r.victim, 2.0 * c.victim);
   EXPECT_DOUBLE_EQ(r.total(), r.collision + r.exploration + r.victim);
