@@ -83,3 +83,4 @@ sar_cli_test(EvalRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar 
 sar_cli_test(EvalRejectsATabularCheckpointForRl 2 "^error: .*a checkpoint of a 'tabular' learner" eval --policy rl --load ${SAR_CLI_OUT}/roundtrip/t.ckpt --sensors geometric)
 set_tests_properties(Cli.EvalRejectsATabularCheckpointForRl PROPERTIES DEPENDS Cli.TrainSavesResumesAndEvalLoads)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
+sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rendered" train --steps 2 --frames ${SAR_CLI_OUT}/f --sensors geometric)

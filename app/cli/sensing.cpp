@@ -15,12 +15,18 @@ void add_sim_options(CLI::App& app, SimOptions& options) {
 SensorStack::SensorStack(const Scene& scene, const SimOptions& options) {
   if (options.sensors == "rendered") {
     render_.emplace(scene);
-    sensors_ = std::make_unique<sensors::RenderedSensors>(render_->kinect_source(), scene.world,
-                                                          render_->camera(), scene.config, options.seed);
+    auto rendered = std::make_unique<sensors::RenderedSensors>(render_->kinect_source(), scene.world,
+                                                               render_->camera(), scene.config, options.seed);
+    rendered_ = rendered.get();
+    sensors_ = std::move(rendered);
   } else {
     sensors_ = std::make_unique<sensors::GeometricSensors>(
         scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, options.seed);
   }
+}
+
+const sensors::RgbdFrame* SensorStack::last_frame() const {
+  return rendered_ != nullptr ? &rendered_->last_frame() : nullptr;
 }
 
 }  // namespace sar::cli

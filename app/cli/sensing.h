@@ -10,6 +10,7 @@
 
 #include "app/cli/common.h"
 #include "app/cli/render_session.h"
+#include "engine/sensors/rendered_sensors.h"
 #include "engine/sensors/sensor_frame.h"
 
 namespace sar::cli {
@@ -30,10 +31,15 @@ class SensorStack {
   SensorStack(const Scene& scene, const SimOptions& options);
 
   sensors::Sensors& sensors() { return *sensors_; }
+  /// The last rendered Kinect frame, or nullptr for the geometric backend.
+  const sensors::RgbdFrame* last_frame() const;
+  /// The Kinect's valid depth range, for colour-mapping saved frames.
+  const sensors::CameraModel* camera() const { return render_ ? &render_->camera() : nullptr; }
 
  private:
   std::optional<RenderSession> render_;
   std::unique_ptr<sensors::Sensors> sensors_;
+  const sensors::RenderedSensors* rendered_ = nullptr;
 };
 
 }  // namespace sar::cli

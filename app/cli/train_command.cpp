@@ -11,6 +11,8 @@
 #include "engine/core/error.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
+#include "render/depth_colormap.h"
+#include "render/png_io.h"
 
 namespace sar::cli {
 namespace {
@@ -24,7 +26,20 @@ struct TrainOptions {
   long checkpoint_every = 0;
   std::string resume;
   std::string policy = "rl";
+  std::string frames;
+  long every = 100;
 };
+
+/// Saves the step's last Kinect frame as <dir>/step_NNNNNN_rgb.png and _depth.png.
+void save_frames(const std::string& dir, long step, const SensorStack& stack) {
+  const sensors::RgbdFrame* f = stack.last_frame();
+  const sensors::CameraModel* cam = stack.camera();
+  char stem[64];
+  std::snprintf(stem, sizeof stem, "/step_%06ld", step);
+  render::write_png(dir + stem + "_rgb.png", render::Image{f->width, f->height, 3, f->rgb});
+  render::write_png(dir + stem + "_depth.png",
+                    render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
+}
 
 void save(const std::string& path, const Scene& scene, Agent& agent, std::mt19937_64& rng,
           const learning::TauSchedule& schedule, long step, int episode) {
@@ -34,6 +49,7 @@ void save(const std::string& path, const Scene& scene, Agent& agent, std::mt1993
 void run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
   for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
+  if (!o.frames.empty()) ensure_dir(o.frames);
   Agent agent = make_agent(scene, o.policy, o.sim.seed, true);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
@@ -59,6 +75,7 @@ void run_train(const TrainOptions& o) {
   for (long step = first; step <= o.steps; ++step) {
     const experiment::StepRecord r = runner.step(step, schedule.at(step - 1));
     if (csv) csv->write(r);
+    if (!o.frames.empty() && step % o.every == 0) save_frames(o.frames, step, stack);
     if (r.exploration_complete) {
       ++completed;
       runner.reset_episode();  // map and pose reset, training goes on (DESIGN.md §7)
@@ -92,8 +109,12 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(1L, 100000000L));
   cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint")->check(CLI::ExistingFile);
   cmd->add_option("--policy", o->policy, "Learner")->check(CLI::IsMember({"rl", "tabular"}))->capture_default_str();
+  cmd->add_option("--frames", o->frames, "Save the Kinect RGB and depth of every --every-th step here");
+  cmd->add_option("--every", o->every, "Step interval for --frames")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   cmd->callback([o] {
     if (o->checkpoint_every > 0 && o->save.empty()) throw Error("--checkpoint-every: needs --save CKPT");
+    if (!o->frames.empty() && o->sim.sensors != "rendered")
+      throw Error("--frames: needs --sensors rendered (the geometric backend draws no images)");
     run_train(*o);
   });
 }

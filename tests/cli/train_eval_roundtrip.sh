@@ -12,5 +12,8 @@ test "$(tail -1 "$dir/b.csv" | cut -d, -f1)" = 50
 "$sar" eval --policy rl --load "$dir/a.ckpt" --max-steps 20 --sensors geometric --seed 4 --json 2>/dev/null | grep '"steps": 20' >/dev/null
 "$sar" train --policy tabular --steps 20 --sensors geometric --save "$dir/t.ckpt" 2>/dev/null
 "$sar" eval --policy tabular --load "$dir/t.ckpt" --max-steps 10 --sensors geometric 2>/dev/null | grep '^tabular' >/dev/null
+"$sar" train --steps 4 --seed 3 --frames "$dir/frames" --every 2 2>/dev/null
+test -s "$dir/frames/step_000002_rgb.png" && test -s "$dir/frames/step_000004_depth.png"
+test "$(ls "$dir/frames" | wc -l)" -eq 4
 ls "$dir" | grep -q '\.tmp\.' && { echo "temporary files left behind"; exit 1; }
 echo ok
