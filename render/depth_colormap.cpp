@@ -24,7 +24,7 @@ Image colorize_depth(const std::vector<float>& depth, int width, int height, dou
                      double far) {
   Image img{width, height, 3, std::vector<std::uint8_t>(depth.size() * 3, 0)};
   for (std::size_t i = 0; i < depth.size(); ++i) {
-    if (std::isnan(depth[i])) continue;  // invalid stays black
+    if (!std::isfinite(depth[i])) continue;  // invalid or too near stays black
     turbo((static_cast<double>(depth[i]) - near) / (far - near), &img.pixels[3 * i]);
   }
   return img;

@@ -16,8 +16,12 @@ void KinectRenderer::capture(const Pose2& base, sensors::RgbdFrame& frame) {
   target_.read_rgb(frame.rgb);
   target_.read_depth(frame.depth);
   const float lo = static_cast<float>(camera_.depth_min), hi = static_cast<float>(camera_.depth_max);
-  for (float& d : frame.depth)
-    if (!(d >= lo && d <= hi)) d = std::numeric_limits<float>::quiet_NaN();
+  // The background reads 0 (no surface): invalid. A surface nearer than depth_min is -inf (too
+  // near to measure, but it blocks the view), one beyond depth_max is invalid (NaN).
+  for (float& d : frame.depth) {
+    if (d > 0.0f && d < lo) d = -std::numeric_limits<float>::infinity();
+    else if (!(d >= lo && d <= hi)) d = std::numeric_limits<float>::quiet_NaN();
+  }
 }
 
 }  // namespace sar::render

@@ -17,7 +17,8 @@ class KinectRenderer : public sensors::RgbdSource {
   /// Uses `scene` (not owned; must outlive this) and renders at the camera's resolution.
   KinectRenderer(const SceneRenderer& scene, const sensors::CameraModel& camera);
 
-  /// RGB (sRGB, top row first) and depth in metres, NaN outside [depth_min, depth_max].
+  /// RGB (sRGB, top row first) and depth in metres, -inf nearer than depth_min, NaN
+  /// beyond depth_max or where nothing was drawn.
   void capture(const Pose2& base, sensors::RgbdFrame& frame) override;
 
   /// The camera it renders for.

@@ -82,5 +82,8 @@ add_test(NAME Cli.TrainSavesResumesAndEvalLoads
 sar_cli_test(EvalRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar checkpoint" eval --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt --sensors geometric)
 sar_cli_test(EvalRejectsATabularCheckpointForRl 2 "^error: .*a checkpoint of a 'tabular' learner" eval --policy rl --load ${SAR_CLI_OUT}/roundtrip/t.ckpt --sensors geometric)
 set_tests_properties(Cli.EvalRejectsATabularCheckpointForRl PROPERTIES DEPENDS Cli.TrainSavesResumesAndEvalLoads)
+add_test(NAME Cli.FrontierEvalExploresAndWritesTheCsv
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/frontier_eval.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/frontier)
+sar_cli_test(FrontierEvalTakesNoCheckpoint 2 "^error: --load: the frontier agent takes no checkpoint" eval --policy frontier --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt --sensors geometric)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
 sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rendered" train --steps 2 --frames ${SAR_CLI_OUT}/f --sensors geometric)

@@ -31,7 +31,8 @@ void run_eval(const EvalOptions& o) {
   const Scene scene = load_scene(o.scene);
   if (!o.out.empty()) ensure_parent_dir(o.out);
   if (o.policy == "random" && !o.load.empty()) throw Error("--load: the random walk takes no checkpoint");
-  const bool learn = scene.config.episode.learn_during_eval;
+  if (o.policy == "frontier" && !o.load.empty()) throw Error("--load: the frontier agent takes no checkpoint");
+  const bool learn = scene.config.episode.learn_during_eval && o.policy != "frontier";  // nothing to learn
   Agent agent = make_agent(scene, o.policy, o.sim.seed, learn);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
@@ -40,7 +41,7 @@ void run_eval(const EvalOptions& o) {
     experiment::AgentState st = agent.state(runner.rng());
     st.rng = nullptr;  // the evaluation's own seed drives action selection
     experiment::restore_checkpoint(ckpt, o.load, scene.config, st, false);
-  } else if (o.policy != "random") {
+  } else if (o.policy != "random" && o.policy != "frontier") {
     std::fprintf(stderr, "warning: no --load: evaluating an untrained %s agent\n", o.policy.c_str());
   }
 
@@ -50,6 +51,7 @@ void run_eval(const EvalOptions& o) {
   if (!o.out.empty()) csv = std::make_unique<experiment::StepCsv>(o.out);
   runner.reset_episode();
   long explored_at = -1, victims_at = -1, steps = 0, bumps = 0;
+  bool policy_done = false;
   Progress progress("eval " + o.policy, max_steps);
   for (long step = 1; step <= max_steps; ++step) {
     const experiment::StepRecord r = runner.step(step, tau);
@@ -63,6 +65,11 @@ void run_eval(const EvalOptions& o) {
                   scene.world.valid_pair_count());
     progress.update(step, extra);
     if (explored_at > 0 && victims_at > 0) break;
+    // The frontier agent ends its episode when no frontier is left (DESIGN.md §7).
+    if (agent.policy->done()) {
+      policy_done = true;
+      break;
+    }
   }
   progress.finish();
   if (csv) csv->close();
@@ -77,14 +84,15 @@ void run_eval(const EvalOptions& o) {
       {"coverage", runner.coverage()},
       {"victims", runner.victims()},
       {"valid_pairs", scene.world.valid_pair_count()},
-      {"bumped_steps", bumps}};
+      {"bumped_steps", bumps},
+      {"policy_done", policy_done}};
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
-    std::printf("%s (%s sensors, learning %s): %ld steps, coverage %.3f, victims %d/%d, explored at %s, all victims at %s\n",
-                o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps, runner.coverage(),
-                runner.victims(), scene.world.valid_pair_count(),
-                explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
+    std::printf("%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, victims %d/%d, explored at %s, all victims at %s\n",
+                o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps,
+                policy_done ? " (policy done)" : "", runner.coverage(), runner.victims(),
+                scene.world.valid_pair_count(), explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
                 victims_at > 0 ? std::to_string(victims_at).c_str() : "never");
   }
 }
@@ -97,7 +105,7 @@ void add_eval_command(CLI::App& app) {
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--policy", o->policy, "Policy")
-      ->check(CLI::IsMember({"rl", "random", "tabular"}))
+      ->check(CLI::IsMember({"rl", "random", "tabular", "frontier"}))
       ->capture_default_str();
   cmd->add_option("--load", o->load, "Checkpoint of a trained agent")->check(CLI::ExistingFile);
   cmd->add_option("--max-steps", o->max_steps, "Step limit (default: episode.eval_max_steps)")

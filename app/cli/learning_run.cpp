@@ -1,5 +1,6 @@
 #include "app/cli/learning_run.h"
 
+#include "engine/agents/frontier_policy.h"
 #include "engine/agents/rl_policy.h"
 #include "engine/agents/tabular_policy.h"
 #include "engine/core/error.h"
@@ -18,7 +19,14 @@ Agent make_agent(const Scene& scene, const std::string& policy, std::uint64_t se
     a.policy = std::make_unique<agents::TabularPolicy>(*a.table, scene.config, learn);
     return a;
   }
-  if (policy != "rl" && policy != "random") throw Error("--policy: '" + policy + "' is not rl, random or tabular");
+  if (policy == "frontier") {
+    // A fixed planner, nothing to learn or checkpoint.
+    a.learner = "frontier";
+    a.policy = std::make_unique<agents::FrontierPolicy>(scene.config);
+    return a;
+  }
+  if (policy != "rl" && policy != "random")
+    throw Error("--policy: '" + policy + "' is not rl, random, tabular or frontier");
   a.learner = "rl";
   a.network = std::make_unique<learning::QLearner>(scene.config.learning, seed);
   // The paper's random walk is the RL agent run with tau = 1 (§IV.III).

@@ -18,14 +18,14 @@ struct Agent {
   std::unique_ptr<learning::QLearner> network;
   std::unique_ptr<learning::TabularQ> table;
   std::unique_ptr<agents::Policy> policy;
-  std::string learner;  ///< "rl" or "tabular": what a checkpoint holds
+  std::string learner;  ///< "rl" or "tabular": what a checkpoint holds ("frontier": none)
 
   /// The state a checkpoint packs; rng is the episode runner's.
   experiment::AgentState state(std::mt19937_64& rng);
 };
 
-/// The agent for policy "rl", "random" or "tabular"; `learn` switches online learning;
-/// fixed_tau overrides the schedule (random walk: 1).
+/// The agent for policy "rl", "random", "tabular" or "frontier" (no learner); `learn` switches
+/// online learning; the random walk fixes tau = 1.
 Agent make_agent(const Scene& scene, const std::string& policy, std::uint64_t seed, bool learn);
 
 }  // namespace sar::cli

@@ -42,6 +42,9 @@ learning:                     # Q-learning with a neural network (paper §II, §
   tau_max: 0.8                # Boltzmann temperature at the start of training (paper §IV.II)
   tau_min: 0.01               # ... at the end of training and in evaluation (paper §IV.II)
   forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (DESIGN.md §6)
+  replay: 8                   # NOT the paper's: after each online update, 8 more on transitions drawn from a
+                              #   replay buffer (Lin 1992). 0 = the paper's update; it learns to spin in place
+  replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
 
 episode:                      # episode protocol (DESIGN.md §7)
@@ -71,6 +74,22 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
   bump: -1.0                  # collision: a bumper pressed during the step
   proximity_distance: 1.0     # m: forward with the nearest sector mean closer than this is penalised ...
   proximity_penalty: -0.5     # ... by this much at 0 m, linearly less up to proximity_distance
-  forward: 0.05               # forward otherwise: small positive, so the policy does not just spin
+  forward: 0.2                # forward otherwise: small positive, so the policy does not just spin (0.05: it
+                              #   still spins in 2 of 10 seeds; README "Learning" has the measurements)
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
+
+frontier:                     # frontier exploration baseline (Yamauchi 1997, DESIGN.md §7; ours, not the paper's)
+  # Target rule: the reachable, non-blacklisted cluster with the least
+  # A* path cost - size_weight x (cells x resolution); size_weight 0 = the nearest by path cost.
+  min_cluster_size: 4         # cells: 8-connected frontier clusters (free cells 4-adjacent to unknown) smaller than this are ignored
+  size_weight: 0.0            # m of path cost traded per m of frontier length (0 = nearest, as frontier_exploration)
+  inflation_margin: 0.08      # m added to robot.radius: cells nearer an obstacle are not traversable (covers the grid's half-cell error)
+  clearance_distance: 0.3     # m beyond the inflated radius over which a path pays for being near an obstacle
+  clearance_cost: 2.0         # extra cost per m of path at the inflated radius, falling linearly to 0 at clearance_distance
+  lookahead: 1.0              # m along the path: the farthest waypoint in clear sight within this is the heading target
+  heading_tolerance: 0.2      # rad: a larger heading error turns by the nearest of 15/30/60 deg, a smaller goes forward
+  target_radius: 0.15         # m: the target is kept while a frontier cell lies this near its goal
+  no_progress_steps: 8        # steps in a row without the path to the target getting shorter: blacklist it
+  bump_limit: 2               # bumps while pursuing one target: blacklist it
+  blacklist_radius: 0.3       # m: a frontier whose goal lies this near a blacklisted goal is never chosen again

@@ -1,12 +1,13 @@
 #pragma once
 /// Policy: what chooses the robot's next action — the RL agent, the random walk, the tabular
-/// learner, and (later) frontier exploration and teleoperation.
+/// learner, frontier exploration, and (later) teleoperation.
 
 #include <random>
 
 #include <Eigen/Core>
 
 #include "engine/experiment/step_sensing.h"
+#include "engine/mapping/costmap.h"
 #include "engine/sim/action.h"
 
 namespace sar::agents {
@@ -16,6 +17,7 @@ struct PolicyInput {
   const Eigen::VectorXd& state;            ///< the 44 inputs of the current state
   const experiment::Observation& obs;      ///< the observation they were encoded from
   double tau;                              ///< Boltzmann temperature for this step
+  const mapping::Costmap* costmap = nullptr;  ///< the episode's map after that observation (map-based policies)
 };
 
 /// A policy's choice, with what the logs show about it.
@@ -51,6 +53,10 @@ class Policy {
   virtual bool confirms_victim(const Eigen::VectorXd& /*state*/) { return true; }
   /// Called at the start of every episode.
   virtual void reset_episode() {}
+  /// True once the policy has nothing left to do this episode (the frontier agent: no frontier
+  /// left); the episode loop then ends the episode. Decided in choose(), so the step on which it
+  /// turns true has already been taken.
+  virtual bool done() const { return false; }
   /// The reward the policy learns from; t.reward is the shared reward model's total. The tabular
   /// learner replaces it with the paper's collision-only reward.
   virtual double learning_reward(const Transition& t) const { return t.reward; }

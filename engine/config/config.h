@@ -55,6 +55,8 @@ struct LearningConfig {
   double tau_max = 0.8;            ///< Boltzmann temperature at the start of training
   double tau_min = 0.01;           ///< ... at the end, and during evaluation
   double forward_weight = 3.0;     ///< Boltzmann weight of the forward action
+  int replay = 8;                  ///< replayed transitions per step (0: the paper's online update)
+  int replay_capacity = 5000;      ///< transitions the replay buffer keeps (oldest overwritten)
   double tabular_proximity = 2.5;  ///< m, sector mean closer than this sets a proximity flag
 };
 
@@ -78,7 +80,7 @@ struct RewardConfig {
   double bump = -1.0;               ///< collision: a bumper pressed during the step
   double proximity_distance = 1.0;  ///< m: forward with the nearest sector mean below this is penalised
   double proximity_penalty = -0.5;  ///< ... by this at distance 0, rising linearly to 0 at proximity_distance
-  double forward = 0.05;            ///< forward otherwise (keeps the policy from spinning, paper §III.III)
+  double forward = 0.2;             ///< forward otherwise (keeps the policy from spinning, paper §III.III)
   double exploration = 1.0;         ///< per grid cell's worth of (exploring decrease + sensing increase)
   double victim = 1.0;              ///< a valid pair discovered for the first time in the episode
 };
@@ -98,6 +100,25 @@ struct SimConfig {
   double traction = 0.6;              ///< wheel-floor friction: drive force <= traction m g
 };
 
+/// The frontier exploration baseline (Yamauchi 1997, DESIGN.md §7; engine/agents/frontier_policy.h).
+/// Target rule: among the 8-connected frontier clusters of at least min_cluster_size cells that
+/// are reachable and not blacklisted, the one whose goal has the least
+/// A* path cost − size_weight × cluster length (size_weight 0: the nearest by path, as
+/// frontier_exploration; a large weight approaches explore_lite's "largest first").
+struct FrontierConfig {
+  int min_cluster_size = 4;         ///< cells: smaller frontier clusters are ignored
+  double size_weight = 0.0;         ///< m of path cost traded per m of frontier (cells x resolution)
+  double inflation_margin = 0.08;   ///< m added to robot.radius: nearer cells to an obstacle are not traversable
+  double clearance_distance = 0.3;  ///< m beyond the inflated radius over which a path pays for closeness
+  double clearance_cost = 2.0;      ///< extra cost per m of path at the inflated radius, falling linearly to 0
+  double lookahead = 1.0;           ///< m along the path: the waypoint the robot turns toward
+  double heading_tolerance = 0.2;   ///< rad: a larger heading error to the waypoint turns, a smaller goes forward
+  double target_radius = 0.15;      ///< m: the target lives while a frontier cell lies this near its goal
+  int no_progress_steps = 8;        ///< steps without the path to the target getting shorter: blacklist it
+  int bump_limit = 2;               ///< bumps while pursuing one target: blacklist it
+  double blacklist_radius = 0.3;    ///< m: frontiers whose goal lies this near a blacklisted goal are skipped
+};
+
 /// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).
 struct Config {
   std::string source;  ///< path it was loaded from ("" for built-in defaults)
@@ -110,6 +131,7 @@ struct Config {
   MappingConfig mapping;
   SimConfig sim;
   RewardConfig rewards;
+  FrontierConfig frontier;
 };
 
 }  // namespace sar

@@ -59,6 +59,8 @@ std::string canonical_text(const Config& c) {
   w.put("learning.tau_max", c.learning.tau_max);
   w.put("learning.tau_min", c.learning.tau_min);
   w.put("learning.forward_weight", c.learning.forward_weight);
+  w.put("learning.replay", c.learning.replay);
+  w.put("learning.replay_capacity", c.learning.replay_capacity);
   w.put("learning.tabular_proximity", c.learning.tabular_proximity);
   w.put("episode.coverage_complete", c.episode.coverage_complete);
   w.put("episode.eval_max_steps", c.episode.eval_max_steps);
@@ -83,6 +85,18 @@ std::string canonical_text(const Config& c) {
   w.put("rewards.forward", c.rewards.forward);
   w.put("rewards.exploration", c.rewards.exploration);
   w.put("rewards.victim", c.rewards.victim);
+  const FrontierConfig& f = c.frontier;
+  w.put("frontier.min_cluster_size", f.min_cluster_size);
+  w.put("frontier.size_weight", f.size_weight);
+  w.put("frontier.inflation_margin", f.inflation_margin);
+  w.put("frontier.clearance_distance", f.clearance_distance);
+  w.put("frontier.clearance_cost", f.clearance_cost);
+  w.put("frontier.lookahead", f.lookahead);
+  w.put("frontier.heading_tolerance", f.heading_tolerance);
+  w.put("frontier.target_radius", f.target_radius);
+  w.put("frontier.no_progress_steps", f.no_progress_steps);
+  w.put("frontier.bump_limit", f.bump_limit);
+  w.put("frontier.blacklist_radius", f.blacklist_radius);
   return w.out;
 }
 

@@ -78,7 +78,7 @@ void read_detector(const YamlValue& s, DetectorConfig& c) {
 
 void read_learning(const YamlValue& s, LearningConfig& c) {
   s.expect_keys({"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min",
-                 "forward_weight", "tabular_proximity"});
+                 "forward_weight", "replay", "replay_capacity", "tabular_proximity"});
   if (const auto hidden = s.find("hidden")) {
     const auto layers = hidden->items();
     if (layers.empty()) hidden->fail("must list at least one hidden layer size");
@@ -92,6 +92,8 @@ void read_learning(const YamlValue& s, LearningConfig& c) {
   s.read("tau_max", c.tau_max, Range::positive());
   s.read("tau_min", c.tau_min, Range::positive());
   s.read("forward_weight", c.forward_weight, Range::positive());
+  s.read("replay", c.replay, Range::closed(0.0, 1000.0));
+  s.read("replay_capacity", c.replay_capacity, Range::closed(1.0, 100000.0));
   s.read("tabular_proximity", c.tabular_proximity, Range::positive());
 }
 
@@ -138,9 +140,27 @@ void read_rewards(const YamlValue& s, RewardConfig& c) {
   s.read("victim", c.victim);
 }
 
+void read_frontier(const YamlValue& s, FrontierConfig& c) {
+  s.expect_keys({"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance", "clearance_cost",
+                 "lookahead", "heading_tolerance", "target_radius", "no_progress_steps", "bump_limit",
+                 "blacklist_radius"});
+  s.read("min_cluster_size", c.min_cluster_size, Range::at_least(1.0));
+  s.read("size_weight", c.size_weight, Range::at_least(0.0));
+  s.read("inflation_margin", c.inflation_margin, Range::at_least(0.0));
+  s.read("clearance_distance", c.clearance_distance, Range::at_least(0.0));
+  s.read("clearance_cost", c.clearance_cost, Range::at_least(0.0));
+  s.read("lookahead", c.lookahead, Range::positive());
+  s.read("heading_tolerance", c.heading_tolerance, Range{0.0, 1.5, true, false});
+  s.read("target_radius", c.target_radius, Range::positive());
+  s.read("no_progress_steps", c.no_progress_steps, Range::at_least(1.0));
+  s.read("bump_limit", c.bump_limit, Range::at_least(1.0));
+  s.read("blacklist_radius", c.blacklist_radius, Range::at_least(0.0));
+}
+
 Config parse(const std::string& text, const std::string& source) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping", "sim", "rewards"});
+  root.expect_keys({"robot", "kinect", "scan", "detector", "learning", "episode", "mapping", "sim", "rewards",
+                   "frontier"});
   Config c;
   c.source = source;
   if (const auto s = root.find("robot")) read_robot(*s, c.robot);
@@ -152,6 +172,7 @@ Config parse(const std::string& text, const std::string& source) {
   if (const auto s = root.find("mapping")) read_mapping(*s, c.mapping);
   if (const auto s = root.find("sim")) read_sim(*s, c.sim);
   if (const auto s = root.find("rewards")) read_rewards(*s, c.rewards);
+  if (const auto s = root.find("frontier")) read_frontier(*s, c.frontier);
 
   const KinectConfig& k = c.kinect;
   require(k.depth_min < k.depth_max, root, "kinect.depth_min", "kinect.depth_max",

@@ -65,6 +65,9 @@ std::string Range::describe() const {
 
 std::string format_number(double x) {
   char buf[64];
+  // Whole numbers print whole (100000, not the shortest form 1e+05); others round-trip exactly.
+  if (std::isfinite(x) && x == std::trunc(x) && std::abs(x) < 1e15)
+    return std::to_string(static_cast<long long>(x));
   const auto res = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, res.ptr);
 }

@@ -13,7 +13,10 @@ learning::Checkpoint make_checkpoint(const Config& config, const AgentState& age
   c.episode = static_cast<std::uint64_t>(episode);
   c.policy = agent.policy;
   if (agent.policy == "tabular") learning::pack_tabular(*agent.table, c);
-  else learning::pack_mlp(agent.network->network(), c);
+  else {
+    learning::pack_mlp(agent.network->network(), c);
+    c.replay = agent.network->replay().save();
+  }
   if (agent.rng != nullptr) c.rng_state = learning::rng_state(*agent.rng);
   c.tau_max = schedule.tau_max();
   c.tau_min = schedule.tau_min();
@@ -32,6 +35,11 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
   } else {
     learning::check_compatible(ckpt, agent.network->network().layers(), path);
     learning::unpack_mlp(ckpt, agent.network->network());
+    try {
+      agent.network->replay().restore(ckpt.replay);
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
   }
   if (agent.rng != nullptr && !ckpt.rng_state.empty()) learning::restore_rng(ckpt.rng_state, *agent.rng);
 }

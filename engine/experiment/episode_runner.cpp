@@ -45,7 +45,7 @@ void EpisodeRunner::reset_episode() {
 }
 
 StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_frame) {
-  const agents::Choice choice = policy_.choose({state_, obs_, tau}, rng_);
+  const agents::Choice choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
   sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
     map_frame(f);
     if (on_frame) on_frame(f);

@@ -106,11 +106,21 @@ std::uint64_t read_le(const std::string& bytes, std::size_t at, int n) {
 
 /// Why a checkpoint's contents cannot belong together, or "" when they can.
 std::string inconsistency(const Checkpoint& c) {
+  const ReplayState& r = c.replay;
+  const std::size_t n = r.actions.size();
   if (c.layers.empty()) {
     if (!c.parameters.empty() || !c.momentum.empty())
       return "network parameters but no layer sizes";
+    if (n > 0 || !r.states.empty()) return "replay transitions but no network";
     return "";
   }
+  const auto width = static_cast<std::size_t>(std::max(c.layers.front(), 0));
+  if (r.states.size() != n * width || r.next_states.size() != n * width || r.rewards.size() != n ||
+      r.victims.size() != n)
+    return "the replay arrays do not hold " + std::to_string(n) + " transitions of " +
+           std::to_string(width) + " inputs";
+  if (n > 0 && r.cursor >= n) return "replay cursor " + std::to_string(r.cursor) + " past its " +
+                                     std::to_string(n) + " transitions";
   const std::int64_t expected = Mlp::parameter_count_for(c.layers);
   if (expected < 0) return "layer sizes " + describe_layers(c.layers) + " are not a network";
   if (static_cast<std::uint64_t>(expected) != c.parameters.size())
@@ -143,6 +153,13 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.doubles(c.momentum);
   w.doubles(c.tabular);
   w.str(c.rng_state);
+  w.doubles(c.replay.states);
+  w.doubles(c.replay.next_states);
+  w.ints(c.replay.actions);
+  w.doubles(c.replay.rewards);
+  w.doubles(c.replay.victims);
+  w.u(c.replay.cursor, 8);
+  w.str(c.replay.rng_state);
   std::string& bytes = w.bytes();
   const std::uint64_t size = bytes.size() + kCrcBytes;
   for (int i = 0; i < 8; ++i) bytes[kVersionEnd + i] = static_cast<char>((size >> (8 * i)) & 0xFFU);
@@ -189,6 +206,13 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   c.momentum = r.doubles("momentum");
   c.tabular = r.doubles("tabular");
   c.rng_state = r.str("rng_state");
+  c.replay.states = r.doubles("replay states");
+  c.replay.next_states = r.doubles("replay next states");
+  c.replay.actions = r.ints("replay actions");
+  c.replay.rewards = r.doubles("replay rewards");
+  c.replay.victims = r.doubles("replay victim targets");
+  c.replay.cursor = r.u(8, "replay cursor");
+  c.replay.rng_state = r.str("replay rng_state");
   if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
   if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);
   return c;

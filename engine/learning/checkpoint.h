@@ -7,14 +7,17 @@
 #include <vector>
 
 #include "engine/learning/mlp.h"
+#include "engine/learning/replay_buffer.h"
 #include "engine/learning/tabular_q.h"
 
 namespace sar::learning {
 
-/// The state of a training run. File format version 1, all fields little-endian:
+/// The state of a training run. File format version 2, all fields little-endian:
 ///   "SARCKPT\n", u32 version, u64 file size (all bytes, checksum included), u64 config_hash,
 ///   u64 step, u64 episode, f64 tau_max, f64 tau_min, i64 schedule_steps, str policy,
 ///   [i32] layers, [f64] parameters, [f64] momentum, [f64] tabular, str rng_state,
+///   [f64] replay states, [f64] replay next states, [i32] replay actions, [f64] replay rewards,
+///   [f64] replay victim targets, u64 replay cursor, str replay rng_state,
 ///   u32 CRC-32 of every byte before it;
 /// where str and [T] are a u64 count followed by that many bytes / values.
 struct Checkpoint {
@@ -30,10 +33,11 @@ struct Checkpoint {
   double tau_min = 0.0;              ///< ...
   std::int64_t schedule_steps = 0;   ///< ... steps it decays over
   std::string policy;                ///< learner name ("nn", "tabular", ...)
+  ReplayState replay;                ///< the network learner's replay buffer (empty without one)
 };
 
 /// The format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the replay buffer
 
 /// The file's bytes (what save_checkpoint writes); throws sar::Error if the checkpoint is
 /// inconsistent (layer sizes vs parameter count, momentum length).

@@ -25,6 +25,7 @@ std::vector<int> network_layers(const LearningConfig& config, int inputs, int ou
 QLearner::QLearner(const LearningConfig& config, std::uint64_t seed, int inputs, int outputs)
     : config_(config),
       network_(network_layers(config, inputs, outputs), seed),
+      replay_(inputs, config.replay > 0 ? config.replay_capacity : 0, seed ^ 0x9E3779B97F4A7C15ULL),
       target_(Eigen::VectorXd::Zero(outputs)) {}
 
 const Eigen::VectorXd& QLearner::q(const Eigen::VectorXd& s) { return network_.forward(s); }
@@ -35,6 +36,20 @@ double QLearner::q_target(double q_sa, double reward, double max_next) const {
 
 QUpdate QLearner::update(const Eigen::VectorXd& s, int action, double reward,
                          const Eigen::VectorXd& s_next, std::optional<double> victim_target) {
+  const QUpdate out = train_on(s, action, reward, s_next, victim_target);
+  if (config_.replay <= 0) return out;
+  replay_.add(s, action, reward, s_next, victim_target);
+  for (int k = 0; k < config_.replay; ++k) {
+    const int i = replay_.sample();
+    s_ = replay_.state(i);
+    s_next_ = replay_.next_state(i);
+    train_on(s_, replay_.action(i), replay_.reward(i), s_next_, replay_.victim_target(i));
+  }
+  return out;
+}
+
+QUpdate QLearner::train_on(const Eigen::VectorXd& s, int action, double reward,
+                           const Eigen::VectorXd& s_next, std::optional<double> victim_target) {
   assert(action >= 0 && action < motion_actions());
   QUpdate out;
   out.max_next = network_.forward(s_next).head(motion_actions()).maxCoeff();

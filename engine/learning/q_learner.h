@@ -1,6 +1,7 @@
 #pragma once
 /// QLearner: Q-learning with a neural network (paper §II.II, §III.III): the Q-update of eq. 2
-/// sets the chosen output's target, and one back-propagation step trains the network on it.
+/// sets the chosen output's target, and one back-propagation step trains the network on it; then
+/// learning.replay transitions drawn from a replay buffer are trained on the same way.
 
 #include <cstdint>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "engine/config/config.h"
 #include "engine/learning/mlp.h"
+#include "engine/learning/replay_buffer.h"
 
 namespace sar::learning {
 
@@ -29,8 +31,8 @@ class QLearner {
   /// Motion actions plus the victim output.
   static constexpr int kDefaultOutputs = 8;
 
-  /// Network inputs-hidden...-outputs (hidden from config.hidden), weights from seed; throws
-  /// sar::Error for outputs < 2 or bad layer sizes.
+  /// Network inputs-hidden...-outputs (hidden from config.hidden), weights from seed (and the
+  /// replay sampler from it too); throws sar::Error for outputs < 2 or bad layer sizes.
   QLearner(const LearningConfig& config, std::uint64_t seed, int inputs = kDefaultInputs,
            int outputs = kDefaultOutputs);
 
@@ -40,6 +42,8 @@ class QLearner {
   /// Trains on the transition (s, action, reward, s_next): the chosen output's target is eq. 2,
   /// the victim output's is victim_target when given (1 valid pair in view, 0 invalid pair),
   /// every other target is the output's current value; one Mlp::train step with α_NN, β_NN.
+  /// Then stores the transition and trains on learning.replay stored ones drawn uniformly (each
+  /// with eq. 2 recomputed from the current network). The result describes the first step.
   QUpdate update(const Eigen::VectorXd& s, int action, double reward, const Eigen::VectorXd& s_next,
                  std::optional<double> victim_target);
 
@@ -60,11 +64,20 @@ class QLearner {
   Mlp& network() { return network_; }
   /// The learning parameters in use.
   const LearningConfig& config() const { return config_; }
+  /// The transitions kept for replay (for checkpoints).
+  const ReplayBuffer& replay() const { return replay_; }
+  ReplayBuffer& replay() { return replay_; }
 
  private:
   LearningConfig config_;
+  /// One eq. 2 target and one back-propagation step.
+  QUpdate train_on(const Eigen::VectorXd& s, int action, double reward, const Eigen::VectorXd& s_next,
+                   std::optional<double> victim_target);
+
   Mlp network_;
+  ReplayBuffer replay_;
   Eigen::VectorXd target_;  ///< scratch: the training target
+  Eigen::VectorXd s_, s_next_;  ///< scratch: a replayed transition's states
 };
 
 }  // namespace sar::learning

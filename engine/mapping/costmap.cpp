@@ -87,7 +87,7 @@ void Costmap::update(const Eigen::Vector2d& origin, double heading, const sensor
   const std::size_t n = std::min(scan.ranges.size(), bearing_dirs_.size());
   for (std::size_t i = 0; i < n; ++i) {
     const double r = static_cast<double>(scan.ranges[i]);
-    if (std::isnan(r)) continue;
+    if (std::isnan(r) || r < 0.0) continue;  // -inf: blocked nearer than range_min, unmeasured
     const bool hit = r <= scan.range_max;  // false for +inf
     const double length = (hit ? r : scan.range_max) * inv;
     if (!(length >= 0.0)) continue;

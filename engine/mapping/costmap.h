@@ -10,7 +10,7 @@
 /// - A finite range r <= range_max clears every crossed cell before the one holding the end point
 ///   and marks that end cell Lethal. A beam with no return (+inf), or a finite range beyond
 ///   range_max, clears every crossed cell out to range_max, end cell included, and marks nothing.
-///   NaN ranges are skipped.
+///   NaN and -inf ranges are skipped.
 /// - Clearing clears whatever it crosses, Lethal cells included: a later ray passing through an
 ///   earlier mark frees it, as costmap_2d's raytraceFreespace does, so a moved or misread obstacle
 ///   does not stay in the map for ever. Within one update every beam clears first and then every
@@ -20,8 +20,8 @@
 ///   clips the ray to the map and drops the mark). A scan whose origin is off the grid changes
 ///   nothing (costmap_2d drops such an observation).
 ///
-/// Note: a LaserScan reports +inf both for "nothing within range_max" and for "closer than
-/// range_min", so a beam that hits an obstacle nearer than range_min clears through it.
+/// A too-near beam (-inf, REP 117: blocked nearer than range_min) changes nothing: it must not
+/// clear through the obstacle it hit, and its range is not known well enough to mark.
 ///
 /// update() allocates only when a scan's bearings differ from the previous scan's (a camera's never
 /// do) or it holds more hits than any scan before: none in steady use.

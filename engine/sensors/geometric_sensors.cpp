@@ -35,8 +35,9 @@ void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
       float z = static_cast<float>(hit->distance * std::cos(bearing));
       if (noise_) z = noise_->perturb(z);
       const double zd = static_cast<double>(z), r = zd / std::cos(bearing);
-      if (zd >= camera_.depth_min && zd <= camera_.depth_max && r >= scan_config_.range_min &&
-          r <= scan_config_.range_max)
+      if (zd < camera_.depth_min || r < scan_config_.range_min)
+        range = -std::numeric_limits<float>::infinity();  // blind zone (REP 117)
+      else if (zd <= camera_.depth_max && r <= scan_config_.range_max)
         range = static_cast<float>(r);
     }
     scan.ranges[static_cast<std::size_t>(i)] = range;

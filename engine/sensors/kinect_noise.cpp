@@ -5,7 +5,7 @@
 namespace sar::sensors {
 
 float KinectNoise::perturb(float z) {
-  if (std::isnan(z)) return z;
+  if (!std::isfinite(z)) return z;  // invalid or too near: nothing to perturb
   const double zd = static_cast<double>(z);
   return static_cast<float>(zd + sigma(zd) * unit_(rng_));
 }

@@ -35,12 +35,15 @@ void ScanGeometry::from_depth(const RgbdFrame& frame, LaserScan& scan) const {
     const double slope = (u - k.cx) / k.fx;  // x / z
     const double stretch = std::sqrt(1.0 + slope * slope);
     double best = std::numeric_limits<double>::infinity();
+    bool near = false;
     for (int v = first_row_; v < first_row_ + rows_; ++v) {
       const float z = frame.depth_at(u, v);
       if (std::isnan(z)) continue;
-      const double r = static_cast<double>(z) * stretch;
-      if (r >= lo && r <= hi && r < best) best = r;
+      const double r = static_cast<double>(z) * stretch;  // -inf stays -inf
+      if (r < lo) near = true;
+      else if (r <= hi && r < best) best = r;
     }
+    if (near && std::isinf(best)) best = -std::numeric_limits<double>::infinity();
     scan.ranges[static_cast<std::size_t>(i)] = static_cast<float>(best);
   }
 }
@@ -50,10 +53,11 @@ void sector_means(const LaserScan& scan, int sectors, std::vector<double>& out) 
   std::vector<int> counts(static_cast<std::size_t>(sectors), 0);
   const double lo = scan.bearings.front(), span = scan.bearings.back() - lo;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (!std::isfinite(scan.ranges[i])) continue;
+    const float r = scan.ranges[i];
+    if (!std::isfinite(r) && !(r < 0.0f)) continue;  // +inf, NaN: no return
     const double t = span > 0.0 ? (scan.bearings[i] - lo) / span : 0.0;
     const int s = std::clamp(static_cast<int>(t * sectors), 0, sectors - 1);
-    out[static_cast<std::size_t>(s)] += static_cast<double>(scan.ranges[i]);
+    out[static_cast<std::size_t>(s)] += std::isfinite(r) ? static_cast<double>(r) : scan.range_min;
     ++counts[static_cast<std::size_t>(s)];
   }
   for (int s = 0; s < sectors; ++s) {

@@ -10,7 +10,9 @@
 namespace sar::sensors {
 
 /// sensor_msgs/LaserScan in the camera's horizontal plane: index 0 is the rightmost beam
-/// (angle_min < 0), one beam per image column; +inf = no return within [range_min, range_max].
+/// (angle_min < 0), one beam per image column. Ranges follow REP 117: a finite range lies in
+/// [range_min, range_max]; +inf = no return within range_max; -inf = the surface is nearer than
+/// range_min (the Kinect's blind zone), so the beam is blocked but its range is not measured.
 struct LaserScan {
   double angle_min = 0.0;        ///< rad, bearing of ranges[0] (the image's right edge)
   double angle_max = 0.0;        ///< rad, bearing of the last beam (the left edge)
@@ -38,7 +40,8 @@ class ScanGeometry {
   int rows() const { return rows_; }
 
   /// Fills scan from depth: per column the smallest sqrt(x^2 + z^2) over the band's rows that lies
-  /// in [range_min, range_max]; no valid value gives +inf.
+  /// in [range_min, range_max]; with no valid value, -inf when a row of the column is too near
+  /// (depth -inf, or a range below range_min), else +inf.
   void from_depth(const RgbdFrame& frame, LaserScan& scan) const;
 
  private:
@@ -50,8 +53,12 @@ class ScanGeometry {
   std::vector<double> bearings_;
 };
 
-/// Means of the finite ranges in `sectors` equal angular sectors spanning the beams' bearings,
-/// right to left; a sector with no finite range reads range_max.
+/// Mean range in each of `sectors` equal angular sectors spanning the beams' bearings, right to
+/// left: finite ranges count as they are, too-near beams (-inf) as range_min, beams with no
+/// return (+inf, NaN) not at all; a sector with no beam that counts reads range_max.
+///
+/// Counting blind-zone beams as range_min is what lets the learner tell a wall in front of the
+/// bumper from open space: with them dropped, both read range_max (DESIGN.md §6).
 void sector_means(const LaserScan& scan, int sectors, std::vector<double>& out);
 
 }  // namespace sar::sensors

@@ -13,7 +13,8 @@ struct RgbdFrame {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;  ///< width * height * 3, sRGB
-  std::vector<float> depth;       ///< width * height, metres along the optical axis, NaN = invalid
+  std::vector<float> depth;       ///< width * height, metres along the optical axis, NaN = invalid,
+                                  ///< -inf = a surface nearer than depth_min (blind zone)
 
   /// Depth at pixel (u, v).
   float depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width + u]; }

@@ -29,7 +29,8 @@ double expected_depth(const world::RayCaster& caster, const sensors::CameraModel
   const auto hit = caster.cast(t.translation().head<2>(), dir, cam.depth_max / cos_angle + 1.0);
   if (!hit) return kNaN;
   const double z = hit->distance * cos_angle;
-  return (z >= cam.depth_min && z <= cam.depth_max) ? z : kNaN;
+  if (z < cam.depth_min) return -std::numeric_limits<double>::infinity();
+  return z <= cam.depth_max ? z : kNaN;
 }
 
 TEST(RenderedDepth, MatchesRayCastGeometryFromManyPoses) {
@@ -51,6 +52,11 @@ TEST(RenderedDepth, MatchesRayCastGeometryFromManyPoses) {
           if (std::abs((std::isnan(want) ? got : want) - g.camera.depth_max) < 0.03) ++agree_validity;
           continue;
         }
+        if (std::isinf(want) || std::isinf(got)) {
+          // Too near (-inf) on one side only is a hit right at depth_min.
+          if (want == got || std::abs((std::isinf(want) ? got : want) - g.camera.depth_min) < 0.03) ++agree_validity;
+          continue;
+        }
         ++agree_validity;
         if (!std::isnan(want)) errors.push_back(std::abs(got - want));
       }
@@ -67,19 +73,19 @@ TEST(RenderedDepth, MatchesRayCastGeometryFromManyPoses) {
             << " mm, p95 " << 1000 * p95 << " mm\n";
 }
 
-TEST(RenderedDepth, NothingNearerThanTheMinimumOrFartherThanTheMaximum) {
+TEST(RenderedDepth, NearerThanTheMinimumIsTooNearAndNothingIsMeasuredOutsideTheLimits) {
   GlScene& g = gl_scene();
   sensors::RgbdFrame f;
-  // Facing the east wall from 0.31 m: the wall is too near to measure.
+  // Facing the east wall from 0.31 m: the wall is too near to measure, but it blocks the view.
   g.kinect->capture(Pose2{4.78, 2.5, 0.0}, f);
   int valid = 0;
   for (float d : f.depth) {
-    if (std::isnan(d)) continue;
+    if (std::isnan(d) || d == -std::numeric_limits<float>::infinity()) continue;
     ++valid;
     EXPECT_GE(d, g.camera.depth_min);
     EXPECT_LE(d, g.camera.depth_max);
   }
-  EXPECT_TRUE(std::isnan(f.depth_at(320, 240)));
+  EXPECT_EQ(f.depth_at(320, 240), -std::numeric_limits<float>::infinity());
   EXPECT_LT(valid, f.width * f.height / 2);
 }
 

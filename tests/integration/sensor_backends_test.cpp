@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "engine/sensors/geometric_sensors.h"
+#include "engine/sensors/laser_scan.h"
 #include "engine/sensors/rendered_sensors.h"
 #include "engine/world/ray_cast.h"
 #include "tests/support/gl_scene.h"
@@ -63,9 +65,10 @@ TEST(SensorBackends, AgreeOnScansAndTagsFromManyPoses) {
     ++poses;
     for (std::size_t i = 0; i < a.scan.ranges.size(); ++i) {
       ++beams;
-      const bool fa = std::isfinite(a.scan.ranges[i]), fb = std::isfinite(b.scan.ranges[i]);
-      if (fa && fb) diffs.push_back(std::abs(static_cast<double>(a.scan.ranges[i] - b.scan.ranges[i])));
-      else if (fa != fb) ++validity_mismatch;
+      const float ra = a.scan.ranges[i], rb = b.scan.ranges[i];
+      const bool fa = std::isfinite(ra), fb = std::isfinite(rb);
+      if (fa && fb) diffs.push_back(std::abs(static_cast<double>(ra - rb)));
+      else if (fa != fb || (ra < 0.0f) != (rb < 0.0f)) ++validity_mismatch;  // +inf vs -inf too
     }
     if (ids(a) == ids(b)) ++same_tags;
     else
@@ -84,6 +87,23 @@ TEST(SensorBackends, AgreeOnScansAndTagsFromManyPoses) {
   EXPECT_LE(validity_mismatch, beams / 100);
   EXPECT_GE(same_tags, poses * 9 / 10);
   EXPECT_GE(tagged_poses, 15) << "too few poses see tags for the comparison to mean much";
+}
+
+TEST(SensorBackends, BothReportAWallInTheBlindZoneAsTooNearAndItsSectorsAsRangeMin) {
+  GlScene& g = gl_scene();
+  sensors::RenderedSensors rendered(*g.kinect, g.world, g.camera, g.config, 1);
+  sensors::GeometricSensors geometric(g.world, g.camera, g.config, 1);
+  // Facing the east wall from 0.31 m (camera 0.4 m away): closer than the Kinect's 0.45 m.
+  const Pose2 pose{4.78, 2.5, 0.0};
+  sensors::SensorFrame a, b;
+  rendered.capture(pose, a);
+  geometric.capture(pose, b);
+  for (const sensors::SensorFrame* f : {&a, &b}) {
+    for (float r : f->scan.ranges) EXPECT_EQ(r, -std::numeric_limits<float>::infinity());
+    std::vector<double> sectors;
+    sensors::sector_means(f->scan, 11, sectors);
+    for (double s : sectors) EXPECT_NEAR(s, g.config.scan.range_min, 1e-9) << "not open space";
+  }
 }
 
 }  // namespace

@@ -55,6 +55,8 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.learning.tau_min, b.learning.tau_min);
   EXPECT_EQ(a.learning.forward_weight, b.learning.forward_weight);
   EXPECT_EQ(a.learning.tabular_proximity, b.learning.tabular_proximity);
+  EXPECT_EQ(a.learning.replay, b.learning.replay);
+  EXPECT_EQ(a.learning.replay_capacity, b.learning.replay_capacity);
   EXPECT_EQ(a.episode.coverage_complete, b.episode.coverage_complete);
   EXPECT_EQ(a.episode.eval_max_steps, b.episode.eval_max_steps);
   EXPECT_EQ(a.episode.learn_during_eval, b.episode.learn_during_eval);
@@ -78,6 +80,17 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.rewards.forward, b.rewards.forward);
   EXPECT_EQ(a.rewards.exploration, b.rewards.exploration);
   EXPECT_EQ(a.rewards.victim, b.rewards.victim);
+  EXPECT_EQ(a.frontier.min_cluster_size, b.frontier.min_cluster_size);
+  EXPECT_EQ(a.frontier.size_weight, b.frontier.size_weight);
+  EXPECT_EQ(a.frontier.inflation_margin, b.frontier.inflation_margin);
+  EXPECT_EQ(a.frontier.clearance_distance, b.frontier.clearance_distance);
+  EXPECT_EQ(a.frontier.clearance_cost, b.frontier.clearance_cost);
+  EXPECT_EQ(a.frontier.lookahead, b.frontier.lookahead);
+  EXPECT_EQ(a.frontier.heading_tolerance, b.frontier.heading_tolerance);
+  EXPECT_EQ(a.frontier.target_radius, b.frontier.target_radius);
+  EXPECT_EQ(a.frontier.no_progress_steps, b.frontier.no_progress_steps);
+  EXPECT_EQ(a.frontier.bump_limit, b.frontier.bump_limit);
+  EXPECT_EQ(a.frontier.blacklist_radius, b.frontier.blacklist_radius);
 }
 
 TEST(ConfigLoader, PaperYamlIsExactlyTheBuiltInDefaults) {
@@ -94,13 +107,16 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"scan", {"scan_height", "range_min", "range_max", "sectors"}},
       {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
       {"learning", {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min", "forward_weight",
-                    "tabular_proximity"}},
+                    "replay", "replay_capacity", "tabular_proximity"}},
       {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
       {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
       {"sim", {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
                "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
                "contact_friction", "traction"}},
       {"rewards", {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"}},
+      {"frontier", {"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance", "clearance_cost",
+                    "lookahead", "heading_tolerance", "target_radius", "no_progress_steps", "bump_limit",
+                    "blacklist_radius"}},
   };
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
@@ -154,7 +170,7 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
-            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim, rewards)");
+            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim, rewards, frontier)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {
@@ -169,6 +185,13 @@ TEST(ConfigLoader, RejectsADuplicateKey) {
 
 TEST(ConfigLoader, RejectsAGammaOfOneOrMore) {
   EXPECT_EQ(error_of("learning:\n  gamma: 1.5\n"), "c.yaml:2: learning.gamma must be in [0, 1), got 1.5");
+}
+
+TEST(ConfigLoader, RejectsANegativeOrFractionalReplayCount) {
+  EXPECT_EQ(error_of("learning:\n  replay: -1\n"), "c.yaml:2: learning.replay must be in [0, 1000], got -1");
+  EXPECT_NE(error_of("learning:\n  replay: 2.5\n").find("learning.replay"), std::string::npos);
+  EXPECT_EQ(error_of("learning:\n  replay_capacity: 0\n"),
+            "c.yaml:2: learning.replay_capacity must be in [1, 100000], got 0");
 }
 
 TEST(ConfigLoader, RejectsTauMinAboveTauMax) {
@@ -218,6 +241,19 @@ TEST(ConfigLoader, RejectsOtherOutOfRangeValues) {
   EXPECT_EQ(error_of("robot: {radius: -0.1}\n"), "c.yaml:1: robot.radius must be > 0, got -0.1");
   EXPECT_EQ(error_of("mapping: {grid_cells: 4}\n"),
             "c.yaml:1: mapping.grid_cells: must be odd (the robot sits in the centre cell), got 4");
+}
+
+TEST(ConfigLoader, RejectsBadFrontierValues) {
+  EXPECT_EQ(error_of("frontier:\n  min_cluster_size: 0\n"), "c.yaml:2: frontier.min_cluster_size must be >= 1, got 0");
+  EXPECT_EQ(error_of("frontier: {inflation_margin: -0.01}\n"),
+            "c.yaml:1: frontier.inflation_margin must be >= 0, got -0.01");
+  EXPECT_EQ(error_of("frontier: {heading_tolerance: 2}\n"), "c.yaml:1: frontier.heading_tolerance must be in (0, 1.5], got 2");
+  EXPECT_EQ(error_of("frontier: {no_progress_steps: 2.5}\n"),
+            "c.yaml:1: frontier.no_progress_steps: expected an integer, got '2.5'");
+  EXPECT_EQ(error_of("frontier:\n  lookahead: 1\n  rule: nearest\n"),
+            "c.yaml:3: frontier: unknown key 'rule' (expected one of: min_cluster_size, size_weight, inflation_margin, "
+            "clearance_distance, clearance_cost, lookahead, heading_tolerance, target_radius, no_progress_steps, "
+            "bump_limit, blacklist_radius)");
 }
 
 TEST(ConfigLoader, RejectsWrongTypes) {

@@ -2,8 +2,10 @@
 // run is reproducible to the byte.
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -82,6 +84,52 @@ TEST(TrainingRun, SameSeedAndConfigGiveAByteIdenticalLog) {
   EXPECT_GT(a.size(), 150u * 50u);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, train_log(10, "det_c.csv")) << "another seed should give another run";
+}
+
+/// Coverage after `steps` evaluation steps from the start pose (fresh map, learning on as
+/// `sar eval` does it) of `policy`, which acts at temperature tau.
+double coverage_after(const world::World& w, const Config& config, agents::Policy& policy,
+                      std::uint64_t seed, long steps, double tau) {
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  EpisodeRunner runner(w, config, sensors, policy, seed);
+  runner.reset_episode();
+  for (long step = 1; step <= steps; ++step) runner.step(step, tau);
+  return runner.coverage();
+}
+
+TEST(TrainingRun, RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWalk) {
+  // The paper's protocol (§IV.III) in geometric mode: train 1000 steps, then evaluate from the
+  // start pose at tau_min; the random walk is an untrained agent at tau = 1 (learning on, too).
+  const world::World w = paper_room(kPi / 4);
+  const Config config;
+  double rl_sum = 0.0, random_sum = 0.0;
+  int rl_wins = 0;
+  const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
+  for (std::uint64_t seed : seeds) {
+    learning::QLearner trained(config.learning, seed);
+    agents::RlPolicy rl(trained, w, config.learning, std::nullopt, true);
+    {
+      sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+      EpisodeRunner runner(w, config, sensors, rl, seed);
+      const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 1000);
+      runner.reset_episode();
+      for (long step = 1; step <= 1000; ++step)
+        if (runner.step(step, tau.at(step - 1)).exploration_complete) runner.reset_episode();
+    }
+    const double rl_coverage = coverage_after(w, config, rl, seed + 100, 300, config.learning.tau_min);
+
+    learning::QLearner untrained(config.learning, seed);
+    agents::RlPolicy random(untrained, w, config.learning, 1.0, true, "random");
+    const double random_coverage = coverage_after(w, config, random, seed + 100, 300, 1.0);
+    std::cout << "[ coverage at step 300 ] seed " << seed << ": rl " << rl_coverage << ", random walk "
+              << random_coverage << "\n";
+    rl_sum += rl_coverage;
+    random_sum += random_coverage;
+    if (rl_coverage > random_coverage) ++rl_wins;
+  }
+  const double n = static_cast<double>(seeds.size());
+  EXPECT_GT(rl_sum / n, random_sum / n + 0.02) << "mean coverage: rl " << rl_sum / n << ", random " << random_sum / n;
+  EXPECT_GE(rl_wins, 4) << "the trained agent beat the random walk in " << rl_wins << " of 5 seeds";
 }
 
 }  // namespace

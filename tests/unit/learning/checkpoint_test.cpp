@@ -43,6 +43,10 @@ Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
   c.tau_min = 0.01;
   c.schedule_steps = -1;
   c.policy = "nn";
+  ReplayBuffer replay(layers.front(), 2, 5);
+  for (int i = 0; i < 3; ++i)
+    replay.add(x * i, i, -0.5 * i, x * (i + 1), i == 1 ? std::optional<double>(1.0) : std::nullopt);
+  c.replay = replay.save();  // full, so the cursor (1) matters
   return c;
 }
 
@@ -101,6 +105,14 @@ TEST_F(CheckpointFile, RoundTripIsBitwiseExact) {
   EXPECT_EQ(r.tau_min, c.tau_min);
   EXPECT_EQ(r.schedule_steps, c.schedule_steps);
   EXPECT_EQ(r.policy, c.policy);
+  EXPECT_EQ(r.replay.states, c.replay.states);
+  EXPECT_EQ(r.replay.next_states, c.replay.next_states);
+  EXPECT_EQ(r.replay.actions, c.replay.actions);
+  EXPECT_EQ(r.replay.rewards, c.replay.rewards);
+  ASSERT_EQ(r.replay.victims.size(), 2u);
+  EXPECT_TRUE(std::isnan(r.replay.victims[1]) || std::isnan(r.replay.victims[0]));
+  EXPECT_EQ(r.replay.cursor, 1u);
+  EXPECT_EQ(r.replay.rng_state, c.replay.rng_state);
   EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));
 }
 
@@ -166,7 +178,7 @@ TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;
-  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads version 1");
+  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads version 2");
 }
 
 TEST(Checkpoint, EveryTruncationIsReportedAsTruncated) {
@@ -213,6 +225,15 @@ TEST(Checkpoint, LayerSizesThatDoNotMatchTheParameterCountAreRejected) {
 TEST(Checkpoint, AnInconsistentCheckpointIsNotSaved) {
   Checkpoint c = sample();
   c.momentum.pop_back();
+  EXPECT_THROW(encode_checkpoint(c), Error);
+}
+
+TEST(Checkpoint, ReplayArraysThatDoNotFitTheNetworkAreRejected) {
+  Checkpoint c = sample();
+  c.replay.states.pop_back();
+  EXPECT_THROW(encode_checkpoint(c), Error);
+  c = sample();
+  c.replay.cursor = 2;
   EXPECT_THROW(encode_checkpoint(c), Error);
 }
 

@@ -1,6 +1,8 @@
 // Q-learning with the network: eq. 2 targets, the victim output, copies.
 #include "engine/learning/q_learner.h"
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -18,9 +20,16 @@ Eigen::VectorXd random_state(std::mt19937_64& rng) {
   return s;
 }
 
+/// The paper's update alone: no replay after it.
+LearningConfig online() {
+  LearningConfig c;
+  c.replay = 0;
+  return c;
+}
+
 /// A learner whose outputs are `outputs` for every state: output weights 0, biases = outputs.
 QLearner constant_learner(const std::vector<double>& outputs) {
-  QLearner learner(LearningConfig{}, 5);
+  QLearner learner(online(), 5);
   Eigen::VectorXd p = learner.network().parameters();
   const Eigen::Index n = static_cast<Eigen::Index>(outputs.size());
   const Eigen::Index output_block = (26 + 1) * n;
@@ -73,7 +82,7 @@ TEST(QLearner, OtherOutputsKeepTheirCurrentValuesAsTargets) {
 }
 
 TEST(QLearner, UpdateIsOneTrainStepOnTheTargetVectorComputedByHand) {
-  QLearner learner(LearningConfig{}, 9);
+  QLearner learner(online(), 9);
   std::mt19937_64 rng(3);
   const Eigen::VectorXd s = random_state(rng);
   const Eigen::VectorXd s_next = random_state(rng);
@@ -114,7 +123,7 @@ TEST(QLearner, VictimOutputIsTrainedOnlyWhenATargetIsGiven) {
 }
 
 TEST(QLearner, RepeatingOneTransitionConvergesToTheFixedPointOfEquationTwo) {
-  QLearner learner(LearningConfig{}, 3);
+  QLearner learner(online(), 3);
   std::mt19937_64 rng(5);
   const Eigen::VectorXd s = random_state(rng);
   for (int i = 0; i < 2000; ++i) learner.update(s, 0, 1.0, s, 1.0);
@@ -142,6 +151,80 @@ TEST(QLearner, ACopyIsAnIndependentSnapshot) {
   EXPECT_NE(learner.network().parameters(), snapshot.network().parameters());
   QLearner restored = snapshot;
   EXPECT_EQ(restored.q(s), QLearner(LearningConfig{}, 6).q(s));
+}
+
+TEST(QLearner, ReplayTrainsOnStoredTransitionsAfterTheOnlineStep) {
+  LearningConfig config;
+  config.replay = 3;
+  QLearner replaying(config, 9);
+  QLearner plain(online(), 9);
+  std::mt19937_64 rng(7);
+  const Eigen::VectorXd s = random_state(rng), s_next = random_state(rng);
+  // The first step's record is the paper's update either way; the replayed steps come after it.
+  const QUpdate a = replaying.update(s, 4, 0.25, s_next, std::nullopt);
+  const QUpdate b = plain.update(s, 4, 0.25, s_next, std::nullopt);
+  EXPECT_EQ(a.target, b.target);
+  EXPECT_EQ(replaying.replay().size(), 1);
+  EXPECT_EQ(plain.replay().size(), 0);
+  // With one stored transition, the three replays retrain on it: Q(s, 4) moves further.
+  EXPECT_GT(std::abs(replaying.q(s)[4] - a.q_before), std::abs(plain.q(s)[4] - b.q_before));
+}
+
+TEST(QLearner, ReplayLearnsAnEarlierTransitionThatOnlineUpdatesForget) {
+  // One bump-like transition (reward -1 in state A), then 300 transitions elsewhere (reward 0).
+  // Online learning drifts Q(A, 0) back toward the others; replay keeps it near its own target.
+  auto q_of_a = [](int replay) {
+    LearningConfig config;
+    config.replay = replay;
+    QLearner learner(config, 4);
+    std::mt19937_64 rng(8);
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(QLearner::kDefaultInputs);
+    a[1] = 1.0;  // bump front
+    for (int i = 0; i < 20; ++i) learner.update(a, 0, -1.0, a, std::nullopt);
+    for (int i = 0; i < 300; ++i) {
+      Eigen::VectorXd s = random_state(rng);
+      s[1] = 0.0;
+      learner.update(s, 0, 0.0, random_state(rng), std::nullopt);
+    }
+    return learner.q(a)[0];
+  };
+  EXPECT_LT(q_of_a(8), q_of_a(0) - 0.05);
+}
+
+TEST(ReplayBuffer, KeepsTheNewestTransitionsAndSamplesAllOfThem) {
+  ReplayBuffer buffer(2, 3, 1);
+  for (int i = 0; i < 5; ++i)
+    buffer.add(Eigen::Vector2d(i, 0), i, 0.1 * i, Eigen::Vector2d(0, i), i % 2 ? std::optional<double>(1.0) : std::nullopt);
+  ASSERT_EQ(buffer.size(), 3);
+  std::vector<int> actions;
+  for (int i = 0; i < 3; ++i) actions.push_back(buffer.action(i));
+  std::sort(actions.begin(), actions.end());
+  EXPECT_EQ(actions, (std::vector<int>{2, 3, 4}));  // 0 and 1, the oldest, were overwritten
+  for (int i = 0; i < 3; ++i) {
+    const int a = buffer.action(i);
+    EXPECT_EQ(buffer.state(i)[0], a);
+    EXPECT_EQ(buffer.next_state(i)[1], a);
+    EXPECT_DOUBLE_EQ(buffer.reward(i), 0.1 * a);
+    EXPECT_EQ(buffer.victim_target(i).has_value(), a % 2 == 1);
+  }
+  std::vector<int> seen(3, 0);
+  for (int k = 0; k < 300; ++k) ++seen[static_cast<std::size_t>(buffer.sample())];
+  for (int n : seen) EXPECT_GT(n, 60) << "uniform sampling: about 100 each";
+}
+
+TEST(ReplayBuffer, SaveAndRestoreContinueIdentically) {
+  ReplayBuffer a(2, 4, 3);
+  for (int i = 0; i < 6; ++i) a.add(Eigen::Vector2d(i, i), i, i, Eigen::Vector2d(i, -i), std::nullopt);
+  ReplayBuffer b(2, 4, 99);
+  b.restore(a.save());
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.sample(), b.sample());
+  a.add(Eigen::Vector2d(7, 7), 7, 7, Eigen::Vector2d(7, 7), 1.0);
+  b.add(Eigen::Vector2d(7, 7), 7, 7, Eigen::Vector2d(7, 7), 1.0);
+  EXPECT_EQ(a.save().actions, b.save().actions);
+  ReplayBuffer small(2, 2, 1);
+  EXPECT_THROW(small.restore(a.save()), Error);  // 4 transitions do not fit in 2
+  ReplayBuffer wide(3, 4, 1);
+  EXPECT_THROW(wide.restore(a.save()), Error);   // states of 2 inputs, not 3
 }
 
 }  // namespace

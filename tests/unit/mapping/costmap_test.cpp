@@ -131,6 +131,15 @@ TEST(Costmap, NanBeamIsSkipped) {
   EXPECT_EQ(map.known_cells(), 0);
 }
 
+TEST(Costmap, TooNearBeamNeitherClearsThroughItsObstacleNorMarksIt) {
+  Costmap map = small_map();
+  map.update({0.3, 0.3}, 0.0, beams({{0.0, 1.0f}}, 2.0));  // marks the cell at x = 1.3
+  const int known = map.known_cells();
+  map.update({0.3, 0.3}, 0.0, beams({{0.0, -std::numeric_limits<float>::infinity()}}, 2.0));
+  EXPECT_EQ(map.known_cells(), known);
+  expect_cells(map, {{0, 0}, {1, 0}}, {{2, 0}});
+}
+
 TEST(Costmap, LaterRayThroughAnEarlierMarkClearsIt) {
   Costmap map = small_map();
   map.update({0.25, 0.25}, 0.0, beams({{0.0, 1.0f}}, 5.0));  // hit at x = 1.25: cell 2

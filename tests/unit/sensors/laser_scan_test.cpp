@@ -59,6 +59,17 @@ TEST_F(ScanFixture, TakesTheNearestValidReturnOfTheBandAndIgnoresRowsOutsideIt) 
   EXPECT_TRUE(std::isinf(scan.ranges[0]) && scan.ranges[0] > 0);  // no valid value: +inf
 }
 
+TEST_F(ScanFixture, AColumnSeeingOnlyTheBlindZoneIsTooNear) {
+  RgbdFrame f = flat_frame(cam, kNaN);
+  const int u = geometry.column(320), w = geometry.column(100);
+  f.depth[static_cast<std::size_t>(238) * 640 + u] = -std::numeric_limits<float>::infinity();
+  f.depth[static_cast<std::size_t>(238) * 640 + w] = 0.3f;  // measured, but below range_min
+  geometry.from_depth(f, scan);
+  EXPECT_EQ(scan.ranges[320], -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(scan.ranges[100], -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(scan.ranges[0], std::numeric_limits<float>::infinity());  // nothing at all: no return
+}
+
 TEST_F(ScanFixture, ReturnsBeyondRangeMaxAreNoReturn) {
   geometry.from_depth(flat_frame(cam, 4.9f), scan);
   // At the image edge r = 4.9 / cos(28.5 deg) > 5 m: dropped; in the middle 4.9 m: kept.
@@ -75,6 +86,17 @@ TEST_F(ScanFixture, SectorsAverageFiniteRangesRightToLeftAndDefaultToRangeMax) {
   ASSERT_EQ(s.size(), 11u);
   EXPECT_DOUBLE_EQ(s[0], 1.0);    // rightmost sector
   EXPECT_DOUBLE_EQ(s[10], 5.0);   // leftmost: no returns -> range_max
+}
+
+TEST_F(ScanFixture, TooNearBeamsCountAsRangeMinInTheirSector) {
+  geometry.init(scan);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i)
+    scan.ranges[i] = scan.bearings[i] < 0 ? -std::numeric_limits<float>::infinity() : 1.0f;
+  scan.ranges.back() = std::numeric_limits<float>::infinity();  // a no-return beam: not counted
+  std::vector<double> s;
+  sector_means(scan, 11, s);
+  EXPECT_NEAR(s[0], config.range_min, 1e-9);  // a wall in the blind zone is near, not open space
+  EXPECT_DOUBLE_EQ(s[10], 1.0);
 }
 
 }  // namespace

@@ -1,0 +1,225 @@
+#include "engine/agents/frontier_policy.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "engine/core/error.h"
+
+namespace sar::agents {
+namespace {
+
+using mapping::Costmap;
+using mapping::Path;
+using mapping::PathPlanner;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kArrived = 0.25;   // m of path left: the robot stands on the goal
+constexpr double kProgress = 0.05;  // m: a path this much shorter than at the last step is progress
+
+/// The six turns of the RL agent's action set (DESIGN.md §6), by angle.
+constexpr std::array<std::pair<double, sim::Action>, 6> kTurns = {{
+    {-kPi / 3, sim::Action::R60},
+    {-kPi / 6, sim::Action::R30},
+    {-kPi / 12, sim::Action::R15},
+    {kPi / 12, sim::Action::L15},
+    {kPi / 6, sim::Action::L30},
+    {kPi / 3, sim::Action::L60},
+}};
+
+/// The turn whose angle is nearest to `angle`.
+sim::Action nearest_turn(double angle) {
+  auto best = kTurns[0];
+  for (const auto& t : kTurns)
+    if (std::abs(t.first - angle) < std::abs(best.first - angle)) best = t;
+  return best.second;
+}
+
+Eigen::Vector2d direction(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
+
+}  // namespace
+
+FrontierPolicy::FrontierPolicy(const Config& config)
+    : config_(config),
+      params_(config.frontier),
+      finder_(mapping::FrontierParams{config.frontier.min_cluster_size,
+                                      config.robot.radius + config.frontier.inflation_margin +
+                                          config.frontier.clearance_distance}) {}
+
+void FrontierPolicy::reset_episode() {
+  if (planner_) planner_->reset();
+  target_.reset();
+  path_.clear();
+  blacklist_.clear();
+  commit_forward_ = false;
+  done_ = false;
+}
+
+bool FrontierPolicy::blacklisted(const Eigen::Vector2i& goal) const {
+  const double r = params_.blacklist_radius / config_.mapping.resolution;
+  for (const Eigen::Vector2i& b : blacklist_)
+    if ((b - goal).cast<double>().norm() <= r) return true;
+  return false;
+}
+
+void FrontierPolicy::drop_target(bool blacklist) {
+  if (target_ && blacklist) blacklist_.push_back(target_->goal);
+  target_.reset();
+  commit_forward_ = false;
+}
+
+bool FrontierPolicy::select_target(const Costmap& map, const Eigen::Vector2i& robot,
+                                   const Pose2& pose) {
+  planner_->sweep(map, robot);
+  const double res = map.resolution();
+  double best_far = kInf, best_near = kInf;
+  Eigen::Vector2i far(-1, -1), near(-1, -1);
+  for (const mapping::Frontier& f : finder_.frontiers()) {
+    if (!f.has_goal || blacklisted(f.goal)) continue;
+    const double cost = planner_->cost_to(f.goal);
+    if (!std::isfinite(cost)) continue;  // not reachable now; maybe later
+    const double score = cost - params_.size_weight * f.size * res;
+    const bool is_near =
+        (map.cell_to_world(f.goal.x(), f.goal.y()) - pose.position()).norm() < kMinGoalDistance;
+    double& best = is_near ? best_near : best_far;
+    if (score < best) {
+      best = score;
+      (is_near ? near : far) = f.goal;
+    }
+  }
+  if (far.x() < 0 && near.x() < 0) return false;
+  target_ = Target{far.x() >= 0 ? far : near, kInf, 0, 0};
+  commit_forward_ = false;
+  return true;
+}
+
+void FrontierPolicy::mark_bumps(const Pose2& pose, const sim::Bumps& bumps) {
+  const double reach = config_.robot.radius + 0.5 * config_.mapping.resolution;
+  const std::pair<bool, double> arcs[3] = {
+      {bumps.left, kPi / 3}, {bumps.front, 0.0}, {bumps.right, -kPi / 3}};
+  for (const auto& [pressed, angle] : arcs) {
+    if (!pressed) continue;
+    const Eigen::Vector2d p = pose.position() + reach * direction(pose.yaw + angle);
+    if (const auto c = planner_->geometry().world_to_cell(p))
+      planner_->add_obstacle(c->x(), c->y());
+  }
+}
+
+bool FrontierPolicy::forward_clear(const Costmap& map, const Pose2& pose, double yaw) const {
+  const Eigen::Vector2d from = pose.position();
+  const auto cell = map.world_to_cell(from);
+  // Inside the inflated zone (after a bump) a move that gets no nearer to an obstacle is allowed.
+  const double here = cell ? planner_->clearance(cell->x(), cell->y()) : 0.0;
+  const double need = std::min(planner_->inflated_radius(), here - map.resolution());
+  return planner_->segment_clear(map, from, from + config_.sim.forward_distance * direction(yaw),
+                                 need, true);
+}
+
+sim::Action FrontierPolicy::steer(const Costmap& map, const Pose2& pose) {
+  const Eigen::Vector2d pos = pose.position();
+  if (commit_forward_) {
+    commit_forward_ = false;
+    if (forward_clear(map, pose, pose.yaw)) return sim::Action::Forward;
+  }
+  // The waypoint: the farthest path cell within the lookahead seen along a clear, known line.
+  const auto cell = map.world_to_cell(pos);
+  const double here = cell ? planner_->clearance(cell->x(), cell->y()) : 0.0;
+  const double need = std::min(planner_->inflated_radius(), here - map.resolution());
+  Eigen::Vector2d waypoint = map.cell_to_world(path_.back().x(), path_.back().y());
+  double arc = 0.0;
+  bool found = false;
+  for (std::size_t k = 1; k < path_.size(); ++k) {
+    arc += map.resolution() * (path_[k] - path_[k - 1]).cast<double>().norm();
+    if (arc > params_.lookahead && found) break;
+    const Eigen::Vector2d p = map.cell_to_world(path_[k].x(), path_[k].y());
+    if (!found || planner_->segment_clear(map, pos, p, need, false)) {
+      waypoint = p;
+      found = true;
+    }
+  }
+  const Eigen::Vector2d to = waypoint - pos;
+  const double error = wrap_angle(std::atan2(to.y(), to.x()) - pose.yaw);
+  if (std::abs(error) > params_.heading_tolerance) return nearest_turn(error);
+  if (forward_clear(map, pose, pose.yaw)) return sim::Action::Forward;
+  // Aligned, but forward would run into the inflated zone (the path bends just ahead): the turn
+  // nearest the waypoint after which forward is clear, then forward.
+  auto turns = kTurns;
+  std::sort(turns.begin(), turns.end(), [&](const auto& a, const auto& b) {
+    return std::abs(a.first - error) < std::abs(b.first - error);
+  });
+  for (const auto& [angle, action] : turns) {
+    if (forward_clear(map, pose, pose.yaw + angle)) {
+      commit_forward_ = true;
+      return action;
+    }
+  }
+  return error >= 0.0 ? sim::Action::L60 : sim::Action::R60;
+}
+
+Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/) {
+  if (!input.costmap)
+    throw Error("frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
+  const Costmap& map = *input.costmap;
+  if (!planner_ || !(planner_->geometry() == map.geometry())) {
+    const FrontierConfig& f = params_;
+    planner_.emplace(map.geometry(),
+                     mapping::PlannerParams{config_.robot.radius, f.inflation_margin,
+                                            f.clearance_distance, f.clearance_cost});
+  }
+  PathPlanner& planner = *planner_;
+  const Pose2& pose = input.obs.pose;
+  Choice choice;
+  choice.q = kNaN;
+  choice.victim_output = kNaN;
+  path_.clear();
+
+  if (input.obs.bumps.any()) {
+    mark_bumps(pose, input.obs.bumps);
+    if (target_) ++target_->bumps;
+    commit_forward_ = false;
+  }
+  planner.remember_obstacles(map);
+  const auto robot = map.world_to_cell(pose.position());
+  if (!robot) throw Error("frontier policy: the robot is off the map");
+  finder_.find(map, [&](int x, int y) { return planner.traversable(map, x, y); });
+
+  if (target_) {
+    if (!finder_.frontier_near(target_->goal, params_.target_radius))
+      drop_target(false);  // explored
+    else if (target_->bumps >= params_.bump_limit)
+      drop_target(true);
+  }
+  // Each failed try blacklists a target, so this ends within one try per frontier.
+  std::optional<Path> path;
+  while (!path) {
+    if (!target_ && !select_target(map, *robot, pose)) break;
+    path = planner.plan(map, *robot, target_->goal);
+    if (!path || path->length < kArrived) {
+      drop_target(true);  // unreachable, or reached and still a frontier
+      path.reset();
+      continue;
+    }
+    if (path->cost < target_->last_cost - kProgress) {
+      target_->stalled = 0;
+    } else if (++target_->stalled >= params_.no_progress_steps) {
+      drop_target(true);
+      path.reset();
+      continue;
+    }
+    target_->last_cost = path->cost;
+  }
+  if (!path) {
+    done_ = true;
+    choice.action = sim::Action::L60;  // nothing left: one last look
+  } else {
+    path_ = std::move(path->cells);
+    choice.action = steer(map, pose);
+  }
+  choice.output = static_cast<int>(choice.action);  // Forward, R60 ... L60 are outputs 0-6
+  return choice;
+}
+
+}  // namespace sar::agents

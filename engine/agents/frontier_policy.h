@@ -1,0 +1,95 @@
+#pragma once
+/// FrontierPolicy: the frontier exploration baseline (Yamauchi 1997, DESIGN.md §7), driven with
+/// the RL agent's own discrete actions so that step counts compare.
+///
+/// Every step, on the episode's costmap (PolicyInput::costmap) and pose:
+/// 1. Frontiers: Free cells 4-adjacent to Unknown, in 8-connected clusters of at least
+///    frontier.min_cluster_size cells, each with a traversable goal cell (mapping/frontier.h).
+/// 2. Target rule: keep the current target while a frontier cell lies within
+///    frontier.target_radius of its goal. Otherwise pick, by one Dijkstra sweep from the robot on
+///    the inflated map (mapping/path_planner.h), the cluster with the least
+///        path cost to its goal − frontier.size_weight × size × resolution
+///    among the reachable, non-blacklisted clusters whose goal lies farther than
+///    kMinGoalDistance from the robot (a frontier at the robot's feet lies in the Kinect's
+///    blind range and is seen on a later approach); only when no other is left is such a near
+///    one taken. With size_weight 0 (paper.yaml) the rule is "nearest by path cost".
+/// 3. A* to the target's goal every step (the map changes as the robot moves). The target is
+///    blacklisted — its goal, with frontier.blacklist_radius, is never chosen again this episode —
+///    when no path is left, when frontier.no_progress_steps steps in a row do not shorten the
+///    path, when frontier.bump_limit bumps happen on the way, or when the robot stands on it and
+///    it is still a frontier.
+/// 4. Following: the waypoint is the farthest path cell within frontier.lookahead of path length
+///    that the robot sees in a straight, clear line. A heading error above
+///    frontier.heading_tolerance turns by the nearest of ±π/12, ±π/6, ±π/3; otherwise Forward
+///    (0.5 m) when that stretch keeps clear of obstacles, else the turn nearest the waypoint
+///    after which it does.
+/// 5. done() turns true on the step that finds no target left; that step turns in place (a last
+///    look, L60) and the episode loop stops.
+///
+/// A bumper press also makes the cells just beyond the pressed arc obstacles for the planner.
+/// The policy never writes the costmap: unknown space stays unknown.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/agents/policy.h"
+#include "engine/config/config.h"
+#include "engine/mapping/frontier.h"
+#include "engine/mapping/path_planner.h"
+
+namespace sar::agents {
+
+/// The frontier explorer. One per episode runner; it builds its planner on the first map it sees.
+class FrontierPolicy : public Policy {
+ public:
+  /// A goal nearer than this (m) to the robot is taken only when no other target is left.
+  static constexpr double kMinGoalDistance = 0.6;
+
+  /// Reads config.frontier, the robot radius and the forward distance.
+  explicit FrontierPolicy(const Config& config);
+
+  const char* name() const override { return "frontier"; }
+  /// Needs input.costmap; throws sar::Error without it.
+  Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
+  void reset_episode() override;
+  bool done() const override { return done_; }
+
+  /// The frontier being explored.
+  struct Target {
+    Eigen::Vector2i goal{-1, -1};  ///< goal cell
+    double last_cost = 0.0;        ///< path cost at the previous step
+    int stalled = 0;               ///< steps in a row without progress
+    int bumps = 0;                 ///< bumps while pursuing it
+  };
+
+  /// The current target, if any.
+  const std::optional<Target>& target() const { return target_; }
+  /// The path followed this step (empty when none).
+  const std::vector<Eigen::Vector2i>& path() const { return path_; }
+  /// Goals of blacklisted frontiers, in order.
+  const std::vector<Eigen::Vector2i>& blacklist() const { return blacklist_; }
+  /// The frontier search of this step.
+  const mapping::FrontierFinder& frontiers() const { return finder_; }
+
+ private:
+  bool blacklisted(const Eigen::Vector2i& goal) const;
+  void drop_target(bool blacklist);
+  bool select_target(const mapping::Costmap& map, const Eigen::Vector2i& robot, const Pose2& pose);
+  void mark_bumps(const Pose2& pose, const sim::Bumps& bumps);
+  sim::Action steer(const mapping::Costmap& map, const Pose2& pose);
+  bool forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw) const;
+
+  Config config_;
+  FrontierConfig params_;
+  mapping::FrontierFinder finder_;
+  std::optional<mapping::PathPlanner> planner_;
+  std::optional<Target> target_;
+  std::vector<Eigen::Vector2i> path_;
+  std::vector<Eigen::Vector2i> blacklist_;
+  bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
+  bool done_ = false;
+};
+
+}  // namespace sar::agents

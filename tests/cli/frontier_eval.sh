@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# sar eval --policy frontier: needs no checkpoint, explores the paper's room to completion in
+# geometric mode within the 1000-step budget, writes its per-step CSV and a JSON summary.
+set -euo pipefail
+sar=$1; dir=$2
+rm -rf "$dir"; mkdir -p "$dir"
+"$sar" eval --policy frontier --sensors geometric --max-steps 1000 --seed 1 --out "$dir/f.csv" --json \
+  2>"$dir/stderr.txt" >"$dir/summary.json"
+grep -q 'warning' "$dir/stderr.txt" && { echo "unexpected warning: $(cat "$dir/stderr.txt")"; exit 1; }
+head -1 "$dir/f.csv" | grep -q '^step,episode,action,'
+rows=$(($(wc -l < "$dir/f.csv") - 1))
+grep -q "\"steps\": $rows," "$dir/summary.json" || { echo "CSV rows $rows vs summary: $(cat "$dir/summary.json")"; exit 1; }
+grep -q '"policy": "frontier"' "$dir/summary.json"
+grep -q '"learning_during_eval": false' "$dir/summary.json"
+grep -Eq '"steps_to_explore": [0-9]+' "$dir/summary.json" || { echo "never explored: $(cat "$dir/summary.json")"; exit 1; }
+cut -d, -f3 "$dir/f.csv" | tail -n +2 | grep -Evq '^(F|L15|L30|L60|R15|R30|R60)$' && { echo "an action outside the RL set"; exit 1; }
+ls "$dir" | grep -q '\.tmp\.' && { echo "temporary files left behind"; exit 1; }
+echo ok

@@ -1,0 +1,195 @@
+// The frontier agent: it explores the paper's room and the two-room world to completion in
+// geometric mode within the evaluation budget, with the RL agent's actions, and stops when done.
+#include "engine/agents/frontier_policy.h"
+
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/config/config.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/sensors/geometric_sensors.h"
+#include "engine/world/world_loader.h"
+#include "tests/support/error_message.h"
+
+namespace sar::agents {
+namespace {
+
+/// What one evaluation episode of the frontier agent did.
+struct Episode {
+  long explored_at = -1;  ///< step at which coverage reached episode.coverage_complete
+  long steps = 0;         ///< steps taken
+  bool done = false;      ///< the agent reported no frontier left
+  int bumped_steps = 0;
+  double coverage = 0.0;
+  int blacklisted = 0;
+};
+
+world::World load(const std::string& name) {
+  return world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/" + name);
+}
+
+/// One episode in geometric mode, stopped like `sar eval` (done, or the step budget).
+Episode explore(const world::World& w, const Config& config, std::uint64_t seed) {
+  FrontierPolicy policy(config);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                    seed);
+  experiment::EpisodeRunner runner(w, config, sensors, policy, seed);
+  runner.reset_episode();
+  Episode run;
+  for (long step = 1; step <= config.episode.eval_max_steps; ++step) {
+    const experiment::StepRecord r = runner.step(step, config.learning.tau_min);
+    run.steps = step;
+    if (r.bumps.any()) ++run.bumped_steps;
+    if (run.explored_at < 0 && r.exploration_complete) run.explored_at = step;
+    if (policy.done()) {
+      run.done = true;
+      break;
+    }
+  }
+  run.coverage = runner.coverage();
+  run.blacklisted = static_cast<int>(policy.blacklist().size());
+  return run;
+}
+
+void expect_complete(const std::string& world_name, const Config& config, std::uint64_t seed) {
+  const world::World w = load(world_name);
+  const Episode run = explore(w, config, seed);
+  std::printf(
+      "[ frontier ] %s seed %llu noise %d: explored at %ld, %ld steps, done %d, coverage %.4f, "
+      "bumped steps %d, blacklisted %d\n",
+      world_name.c_str(), static_cast<unsigned long long>(seed), config.kinect.noise ? 1 : 0,
+      run.explored_at, run.steps, run.done ? 1 : 0, run.coverage, run.bumped_steps,
+      run.blacklisted);
+  EXPECT_GT(run.explored_at, 0) << world_name << " seed " << seed << ": coverage only "
+                                << run.coverage;
+  EXPECT_LE(run.explored_at, config.episode.eval_max_steps);
+  EXPECT_GE(run.coverage, config.episode.coverage_complete);
+}
+
+TEST(FrontierPolicy, ExploresThePaperRoomToCompletion) {
+  expect_complete("paper_room.yaml", Config{}, 1);
+}
+
+TEST(FrontierPolicy, ExploresTheTwoRoomWorldToCompletion) {
+  expect_complete("two_rooms.yaml", Config{}, 1);
+}
+
+TEST(FrontierPolicy, ExploresBothWorldsWithNoisyDepthForSeveralSeeds) {
+  Config config;
+  config.kinect.noise = true;  // the seed drives the depth noise: each seed is another run
+  for (std::uint64_t seed : {1, 2, 3}) {
+    expect_complete("paper_room.yaml", config, seed);
+    expect_complete("two_rooms.yaml", config, seed);
+  }
+}
+
+TEST(FrontierPolicy, StopsWhenNoFrontierIsLeft) {
+  const world::World w = load("paper_room.yaml");
+  Config config;
+  config.episode.eval_max_steps = 3000;
+  const Episode run = explore(w, config, 1);
+  EXPECT_TRUE(run.done) << "still exploring after " << run.steps << " steps";
+  EXPECT_GT(run.explored_at, 0);
+  EXPECT_LE(run.explored_at, run.steps);
+}
+
+TEST(FrontierPolicy, SameSeedGivesTheSameRun) {
+  const world::World w = load("two_rooms.yaml");
+  Config config;
+  config.kinect.noise = true;
+  config.episode.eval_max_steps = 120;
+  const Episode a = explore(w, config, 7), b = explore(w, config, 7);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.coverage, b.coverage);
+  EXPECT_EQ(a.bumped_steps, b.bumped_steps);
+}
+
+/// A 4 x 4 m map of 0.05 m cells over [0, 4]^2: Free where x < free_to (m), Unknown beyond.
+mapping::Costmap half_known_map(double free_to) {
+  mapping::Costmap map(Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(4.0, 4.0)),
+                       0.05);
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x)
+      if (map.cell_to_world(x, y).x() < free_to) map.set(x, y, mapping::Costmap::kFree);
+  return map;
+}
+
+/// The policy's choice at pose on map.
+Choice choose_on(FrontierPolicy& policy, const mapping::Costmap& map, const Pose2& pose) {
+  experiment::Observation obs;
+  obs.pose = pose;
+  const Eigen::VectorXd state = Eigen::VectorXd::Zero(44);
+  std::mt19937_64 rng(1);
+  return policy.choose(PolicyInput{state, obs, 0.01, &map}, rng);
+}
+
+TEST(FrontierPolicy, TurnsTowardAFrontierBehindItAndDrivesAtOneAhead) {
+  const mapping::Costmap map = half_known_map(3.0);  // the frontier runs along x = 3 m
+  FrontierPolicy policy{Config{}};
+  EXPECT_EQ(choose_on(policy, map, {1.0, 2.0, 0.0}).action, sim::Action::Forward);
+  ASSERT_TRUE(policy.target());
+  EXPECT_GT(map.cell_to_world(policy.target()->goal.x(), policy.target()->goal.y()).x(), 2.9);
+  policy.reset_episode();
+  const sim::Action back = choose_on(policy, map, {1.0, 2.0, kPi}).action;
+  EXPECT_TRUE(back == sim::Action::L60 || back == sim::Action::R60) << sim::action_name(back);
+  policy.reset_episode();
+  EXPECT_EQ(choose_on(policy, map, {1.0, 2.0, 0.5}).action, sim::Action::R30)
+      << "nearest turn to -0.5 rad";
+  EXPECT_FALSE(policy.done());
+}
+
+TEST(FrontierPolicy, IsDoneWhenTheOnlyFrontierLiesBehindAWall) {
+  mapping::Costmap map = half_known_map(3.0);
+  for (int y = 0; y < map.height(); ++y)
+    map.set(40, y, mapping::Costmap::kLethal);  // a wall at x = 2 m
+  FrontierPolicy policy{Config{}};
+  const Choice c = choose_on(policy, map, {1.0, 2.0, 0.0});
+  EXPECT_TRUE(policy.done());
+  EXPECT_EQ(c.action, sim::Action::L60) << "a last look";
+  EXPECT_TRUE(policy.path().empty());
+  policy.reset_episode();
+  EXPECT_FALSE(policy.done());
+}
+
+TEST(FrontierPolicy, IsDoneOnAFullyKnownMap) {
+  const mapping::Costmap map = half_known_map(5.0);
+  FrontierPolicy policy{Config{}};
+  choose_on(policy, map, {1.0, 2.0, 0.0});
+  EXPECT_TRUE(policy.done());
+}
+
+TEST(FrontierPolicy, NeedsTheCostmap) {
+  const world::World w = load("paper_room.yaml");
+  const Config config;
+  FrontierPolicy policy(config);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
+  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
+  runner.reset_episode();
+  std::mt19937_64 rng(1);
+  const PolicyInput input{runner.state(), runner.observation(), 0.01};
+  EXPECT_EQ(test::error_message_of([&] { policy.choose(input, rng); }, "no costmap"),
+            "frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
+}
+
+TEST(FrontierPolicy, UsesOnlyTheRlAgentsMotionActions) {
+  const world::World w = load("paper_room.yaml");
+  const Config config;
+  FrontierPolicy policy(config);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
+  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
+  runner.reset_episode();
+  int forwards = 0, turns = 0;
+  for (long step = 1; step <= 60; ++step) {
+    const sim::Action a = runner.step(step, 0.01).action;
+    EXPECT_NE(a, sim::Action::L90);
+    EXPECT_NE(a, sim::Action::R90);
+    (a == sim::Action::Forward ? forwards : turns)++;
+  }
+  EXPECT_GT(forwards, 0);
+  EXPECT_GT(turns, 0);
+}
+
+}  // namespace
+}  // namespace sar::agents
