@@ -43,7 +43,7 @@ learning:                     # Q-learning with a neural network (paper §II, §
   tau_min: 0.01               # ... at the end of training and in evaluation (paper §IV.II)
   forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (DESIGN.md §6)
   replay: 8                   # NOT the paper's: after each online update, 8 more on transitions drawn from a
-                              #   replay buffer (Lin 1992). 0 = the paper's update; it learns to spin in place
+                              #   replay buffer (Lin 1992); 0 = the paper's update, which learns to spin in place
   replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
 
@@ -74,8 +74,8 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
   bump: -1.0                  # collision: a bumper pressed during the step
   proximity_distance: 1.0     # m: forward with the nearest sector mean closer than this is penalised ...
   proximity_penalty: -0.5     # ... by this much at 0 m, linearly less up to proximity_distance
-  forward: 0.2                # forward otherwise: small positive, so the policy does not just spin (0.05: it
-                              #   still spins in 2 of 10 seeds; README "Learning" has the measurements)
+  forward: 0.2                # forward otherwise: small positive, so the policy does not just spin (with 0.05
+                              #   3 of 10 seeds stall; README "Where the learning stands" has the numbers)
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
 
