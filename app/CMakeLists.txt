@@ -1,7 +1,18 @@
 # The `sar` executable: CLI subcommands (app/cli) and, later, the ImGui trainer (app/gui).
 file(GLOB_RECURSE SAR_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER SAR_APP_SOURCES EXCLUDE REGEX "/app/report/")
+
+# sar_report: CPU figures (line plots with quartile bands) written as PNG; no GL, no window.
+# Text comes from stb_truetype (header-only use of Debian's libstb-dev) and DejaVu Sans.
+file(GLOB SAR_REPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp")
+find_path(SAR_STB_INCLUDE_DIR stb/stb_truetype.h REQUIRED)
+add_library(sar_report STATIC ${SAR_REPORT_SOURCES})
+add_library(sar::report ALIAS sar_report)
+target_include_directories(sar_report SYSTEM PRIVATE "${SAR_STB_INCLUDE_DIR}")
+target_link_libraries(sar_report PUBLIC sar::render)
+sar_warnings(sar_report)
 
 add_executable(sar ${SAR_APP_SOURCES})
-target_link_libraries(sar PRIVATE sar::render sar::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(sar PRIVATE sar::report sar::render sar::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 sar_warnings(sar)
 set_target_properties(sar PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

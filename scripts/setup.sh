@@ -5,13 +5,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # Build tools, libraries (-dev) and the run-time pieces: Mesa's llvmpipe behind GLVND's libGL /
-# libEGL for headless rendering, Xvfb + xdotool (+ xauth for xvfb-run) for the windowed GUI tests.
+# libEGL for headless rendering, Xvfb + xdotool (+ xauth for xvfb-run) for the windowed GUI tests,
+# DejaVu Sans for the text of the report figures (app/report).
 packages=(
   g++ cmake make pkg-config
   libsimbody-dev libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev libpng-dev
   libgl-dev libegl-dev libopengl-dev libglfw3-dev libimgui-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri
+  fonts-dejavu-core
   xvfb xauth xdotool
 )
 

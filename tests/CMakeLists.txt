@@ -3,7 +3,7 @@
 include(GoogleTest)
 
 file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
-list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/render/")
+list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report)/")
 file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/unit/render/*_test.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/screenshot/*_test.cpp"
@@ -37,6 +37,15 @@ add_dependencies(sar_gl_tests sar)
 sar_warnings(sar_gl_tests)
 sar_no_ndebug(sar_gl_tests)
 gtest_discover_tests(sar_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+# The figure library (app/report) renders on the CPU; its tests need neither GL nor Simbody.
+file(GLOB_RECURSE SAR_REPORT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/report/*_test.cpp")
+add_executable(sar_report_tests ${SAR_REPORT_TEST_SOURCES})
+target_link_libraries(sar_report_tests PRIVATE sar::report GTest::gtest_main)
+target_compile_definitions(sar_report_tests PRIVATE SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+sar_warnings(sar_report_tests)
+sar_no_ndebug(sar_report_tests)
+gtest_discover_tests(sar_report_tests DISCOVERY_TIMEOUT 60)
 
 # The layering guard itself: a file that includes a GL header must not compile with engine's flags.
 add_test(NAME Build.EngineRefusesGraphicsHeaders
@@ -85,5 +94,11 @@ set_tests_properties(Cli.EvalRejectsATabularCheckpointForRl PROPERTIES DEPENDS C
 add_test(NAME Cli.FrontierEvalExploresAndWritesTheCsv
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/frontier_eval.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/frontier)
 sar_cli_test(FrontierEvalTakesNoCheckpoint 2 "^error: --load: the frontier agent takes no checkpoint" eval --policy frontier --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt --sensors geometric)
+add_test(NAME Cli.ExperimentPaperRunsEndToEnd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_paper.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/experiment)
+sar_cli_test(ExperimentNeedsOut 2 "^error: .*--out is required" experiment paper --seeds 1)
+sar_cli_test(ExperimentRejectsZeroSeeds 2 "^error: --seeds: .*0" experiment paper --seeds 0 --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentRejectsAnUnknownSensor 2 "^error: --sensors: fast not in" experiment paper --sensors fast --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentRunRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" experiment run --arm rl-7 --sensors geometric --out ${SAR_CLI_OUT}/x.json)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
 sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rendered" train --steps 2 --frames ${SAR_CLI_OUT}/f --sensors geometric)

@@ -17,5 +17,7 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 /// sar demo
 void add_demo_command(CLI::App& app);
+/// sar experiment paper (and its internal worker, sar experiment run)
+void add_experiment_command(CLI::App& app);
 
 }  // namespace sar::cli

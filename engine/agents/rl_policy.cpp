@@ -39,6 +39,7 @@ void RlPolicy::learn(const Transition& t) {
 }
 
 bool RlPolicy::confirms_victim(const Eigen::VectorXd& state) {
+  if (fixed_tau_) return true;
   return learner_.victim_here(learner_.q(state));
 }
 

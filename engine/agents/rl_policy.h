@@ -21,6 +21,8 @@ class RlPolicy : public Policy {
   const char* name() const override { return name_; }
   Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
   void learn(const Transition& t) override;
+  /// The agent's victim output above 0.5. The random walk (a fixed τ) is a baseline: it counts
+  /// the detection itself (DESIGN.md §7), whatever its untrained victim output says.
   bool confirms_victim(const Eigen::VectorXd& state) override;
 
  private:

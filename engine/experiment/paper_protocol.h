@@ -1,0 +1,63 @@
+#pragma once
+/// The paper's experiment protocol (§IV.III, DESIGN.md §7) for one run: an arm (an RL agent
+/// trained for N steps, the random walk, the frontier baseline) evaluated for one episode from
+/// the start pose, with the per-step curves the figures need.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/config/config.h"
+#include "engine/core/pose2.h"
+#include "engine/mapping/costmap.h"
+#include "engine/sensors/sensor_frame.h"
+#include "engine/world/world.h"
+
+namespace sar::experiment {
+
+/// One arm of the comparison.
+struct Arm {
+  std::string name;      ///< "rl-250", "rl-500", "rl-1000", "random", "frontier"
+  std::string policy;    ///< "rl", "random" or "frontier"
+  long train_steps = 0;  ///< training steps before the evaluation (rl only)
+};
+
+/// The paper's arms: RL after 250, 500 and 1000 training steps, the random walk, and the
+/// frontier baseline the paper could not run.
+std::vector<Arm> paper_arms();
+/// The arm called name; throws sar::Error listing the known names.
+Arm arm_named(const std::string& name);
+
+/// What one evaluation episode did.
+struct RunResult {
+  std::string arm;
+  std::uint64_t seed = 0;
+  long train_steps = 0;
+  long steps = 0;             ///< evaluation steps taken (it stops early once both goals are met)
+  long steps_to_explore = -1; ///< first step with coverage >= episode.coverage_complete, -1 never
+  long steps_to_victims = -1; ///< first step with every valid pair discovered, -1 never
+  double coverage = 0.0;      ///< at the end
+  int victims = 0;            ///< valid pairs discovered
+  int valid_pairs = 0;
+  int bumped_steps = 0;
+  bool learning_during_eval = false;
+  std::vector<double> coverage_curve;  ///< after each evaluation step (steps entries)
+  std::vector<int> victims_curve;      ///< after each evaluation step
+  std::vector<Pose2> trail;            ///< the start pose, then the pose after each step
+  mapping::Costmap costmap;            ///< the map at the end of the evaluation
+};
+
+/// Progress: (steps done, steps in the whole run) — training and evaluation together.
+using RunProgress = std::function<void(long done, long total)>;
+
+/// Trains (rl arms: train_steps steps from the start pose, τ decaying τ_max → τ_min over them,
+/// a new episode whenever exploration completes) and then evaluates one episode of at most
+/// max_steps steps from the start pose: τ = τ_min for rl, 1 for the random walk; learning goes
+/// on during it when config.episode.learn_during_eval says so (never for the frontier agent).
+/// The episode ends early when exploration is complete and every valid pair is discovered, or
+/// when the frontier agent has no frontier left. The sensors must belong to world.
+RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
+                  const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress = {});
+
+}  // namespace sar::experiment
