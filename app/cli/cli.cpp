@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "engine/core/error.h"
 
 namespace sar::cli {
@@ -39,6 +40,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp&) {
     std::cout << app.help("", CLI::AppFormatMode::All);
     return 0;
+  } catch (const ExitStatus& e) {
+    return e.status;
   } catch (const CLI::CallForVersion&) {
     std::cout << app.version() << "\n";
     return 0;

@@ -1,10 +1,13 @@
 // sar train: Q-learning in the world for N steps, with a per-step CSV, checkpoints and resume.
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/learning_run.h"
 #include "app/cli/progress.h"
 #include "app/cli/sensing.h"
@@ -46,7 +49,19 @@ void save(const std::string& path, const Scene& scene, Agent& agent, std::mt1993
   learning::save_checkpoint(path, experiment::make_checkpoint(scene.config, agent.state(rng), schedule, step, episode));
 }
 
-void run_train(const TrainOptions& o) {
+/// Stops the run before a non-finite number reaches the network's checkpoint (STYLE.md habit 10).
+void check_finite(const experiment::StepRecord& r, const Agent& agent, const std::string& save) {
+  const char* what = !std::isfinite(r.reward.total()) ? "the reward"
+                     : (agent.network && !std::isfinite(r.q)) ? "the chosen Q-value"
+                     : (agent.network && !agent.network->network().parameters().allFinite()) ? "a network weight"
+                                                                                             : nullptr;
+  if (what == nullptr) return;
+  throw RuntimeFailure("step " + std::to_string(r.step) + ": " + what +
+                       " is not a finite number; training stopped" +
+                       (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
+}
+
+int run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
   for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
   if (!o.frames.empty()) ensure_dir(o.frames);
@@ -72,8 +87,12 @@ void run_train(const TrainOptions& o) {
   runner.reset_episode();
   Progress progress("train", o.steps);
   int completed = 0;
-  for (long step = first; step <= o.steps; ++step) {
+  const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, save, exit
+  long last = first - 1;
+  for (long step = first; step <= o.steps && !InterruptGuard::requested(); ++step) {
     const experiment::StepRecord r = runner.step(step, schedule.at(step - 1));
+    check_finite(r, agent, o.save);
+    last = step;
     if (csv) csv->write(r);
     if (!o.frames.empty() && step % o.every == 0) save_frames(o.frames, step, stack);
     if (r.exploration_complete) {
@@ -89,10 +108,17 @@ void run_train(const TrainOptions& o) {
   }
   progress.finish();
   if (csv) csv->close();
-  if (!o.save.empty()) save(o.save, scene, agent, runner.rng(), schedule, o.steps, runner.episode());
+  if (!o.save.empty()) save(o.save, scene, agent, runner.rng(), schedule, last, runner.episode());
+  if (const int sig = InterruptGuard::requested()) {
+    std::fprintf(stderr, "interrupted (%s) after step %ld%s%s; continue with --resume\n",
+                 sig == SIGINT ? "SIGINT" : "SIGTERM", last, o.save.empty() ? "" : ", checkpoint saved to ",
+                 o.save.c_str());
+    return InterruptGuard::exit_status();
+  }
   std::fprintf(stderr, "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s\n",
                o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
                o.save.empty() ? "" : "; saved ", o.save.c_str());
+  return 0;
 }
 
 }  // namespace
@@ -115,7 +141,7 @@ void add_train_command(CLI::App& app) {
     if (o->checkpoint_every > 0 && o->save.empty()) throw Error("--checkpoint-every: needs --save CKPT");
     if (!o->frames.empty() && o->sim.sensors != "rendered")
       throw Error("--frames: needs --sensors rendered (the geometric backend draws no images)");
-    run_train(*o);
+    if (const int status = run_train(*o); status != 0) throw ExitStatus{status};
   });
 }
 
