@@ -13,9 +13,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SAR_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
+option(SAR_SANITIZE "Build everything with AddressSanitizer + UBSan (the asan preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SarTargets)
+if(SAR_SANITIZE)
+  sar_sanitize_everything()
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Simbody REQUIRED CONFIG)

@@ -1,4 +1,4 @@
-# The `sar` executable: CLI subcommands (app/cli) and, later, the ImGui trainer (app/gui).
+# The `sar` executable: CLI subcommands (app/cli) and the Dear ImGui trainer (app/gui).
 file(GLOB_RECURSE SAR_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(FILTER SAR_APP_SOURCES EXCLUDE REGEX "/app/report/")
 
@@ -13,6 +13,11 @@ target_link_libraries(sar_report PUBLIC sar::render)
 sar_warnings(sar_report)
 
 add_executable(sar ${SAR_APP_SOURCES})
-target_link_libraries(sar PRIVATE sar::report sar::render sar::engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Debian's libimgui-dev ships the core and its GLFW / OpenGL3 backends in one static library;
+# the OpenGL3 backend loads libGL.so.1 itself at run time (DESIGN.md §5b).
+target_link_libraries(sar PRIVATE sar::report sar::render sar::engine CLI11::CLI11 nlohmann_json::nlohmann_json
+                                  PkgConfig::IMGUI glfw OpenGL::OpenGL Threads::Threads ${CMAKE_DL_LIBS})
 sar_warnings(sar)
+# `sar bench` reports the build it measured.
+target_compile_definitions(sar PRIVATE SAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 set_target_properties(sar PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

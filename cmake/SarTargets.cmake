@@ -27,3 +27,12 @@ endfunction()
 function(sar_simbody_sources)
   set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "-std=c++17")
 endfunction()
+
+# SAR_SANITIZE: every target of this directory and below compiles and links with ASan + UBSan, and
+# any undefined behaviour aborts (scripts/check_sanitizers.sh). Simbody, yaml-cpp, OpenCV and
+# apriltag stay uninstrumented shared libraries: ASan still sees their heap through malloc.
+function(sar_sanitize_everything)
+  set(flags -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${flags})
+  add_link_options(${flags})
+endfunction()

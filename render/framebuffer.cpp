@@ -1,5 +1,6 @@
 #include "render/framebuffer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -77,12 +78,37 @@ void Framebuffer::read(GLenum attachment, GLenum format, GLenum type, int channe
     std::memcpy(dst + row * y, scratch_.data() + row * (height_ - 1 - y), row);
 }
 
+void Framebuffer::read_depth_rows(std::vector<float>& out, int first_row, int rows) {
+  first_row = std::clamp(first_row, 0, height_);
+  rows = std::clamp(rows, 0, height_ - first_row);
+  out.resize(static_cast<std::size_t>(width_) * height_);
+  if (rows == 0) return;
+  const std::size_t row = static_cast<std::size_t>(width_) * sizeof(float);
+  scratch_.resize(row * rows);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Image row v is GL row height - 1 - v: the band starts at GL row height - first_row - rows.
+  glReadPixels(0, height_ - first_row - rows, width_, rows, GL_RED, GL_FLOAT, scratch_.data());
+  auto* dst = reinterpret_cast<std::uint8_t*>(out.data());
+  for (int y = 0; y < rows; ++y)
+    std::memcpy(dst + row * static_cast<std::size_t>(first_row + y), scratch_.data() + row * (rows - 1 - y), row);
+}
+
 void Framebuffer::read_rgb(std::vector<std::uint8_t>& out) {
   read(GL_COLOR_ATTACHMENT0, GL_RGB, GL_UNSIGNED_BYTE, 3, out);
 }
 void Framebuffer::read_rgba(std::vector<std::uint8_t>& out) {
   read(GL_COLOR_ATTACHMENT0, GL_RGBA, GL_UNSIGNED_BYTE, 4, out);
 }
+void Framebuffer::read_rgba_bottom_up(std::vector<std::uint8_t>& out) {
+  out.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+}
+
 void Framebuffer::read_depth(std::vector<float>& out) {
   read(GL_COLOR_ATTACHMENT1, GL_RED, GL_FLOAT, 1, out);
 }

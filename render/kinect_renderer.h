@@ -17,17 +17,41 @@ class KinectRenderer : public sensors::RgbdSource {
   /// Uses `scene` (not owned; must outlive this) and renders at the camera's resolution.
   KinectRenderer(const SceneRenderer& scene, const sensors::CameraModel& camera);
 
-  /// RGB (sRGB, top row first) and depth in metres, -inf nearer than depth_min, NaN
-  /// beyond depth_max or where nothing was drawn.
+  /// RGB (sRGB, top row first), its grey image, and depth in metres, -inf nearer than
+  /// depth_min, NaN beyond depth_max or where nothing was drawn.
   void capture(const Pose2& base, sensors::RgbdFrame& frame) override;
+  /// What the rendered sensors read: the grey image and only depth rows [first_row, first_row +
+  /// rows). rgb and the other depth rows wait for complete().
+  void capture_depth_rows(const Pose2& base, sensors::RgbdFrame& frame, int first_row, int rows) override;
+  /// Fills rgb and the rest of depth of a frame from the last capture_depth_rows(), which the
+  /// framebuffer still holds; false for any other frame.
+  bool complete(sensors::RgbdFrame& frame) override;
+  /// Draws the frame and flushes, so llvmpipe's threads render it while the caller goes on.
+  void begin(const Pose2& base) override;
+  /// Waits for the frame begun last and reads back what capture_depth_rows() reads.
+  void finish_depth_rows(sensors::RgbdFrame& frame, int first_row, int rows) override;
 
   /// The camera it renders for.
   const sensors::CameraModel& camera() const { return camera_; }
 
  private:
+  /// Draws the Kinect's view of a base at `base` into target_.
+  void draw(const Pose2& base);
+  /// Reads target_'s RGBA back into rgba_ and sizes frame.
+  void read_color(sensors::RgbdFrame& frame);
+  /// frame.rgb from rgba_, flipped to top row first.
+  void to_rgb(sensors::RgbdFrame& frame) const;
+  /// frame.grey from rgba_, flipped to top row first.
+  void to_grey(sensors::RgbdFrame& frame) const;
+  /// Converts depth rows [first_row, first_row + rows) from linear depth to the Kinect's.
+  void to_kinect_depth(sensors::RgbdFrame& frame, int first_row, int rows) const;
+
   const SceneRenderer& scene_;
   sensors::CameraModel camera_;
   Framebuffer target_;
+  std::vector<std::uint8_t> rgba_;  ///< the last frame's colour as read back, bottom row first
+  std::uint64_t serial_ = 0;  ///< draws so far: the framebuffer holds draw number serial_
+  bool rows_only_ = false;    ///< draw serial_ was read back only in part
 };
 
 }  // namespace sar::render

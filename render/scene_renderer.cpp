@@ -12,15 +12,21 @@ namespace {
 const Eigen::Vector3f kFloorColor{0.50f, 0.52f, 0.54f};
 const Eigen::Vector3f kTagPaper{1.0f, 1.0f, 1.0f};
 
-void add_world(MeshBuilder& mb, const world::World& w) {
+void add_floor(MeshBuilder& mb, const world::World& w) {
   const Eigen::Vector2d lo = w.bounds.min(), hi = w.bounds.max();
   mb.quad({Eigen::Vector3d(lo.x(), hi.y(), 0), Eigen::Vector3d(hi.x(), hi.y(), 0),
            Eigen::Vector3d(hi.x(), lo.y(), 0), Eigen::Vector3d(lo.x(), lo.y(), 0)},
           kFloorColor, MeshBuilder::kFloor);
+}
+
+void add_obstacles(MeshBuilder& mb, const world::World& w) {
   for (const auto& o : w.obstacles) {
     mb.box(Eigen::Vector3d(o.center.x(), o.center.y(), 0.5 * o.height),
            Eigen::Vector3d(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * o.height), o.yaw, o.color);
   }
+}
+
+void add_tags(MeshBuilder& mb, const world::World& w) {
   for (std::size_t i = 0; i < w.tags.size(); ++i)
     mb.quad(w.tags[i].corners(), kTagPaper, static_cast<float>(i));
 }
@@ -80,10 +86,17 @@ void SceneRenderer::destroy(Mesh& m) {
 
 SceneRenderer::SceneRenderer(const world::World& world, const RobotConfig& robot,
                              const sensors::CameraModel& camera)
-    : world_(world), program_("scene.vert", "scene.frag") {
-  MeshBuilder wb;
-  add_world(wb, world);
-  world_mesh_ = upload(wb.vertices());
+    : world_(world),
+      flat_program_("scene.vert", "scene.frag", "#define SURFACE 1\n"),
+      floor_program_("scene.vert", "scene.frag", "#define SURFACE 2\n"),
+      tag_program_("scene.vert", "scene.frag", "#define SURFACE 3\n") {
+  MeshBuilder floor, obstacles, tags;
+  add_floor(floor, world);
+  add_obstacles(obstacles, world);
+  add_tags(tags, world);
+  floor_mesh_ = upload(floor.vertices());
+  obstacle_mesh_ = upload(obstacles.vertices());
+  tag_mesh_ = upload(tags.vertices());
   MeshBuilder rb;
   add_robot(rb, robot, camera);
   robot_mesh_ = upload(rb.vertices());
@@ -109,36 +122,61 @@ SceneRenderer::SceneRenderer(const world::World& world, const RobotConfig& robot
 }
 
 SceneRenderer::~SceneRenderer() {
-  destroy(world_mesh_);
+  destroy(floor_mesh_);
+  destroy(obstacle_mesh_);
+  destroy(tag_mesh_);
   destroy(robot_mesh_);
   glDeleteTextures(1, &tag_textures_);
 }
 
-void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& robot) const {
+void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& camera) const {
+  program.use();
+  program.set("u_view", camera.view);
+  program.set("u_projection", camera.projection);
+  program.set("u_light_dir", Eigen::Vector3f(0.35f, 0.55f, 0.76f).normalized().eval());
+  program.set("u_tags", 0);
+}
+
+void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh, const Eigen::Matrix4f& model) {
+  if (mesh.count == 0) return;
+  program.set("u_model", model);
+  glBindVertexArray(mesh.vao);
+  glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+}
+
+void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& robot,
+                         bool cull_back_faces) const {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
+  if (cull_back_faces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);  // MeshBuilder winds every face counter-clockwise seen from outside
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
   glDisable(GL_BLEND);
-  program_.use();
-  program_.set("u_view", camera.view);
-  program_.set("u_projection", camera.projection);
-  program_.set("u_light_dir", Eigen::Vector3f(0.35f, 0.55f, 0.76f).normalized().eval());
-  program_.set("u_tags", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, tag_textures_);
 
-  program_.set("u_model", Eigen::Matrix4f::Identity().eval());
-  glBindVertexArray(world_mesh_.vao);
-  glDrawArrays(GL_TRIANGLES, 0, world_mesh_.count);
+  // The order of the single mesh this once was (floor, obstacles, tags), so that depth ties
+  // resolve as they always did.
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  prepare(floor_program_, camera);
+  draw_mesh(floor_program_, floor_mesh_, identity);
+  prepare(flat_program_, camera);
+  draw_mesh(flat_program_, obstacle_mesh_, identity);
+  prepare(tag_program_, camera);
+  draw_mesh(tag_program_, tag_mesh_, identity);
   if (robot) {
     Eigen::Affine3f model = Eigen::Affine3f::Identity();
     model.translate(Eigen::Vector3f(static_cast<float>(robot->x), static_cast<float>(robot->y), 0));
     model.rotate(Eigen::AngleAxisf(static_cast<float>(robot->yaw), Eigen::Vector3f::UnitZ()));
-    program_.set("u_model", model.matrix());
-    glBindVertexArray(robot_mesh_.vao);
-    glDrawArrays(GL_TRIANGLES, 0, robot_mesh_.count);
+    flat_program_.use();  // its view and projection are set above
+    draw_mesh(flat_program_, robot_mesh_, model.matrix());
   }
   glBindVertexArray(0);
+  glDisable(GL_CULL_FACE);
 }
 
 }  // namespace sar::render

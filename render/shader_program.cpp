@@ -18,8 +18,16 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-GLuint compile(GLenum kind, const std::string& path) {
-  const std::string src = read_text(path);
+/// The source with `defines` after its first line (the #version line, which must come first).
+std::string with_defines(const std::string& src, const std::string& defines) {
+  if (defines.empty()) return src;
+  const std::size_t eol = src.find('\n');
+  if (eol == std::string::npos) return src + "\n" + defines;
+  return src.substr(0, eol + 1) + defines + src.substr(eol + 1);
+}
+
+GLuint compile(GLenum kind, const std::string& path, const std::string& defines) {
+  const std::string src = with_defines(read_text(path), defines);
   GLuint s = glCreateShader(kind);
   const char* text = src.c_str();
   glShaderSource(s, 1, &text, nullptr);
@@ -44,12 +52,13 @@ std::string shader_dir() {
   return SAR_SHADER_DIR;
 }
 
-ShaderProgram::ShaderProgram(const std::string& vert_name, const std::string& frag_name) {
+ShaderProgram::ShaderProgram(const std::string& vert_name, const std::string& frag_name,
+                             const std::string& defines) {
   const std::string dir = shader_dir();
-  GLuint vs = compile(GL_VERTEX_SHADER, dir + "/" + vert_name);
+  GLuint vs = compile(GL_VERTEX_SHADER, dir + "/" + vert_name, defines);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, dir + "/" + frag_name);
+    fs = compile(GL_FRAGMENT_SHADER, dir + "/" + frag_name, defines);
   } catch (...) {
     glDeleteShader(vs);
     throw;

@@ -15,8 +15,10 @@ std::string shader_dir();
 /// A vertex + fragment program; compile and link errors throw RuntimeFailure with the GLSL log.
 class ShaderProgram {
  public:
-  /// Builds from shader_dir()/<vert_name> and shader_dir()/<frag_name>.
-  ShaderProgram(const std::string& vert_name, const std::string& frag_name);
+  /// Builds from shader_dir()/<vert_name> and shader_dir()/<frag_name>; `defines` (lines such as
+  /// "#define X 1\n") is inserted into both after their #version line.
+  ShaderProgram(const std::string& vert_name, const std::string& frag_name,
+                const std::string& defines = "");
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

@@ -2,7 +2,8 @@
 # The README's quick start. `quickstart.sh` sets up, builds and runs the main job: the GUI trainer
 # when a display is there and the GUI is built, otherwise the headless demo: PNG frames, a short
 # training run and an evaluation, with their CSVs and the checkpoint, in out/.
-# `quickstart.sh test` sets up, builds and runs the whole test suite.
+# `quickstart.sh test` sets up, builds and runs the whole test suite, then the sanitizer and fuzz
+# checks (scripts/check_sanitizers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -10,6 +11,7 @@ bash scripts/setup.sh
 case "${1:-run}" in
   test)
     ctest --preset release
+    bash scripts/check_sanitizers.sh
     ;;
   run)
     if [ -n "${DISPLAY:-}" ] && ./build/sar gui --help >/dev/null 2>&1; then

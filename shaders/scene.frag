@@ -1,6 +1,15 @@
 #version 330 core
 // Wrap-around Lambert lighting that never goes dark, so every face reads clearly; tags are lit
 // almost flat so their black and white cells keep full contrast for the detector.
+//
+// SURFACE says which surfaces a program shades: 0 (the default) every kind, chosen per fragment by
+// v_layer; 1 flat faces, 2 the floor, 3 the tags. SceneRenderer draws each kind as its own batch
+// with its own program, so a fragment runs only its own branch (llvmpipe executes both sides of
+// a branch); the arithmetic of each kind is the same function in every variant.
+#ifndef SURFACE
+#define SURFACE 0
+#endif
+
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_color;
@@ -14,20 +23,31 @@ uniform vec3 u_light_dir;  // unit vector towards the light
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
 
+void shade_tag(float wrap, inout vec3 base, inout float light) {
+  base = vec3(texture(u_tags, vec3(v_uv, v_layer)).r);
+  light = 0.9 + 0.1 * wrap;
+}
+
+// Floor: 1 m checker tiles, subtle enough not to look like a tag.
+void shade_floor(inout vec3 base) {
+  vec2 tile = floor(v_world.xy);
+  float odd = mod(tile.x + tile.y, 2.0);
+  base = v_color * mix(1.0, 0.9, odd);
+}
+
 void main() {
   vec3 n = normalize(v_normal);
   float wrap = 0.5 + 0.5 * dot(n, u_light_dir);
   vec3 base = v_color;
   float light = 0.6 + 0.4 * wrap;
-  if (v_layer >= 0.0) {
-    base = vec3(texture(u_tags, vec3(v_uv, v_layer)).r);
-    light = 0.9 + 0.1 * wrap;
-  } else if (v_layer < -1.5) {
-    // Floor: 1 m checker tiles, subtle enough not to look like a tag.
-    vec2 tile = floor(v_world.xy);
-    float odd = mod(tile.x + tile.y, 2.0);
-    base = v_color * mix(1.0, 0.9, odd);
-  }
+#if SURFACE == 0
+  if (v_layer >= 0.0) shade_tag(wrap, base, light);
+  else if (v_layer < -1.5) shade_floor(base);
+#elif SURFACE == 2
+  shade_floor(base);
+#elif SURFACE == 3
+  shade_tag(wrap, base, light);
+#endif
   o_color = vec4(base * light, 1.0);
   o_depth = v_depth;
 }

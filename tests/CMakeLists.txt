@@ -26,11 +26,12 @@ target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main
 sar_warnings(sar_engine_tests)
 sar_no_ndebug(sar_engine_tests)
 sar_forbid_graphics_headers(sar_engine_tests)
-gtest_discover_tests(sar_engine_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sar_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
 
 add_executable(sar_gl_tests ${SAR_GL_TEST_SOURCES})
 target_link_libraries(sar_gl_tests PRIVATE sar_test_support sar::render GTest::gtest_main
-                      apriltag::apriltag apriltag::apriltag-utils nlohmann_json::nlohmann_json)
+                      apriltag::apriltag apriltag::apriltag-utils nlohmann_json::nlohmann_json
+                      opencv_core opencv_imgproc)
 # CLI tests run the real executable and parse what it prints.
 target_compile_definitions(sar_gl_tests PRIVATE SAR_BINARY="$<TARGET_FILE:sar>")
 add_dependencies(sar_gl_tests sar)
@@ -45,7 +46,7 @@ target_link_libraries(sar_report_tests PRIVATE sar::report GTest::gtest_main)
 target_compile_definitions(sar_report_tests PRIVATE SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_report_tests)
 sar_no_ndebug(sar_report_tests)
-gtest_discover_tests(sar_report_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sar_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS report)
 
 # The layering guard itself: a file that includes a GL header must not compile with engine's flags.
 add_test(NAME Build.EngineRefusesGraphicsHeaders
@@ -104,3 +105,40 @@ add_test(NAME Cli.KilledOrInterruptedTrainingLosesNothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/interrupt)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
 sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rendered" train --steps 2 --frames ${SAR_CLI_OUT}/f --sensors geometric)
+sar_cli_test(BenchStepsOutOfRangeIsAnError 2 "^error: --steps: " bench --steps 0)
+sar_cli_test(BenchUnknownFlagIsAnError 2 "^error: .*--bogus" bench --bogus)
+
+# sar gui (issue 6): flag errors and the missing display are one "error: ..." line and exit 2.
+function(sar_gui_cli_test name rc pattern)
+  add_test(NAME Cli.${name} COMMAND ${SAR_EXPECT} ${rc} "${pattern}" env -u DISPLAY $<TARGET_FILE:sar> gui ${ARGN})
+endfunction()
+sar_gui_cli_test(GuiWithoutADisplayIsAnError 2 "^error: no display: DISPLAY is not set")
+sar_gui_cli_test(GuiStepsNeedHeadless 2 "^error: --steps: only applies with --headless" --steps 5)
+sar_gui_cli_test(GuiHeadlessNeedsAScreenshot 2 "^error: --headless: needs --screenshot" --headless --steps 5)
+sar_gui_cli_test(GuiUnknownModeIsAnError 2 "^error: --mode: fly not in" --mode fly)
+sar_gui_cli_test(GuiUnknownFlagIsAnError 2 "^error: .*--bogus" --bogus)
+sar_gui_cli_test(GuiBadSpeedIsAnError 2 "^error: --speed: " --speed 3)
+sar_gui_cli_test(GuiHeadlessRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar checkpoint"
+                 --headless --screenshot ${SAR_CLI_OUT}/gui.png --sensors geometric
+                 --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt)
+sar_gui_cli_test(GuiHeadlessWritesAPng 0 "wrote .*gui.png \\(960x600\\) after 2 steps"
+                 --headless --steps 2 --sensors geometric --width 960 --height 600
+                 --screenshot ${SAR_CLI_OUT}/gui.png)
+sar_gui_cli_test(GuiHeadlessFrontierMode 0 "wrote .*gui_frontier.png \\(1280x800\\) after 30 steps"
+                 --headless --mode frontier --steps 30 --sensors geometric
+                 --screenshot ${SAR_CLI_OUT}/gui_frontier.png)
+
+# The windowed GUI on Xvfb, driven by real X input (xdotool); skipped only without Xvfb/xdotool.
+add_test(NAME Gui.WindowedInputUnderXvfb
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/xvfb_input.sh $<TARGET_FILE:sar> ${PROJECT_BINARY_DIR}/test-output/gui-xvfb)
+set_tests_properties(Gui.WindowedInputUnderXvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
+
+# Benchmarks (Google Benchmark) of the hot pieces and of whole steps; `sar bench` gives the
+# per-stage breakdown. CTest only runs them briefly so they cannot rot: no timing is asserted.
+file(GLOB SAR_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp")
+add_executable(sar_bench ${SAR_BENCH_SOURCES})
+target_link_libraries(sar_bench PRIVATE sar_test_support sar::render benchmark::benchmark_main)
+sar_warnings(sar_bench)
+set_target_properties(sar_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+add_test(NAME Bench.EveryBenchmarkRuns COMMAND sar_bench --benchmark_min_time=0.01)
+set_tests_properties(Bench.EveryBenchmarkRuns PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")

@@ -21,7 +21,9 @@ int run(int argc, char** argv) {
   add_train_command(app);
   add_eval_command(app);
   add_demo_command(app);
+  add_bench_command(app);
   add_experiment_command(app);
+  add_gui_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

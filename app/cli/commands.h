@@ -19,5 +19,9 @@ void add_eval_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 /// sar experiment paper (and its internal worker, sar experiment run)
 void add_experiment_command(CLI::App& app);
+/// sar bench
+void add_bench_command(CLI::App& app);
+/// sar gui (app/gui/gui_command.cpp)
+void add_gui_command(CLI::App& app);
 
 }  // namespace sar::cli

@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 namespace sar {
 namespace {
 
@@ -46,6 +49,55 @@ std::optional<std::size_t> first_non_text_byte(const std::string& text) {
   }
   return std::nullopt;
 }
+
+/// Where each document of a YAML text starts (the mark of its root node), for at most three
+/// documents. yaml-cpp 0.7's LoadAll() never returns on text whose top level holds a token no rule
+/// consumes, such as a stray ',' (jbeder/yaml-cpp#1040; fixed upstream by #1319, after 0.8.0):
+/// its parser reports a null document at that token again and again, allocating each one.
+/// Counting the documents here, and stopping at one that starts where the previous one did,
+/// avoids that loop (config_fuzz found it: tests/fuzz/regressions/config).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  /// Documents the parser has started.
+  int documents() const { return documents_; }
+  /// The root mark of each document parsed so far.
+  const std::vector<YAML::Mark>& roots() const { return roots_; }
+  /// True once a document has started at the same place as the previous one: the stuck parser.
+  bool stuck() const {
+    const std::size_t n = roots_.size();
+    return n >= 2 && roots_[n - 1].pos == roots_[n - 2].pos;
+  }
+
+  void OnDocumentStart(const YAML::Mark&) override {
+    ++documents_;
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (fresh_) roots_.push_back(mark);
+    fresh_ = false;
+  }
+
+  std::vector<YAML::Mark> roots_;
+  int documents_ = 0;
+  bool fresh_ = false;
+};
 
 }  // namespace
 
@@ -230,23 +282,34 @@ YamlValue parse_yaml(const std::string& text, const std::string& source_name) {
   if (const auto bad = first_non_text_byte(text))
     throw input_error(source_name, line_at(text, *bad),
                       "not a text file (binary byte at offset " + std::to_string(*bad) + ")");
-  std::vector<YAML::Node> docs;
+  DocumentStarts starts;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (starts.documents() < 3 && !starts.stuck() && parser.HandleNextDocument(starts)) continue;
+    if (!starts.stuck() && starts.roots().size() == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw yaml_error(source_name, e);
   }
+  const std::vector<YAML::Mark>& roots = starts.roots();
+  if (starts.stuck()) {
+    const YAML::Mark& at = roots.back();
+    std::size_t begin = std::min(static_cast<std::size_t>(std::max(at.pos, 0)), text.size()), end = begin + 1;
+    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) ++end;  // UTF-8
+    throw input_error(source_name, at.line + 1, "YAML error: unexpected '" + text.substr(begin, end - begin) + "'");
+  }
   // yaml-cpp gives no document at all for blank or comment-only text.
-  if (docs.empty())
+  if (roots.empty())
     throw input_error(source_name, 0, text.find_first_not_of(" \t\r\n") == std::string::npos
                                           ? "empty file"
                                           : "empty file (nothing but comments)");
-  if (docs.size() > 1)
-    throw input_error(source_name, line_of(docs[1]),
+  if (roots.size() > 1)
+    throw input_error(source_name, roots[1].line + 1,
                       "unexpected second YAML document (a '---' line, or bad indentation)");
   // A null document's mark lies past its end: keep the line inside the file.
   const int last_line = line_at(text, text.size() - (text.back() == '\n' ? 1 : 0));
-  return YamlValue(docs[0], source_name, std::min(line_of(docs[0]), last_line), "");
+  return YamlValue(root, source_name, std::min(line_of(root), last_line), "");
 }
 
 std::string read_text_file(const std::string& path) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/core/stage_clock.h"
+
 namespace sar::experiment {
 
 EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
@@ -22,11 +24,13 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
 EpisodeRunner::~EpisodeRunner() = default;
 
 void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
+  const StageScope stage(Stage::Costmap);
   const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
   costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
 }
 
 void EpisodeRunner::after_sensing() {
+  const StageScope stage(Stage::Costmap);
   costmap_.clear_footprint(robot_.pose().position(), config_.robot.radius);
   coverage_ = ground_truth_.coverage(costmap_);
 }
@@ -45,7 +49,11 @@ void EpisodeRunner::reset_episode() {
 }
 
 StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_frame) {
-  const agents::Choice choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
+  agents::Choice choice;
+  {
+    const StageScope stage(Stage::Learn);
+    choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
+  }
   sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
     map_frame(f);
     if (on_frame) on_frame(f);
@@ -62,6 +70,7 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
     if (!world_.pairs[static_cast<std::size_t>(p)].valid) continue;
     if (std::find(discovered_.begin(), discovered_.end(), p) != discovered_.end()) continue;
     if (!asked) {
+      const StageScope stage(Stage::Learn);
       confirmed = policy_.confirms_victim(next_state_);
       asked = true;
     }
@@ -71,8 +80,11 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
   }
   const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
   agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
-  t.reward = policy_.learning_reward(t);
-  policy_.learn(t);
+  {
+    const StageScope stage(Stage::Learn);
+    t.reward = policy_.learning_reward(t);
+    policy_.learn(t);
+  }
 
   std::swap(obs_, next_obs_);
   std::swap(state_, next_state_);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/core/stage_clock.h"
+
 namespace sar::experiment {
 
 StepSensing::StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config)
@@ -15,7 +17,15 @@ void StepSensing::begin(Observation& out) {
 }
 
 void StepSensing::take_frame(const Pose2& pose, Observation& out, const FrameCallback& on_frame) {
-  sensors_.capture(pose, frame_);
+  const StageScope not_physics(Stage::Other);  // a frame taken inside Robot::execute
+  sensors_.submit(pose);
+  ++pending_;
+  if (pending_ == sensors::Sensors::kMaxPending) collect(out, on_frame);
+}
+
+void StepSensing::collect(Observation& out, const FrameCallback& on_frame) {
+  sensors_.collect(frame_);
+  --pending_;
   ++out.frames;
   for (const auto& t : frame_.tags) {
     auto it = std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& s) { return s.id == t.id; });
@@ -27,7 +37,11 @@ void StepSensing::take_frame(const Pose2& pose, Observation& out, const FrameCal
   if (on_frame) on_frame(frame_);
 }
 
-void StepSensing::finish(Observation& out) {
+void StepSensing::finish(Observation& out, const FrameCallback& on_frame) {
+  {
+    const StageScope not_physics(Stage::Other);
+    while (pending_ > 0) collect(out, on_frame);
+  }
   out.pose = robot_.pose();
   out.scan = frame_.scan;
   sensors::sector_means(out.scan, sectors_, out.sectors);
@@ -37,10 +51,13 @@ void StepSensing::finish(Observation& out) {
 
 sim::ActionResult StepSensing::step(sim::Action action, Observation& out, const FrameCallback& on_frame) {
   begin(out);
-  const sim::ActionResult r =
-      robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, on_frame); });
+  sim::ActionResult r;
+  {
+    const StageScope physics(Stage::Physics);
+    r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, on_frame); });
+  }
   out.bumps = r.bumped;
-  finish(out);
+  finish(out, on_frame);
   return r;
 }
 
@@ -48,7 +65,7 @@ void StepSensing::observe(Observation& out, const FrameCallback& on_frame) {
   begin(out);
   take_frame(robot_.pose(), out, on_frame);
   out.bumps = robot_.bumps();
-  finish(out);
+  finish(out, on_frame);
 }
 
 }  // namespace sar::experiment

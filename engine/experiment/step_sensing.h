@@ -23,7 +23,8 @@ struct Observation {
   int frames = 0;                            ///< Kinect frames taken during the step
 };
 
-/// Called with every frame of a step, for the cost-map and displays.
+/// Called with every frame of a step, in order, for the cost-map and displays: before step()
+/// returns, though not necessarily before Simbody has gone past the frame's time.
 using FrameCallback = std::function<void(const sensors::SensorFrame&)>;
 
 /// Couples a robot with a sensor backend; both must outlive it.
@@ -38,12 +39,17 @@ class StepSensing {
 
  private:
   void begin(Observation& out);
+  /// Submits a frame at pose; collects the previous one once two are pending, so the backend
+  /// works on the newer frame while the older one is merged and Simbody goes on.
   void take_frame(const Pose2& pose, Observation& out, const FrameCallback& on_frame);
-  void finish(Observation& out);
+  /// Collects the oldest pending frame and merges it into out.
+  void collect(Observation& out, const FrameCallback& on_frame);
+  void finish(Observation& out, const FrameCallback& on_frame);
 
   sim::Robot& robot_;
   sensors::Sensors& sensors_;
   int sectors_;
+  int pending_ = 0;  ///< frames submitted to sensors_ and not yet collected
   sensors::SensorFrame frame_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -23,7 +24,11 @@ std::int64_t Mlp::parameter_count_for(const std::vector<int>& layers) {
   std::int64_t count = 0;
   for (std::size_t l = 0; l < layers.size(); ++l) {
     if (layers[l] <= 0) return -1;
-    if (l > 0) count += (std::int64_t{layers[l - 1]} + 1) * layers[l];
+    if (l == 0) continue;
+    // Each term is below 2^62, but a checkpoint file can list enough of them to overflow.
+    const std::int64_t term = (std::int64_t{layers[l - 1]} + 1) * layers[l];
+    if (term > std::numeric_limits<std::int64_t>::max() - count) return -1;
+    count += term;
   }
   return count;
 }

@@ -29,7 +29,8 @@ class Mlp {
   int outputs() const { return layers_.back(); }
   /// Number of weights and biases, the length of parameters() and momentum().
   Eigen::Index parameter_count() const { return parameters_.size(); }
-  /// Parameter count of a network with these layer sizes (-1 if a size is not positive).
+  /// Parameter count of a network with these layer sizes (-1 if a size is not positive or the
+  /// count overflows 64 bits).
   static std::int64_t parameter_count_for(const std::vector<int>& layers);
 
   /// Output for input x; the reference stays valid (and is overwritten) until the next call.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/stage_clock.h"
+
 namespace sar::sensors {
 
 GeometricSensors::GeometricSensors(const world::World& world, const CameraModel& camera,
@@ -15,9 +17,16 @@ GeometricSensors::GeometricSensors(const world::World& world, const CameraModel&
   visibility_.size_band = 0.0;
   visibility_.facing_band = 0.0;
   if (config.kinect.noise) noise_.emplace(noise_seed);
+  LaserScan scan;
+  scan_.init(scan);
+  for (const double bearing : scan.bearings) {
+    cos_.push_back(std::cos(bearing));
+    sin_.push_back(std::sin(bearing));
+  }
 }
 
 void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
+  const StageScope scan_stage(Stage::Scan);
   frame.pose = pose;
   LaserScan& scan = frame.scan;
   if (scan.ranges.size() != static_cast<std::size_t>(scan_.beams())) scan_.init(scan);
@@ -27,14 +36,14 @@ void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
   const Eigen::Vector2d left(-forward.y(), forward.x());
   const double far = scan_config_.range_max + 1.0;
   for (int i = 0; i < scan_.beams(); ++i) {
-    const double bearing = scan.bearings[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d dir = std::cos(bearing) * forward + std::sin(bearing) * left;
+    const double c = cos_[static_cast<std::size_t>(i)], s = sin_[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d dir = c * forward + s * left;
     float range = std::numeric_limits<float>::infinity();
     if (const auto hit = caster_.cast(origin, dir, far)) {
       // The Kinect measures z along the optical axis and limits it; the scan limits r.
-      float z = static_cast<float>(hit->distance * std::cos(bearing));
+      float z = static_cast<float>(hit->distance * c);
       if (noise_) z = noise_->perturb(z);
-      const double zd = static_cast<double>(z), r = zd / std::cos(bearing);
+      const double zd = static_cast<double>(z), r = zd / c;
       if (zd < camera_.depth_min || r < scan_config_.range_min)
         range = -std::numeric_limits<float>::infinity();  // blind zone (REP 117)
       else if (zd <= camera_.depth_max && r <= scan_config_.range_max)
@@ -42,8 +51,9 @@ void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
     }
     scan.ranges[static_cast<std::size_t>(i)] = range;
   }
+  const StageScope tag_stage(Stage::Detect);
   detect_tags(pose, frame.tags);
-  frame.pairs = pairs_in_view(frame.tags, world_);
+  pairs_in_view(frame.tags, world_, frame.pairs);
 }
 
 void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>& out) const {

@@ -38,6 +38,7 @@ class GeometricSensors : public Sensors {
   world::RayCaster caster_;
   TagVisibilityParams visibility_;
   std::optional<KinectNoise> noise_;
+  std::vector<double> cos_, sin_;  ///< of each beam's bearing, computed once
 };
 
 }  // namespace sar::sensors

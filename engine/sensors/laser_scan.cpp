@@ -1,6 +1,7 @@
 #include "engine/sensors/laser_scan.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -50,7 +51,12 @@ void ScanGeometry::from_depth(const RgbdFrame& frame, LaserScan& scan) const {
 
 void sector_means(const LaserScan& scan, int sectors, std::vector<double>& out) {
   out.assign(static_cast<std::size_t>(sectors), 0.0);
-  std::vector<int> counts(static_cast<std::size_t>(sectors), 0);
+  // Beam counts per sector: on the stack for any sensible sector count (the paper's is 11).
+  constexpr int kStackSectors = 64;
+  std::array<int, kStackSectors> stack_counts{};
+  std::vector<int> heap_counts;
+  if (sectors > kStackSectors) heap_counts.assign(static_cast<std::size_t>(sectors), 0);
+  int* const counts = sectors > kStackSectors ? heap_counts.data() : stack_counts.data();
   const double lo = scan.bearings.front(), span = scan.bearings.back() - lo;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const float r = scan.ranges[i];

@@ -15,6 +15,10 @@ struct RgbdFrame {
   std::vector<std::uint8_t> rgb;  ///< width * height * 3, sRGB
   std::vector<float> depth;       ///< width * height, metres along the optical axis, NaN = invalid,
                                   ///< -inf = a surface nearer than depth_min (blind zone)
+  /// width * height luminance of rgb with cv::COLOR_RGB2GRAY's integer BT.601 weights, when the
+  /// source makes it (the tag detector then uses it as is); empty when it does not.
+  std::vector<std::uint8_t> grey;
+  std::uint64_t serial = 0;  ///< which draw of its source this frame holds (0: not set)
 
   /// Depth at pixel (u, v).
   float depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width + u]; }
@@ -26,6 +30,35 @@ class RgbdSource {
   virtual ~RgbdSource() = default;
   /// Fills frame with what the Kinect of a base at `base` sees.
   virtual void capture(const Pose2& base, RgbdFrame& frame) = 0;
+  /// As capture(), except that only what the rendered sensors need must be filled: grey (or rgb)
+  /// and depth rows [first_row, first_row + rows) (the scan band). The rest may keep an older
+  /// frame's values until complete(). A source that cannot save anything this way fills the whole
+  /// frame (the default).
+  virtual void capture_depth_rows(const Pose2& base, RgbdFrame& frame, int first_row, int rows) {
+    (void)first_row;
+    (void)rows;
+    capture(base, frame);
+  }
+  /// Fills in what capture_depth_rows() (or finish_depth_rows()) left out of frame, when the
+  /// source still holds that frame (nothing was drawn since); false when it does not, and the
+  /// frame has to be captured again. The default source leaves nothing out.
+  virtual bool complete(RgbdFrame& frame) {
+    (void)frame;
+    return true;
+  }
+
+  /// capture_depth_rows() in two halves: begin() starts drawing the frame and returns while it
+  /// renders (on llvmpipe's threads), finish_depth_rows() waits for it and reads it back. Nothing
+  /// else may be captured in between. By default begin() remembers the pose and
+  /// finish_depth_rows() does all the work.
+  virtual void begin(const Pose2& base) { begun_ = base; }
+  /// The second half of capture_depth_rows() for the frame begun last.
+  virtual void finish_depth_rows(RgbdFrame& frame, int first_row, int rows) {
+    capture_depth_rows(begun_, frame, first_row, rows);
+  }
+
+ private:
+  Pose2 begun_;
 };
 
 }  // namespace sar::sensors

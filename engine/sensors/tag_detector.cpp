@@ -173,8 +173,11 @@ void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
                          const world::World& world, std::vector<TagDetection>& out) {
   out.clear();
   if (frame.width <= 0 || frame.height <= 0) return;
-  impl_->to_grey(frame);
-  image_u8_t image{frame.width, frame.height, frame.width, impl_->grey.data()};
+  // A source that made the grey image already (render/'s Kinect) saves the conversion.
+  const bool has_grey = frame.grey.size() == static_cast<std::size_t>(frame.width) * frame.height;
+  if (!has_grey) impl_->to_grey(frame);
+  auto* pixels = const_cast<std::uint8_t*>(has_grey ? frame.grey.data() : impl_->grey.data());
+  image_u8_t image{frame.width, frame.height, frame.width, pixels};  // apriltag only reads it
   zarray_t* detections = apriltag_detector_detect(impl_->detector, &image);
   for (int i = 0; i < zarray_size(detections); ++i) {
     apriltag_detection_t* det = nullptr;
@@ -187,15 +190,21 @@ void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
 
 std::vector<int> pairs_in_view(const std::vector<TagDetection>& detections,
                                const world::World& world) {
+  std::vector<int> pairs;
+  pairs_in_view(detections, world, pairs);
+  return pairs;
+}
+
+void pairs_in_view(const std::vector<TagDetection>& detections, const world::World& world,
+                   std::vector<int>& out) {
   const auto seen = [&](int id) {
     return std::any_of(detections.begin(), detections.end(),
                        [id](const TagDetection& d) { return d.id == id; });
   };
-  std::vector<int> pairs;
+  out.clear();
   for (std::size_t p = 0; p < world.pairs.size(); ++p)
     if (seen(world.pairs[p].feature_id) && seen(world.pairs[p].target_id))
-      pairs.push_back(static_cast<int>(p));
-  return pairs;
+      out.push_back(static_cast<int>(p));
 }
 
 }  // namespace sar::sensors

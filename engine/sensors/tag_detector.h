@@ -89,5 +89,8 @@ class TagDetector {
 /// Indices of the world's pairs with both tags among the detections, ascending.
 std::vector<int> pairs_in_view(const std::vector<TagDetection>& detections,
                                const world::World& world);
+/// As pairs_in_view(), into out (cleared first) to reuse its storage.
+void pairs_in_view(const std::vector<TagDetection>& detections, const world::World& world,
+                   std::vector<int>& out);
 
 }  // namespace sar::sensors

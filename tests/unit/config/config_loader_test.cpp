@@ -11,6 +11,7 @@
 
 #include "engine/core/error.h"
 #include "tests/support/error_message.h"
+#include "tests/support/fuzz_inputs.h"
 
 namespace sar {
 namespace {
@@ -265,6 +266,19 @@ TEST(ConfigLoader, RejectsWrongTypes) {
 
 TEST(ConfigLoader, RejectsYamlSyntaxErrors) {
   EXPECT_EQ(error_of("robot:\n  radius: [0.1\n"), "c.yaml:3: YAML error: end of sequence flow not found");
+}
+
+TEST(ConfigLoader, InputsKeptFromFuzzingLoadOrFailWithALocatedError) {
+  // tests/fuzz/regressions/config: inputs that once crashed or hung config_fuzz.
+  for (const auto& [name, text] : test::fuzz_inputs("regressions/config")) {
+    try {
+      parse_config(text, name);
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0U) << name << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": not a sar::Error: " << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -157,6 +157,13 @@ TEST(YamlReader, RejectsASecondDocument) {
             "t.yaml:3: unexpected second YAML document (a '---' line, or bad indentation)");
 }
 
+TEST(YamlReader, RejectsAStrayCommaInsteadOfLoopingForever) {
+  // yaml-cpp 0.7's LoadAll() loops forever on these, allocating as it goes (found by config_fuzz).
+  EXPECT_EQ(error_of([] { doc(","); }), "t.yaml:1: YAML error: unexpected ','");
+  EXPECT_EQ(error_of([] { doc("# a comment\n,\nboot: 1\n"); }), "t.yaml:2: YAML error: unexpected ','");
+  EXPECT_EQ(error_of([] { doc("[a], b\n"); }), "t.yaml:1: YAML error: unexpected ','");
+}
+
 TEST(YamlReader, ConvertsYamlCppExceptions) {
   try {
     YAML::Load("x: 1")["x"].as<std::vector<int>>();

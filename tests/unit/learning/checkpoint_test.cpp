@@ -1,10 +1,13 @@
 // Checkpoint files: exact round trips, and a clear error for every kind of bad file.
 #include "engine/learning/checkpoint.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 
@@ -12,6 +15,7 @@
 
 #include "engine/learning/crc32.h"
 #include "tests/support/error_message.h"
+#include "tests/support/fuzz_inputs.h"
 
 namespace sar::learning {
 namespace {
@@ -246,6 +250,65 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
   EXPECT_NO_THROW(check_compatible(c, {44, 30, 8}, "runs/a.ckpt"));
   Mlp other({44, 26, 8}, 0);
   EXPECT_THROW(unpack_mlp(sample({44, 30, 8}), other), Error);
+}
+
+/// The checkpoint fuzzer's seeds (tests/fuzz/corpus/checkpoint/): tiny files a network learner
+/// and a tabular learner would write, with empty rng states to keep them small.
+std::vector<std::pair<std::string, Checkpoint>> fuzz_seeds() {
+  Checkpoint nn;
+  nn.policy = "nn";
+  nn.config_hash = 0x0123456789ABCDEFULL;
+  nn.step = 3;
+  nn.episode = 1;
+  nn.tau_max = 0.8;
+  nn.tau_min = 0.01;
+  nn.schedule_steps = 100;
+  nn.layers = {2, 2, 2};
+  for (int i = 0; i < 12; ++i) nn.parameters.push_back(0.125 * (i - 6));
+  nn.momentum.assign(12, 0.0);
+  nn.replay.states = {0.1, 0.2};
+  nn.replay.next_states = {0.3, 0.4};
+  nn.replay.actions = {1};
+  nn.replay.rewards = {-0.5};
+  nn.replay.victims = {std::numeric_limits<double>::quiet_NaN()};
+  Checkpoint tabular;
+  tabular.policy = "tabular";
+  tabular.step = 7;
+  tabular.tabular.assign(TabularQ::kStates * TabularQ::kActions, 0.0);
+  tabular.tabular[4] = 1.5;
+  return {{"tiny_nn.ckpt", nn}, {"tiny_tabular.ckpt", tabular}};
+}
+
+TEST(Checkpoint, TheFuzzSeedsAreWhatThisBuildWrites) {
+  const char* update = std::getenv("SAR_UPDATE_FUZZ_SEEDS");
+  const fs::path dir = fs::path(SAR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "checkpoint";
+  for (const auto& [name, c] : fuzz_seeds()) {
+    const std::string bytes = encode_checkpoint(c);
+    if (update != nullptr && std::string(update) == "1")
+      std::ofstream(dir / name, std::ios::binary) << bytes;
+  }
+  const auto files = test::fuzz_inputs("corpus/checkpoint");
+  ASSERT_EQ(files.size(), fuzz_seeds().size());
+  for (const auto& [name, c] : fuzz_seeds()) {
+    const auto file = std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == name; });
+    ASSERT_NE(file, files.end()) << name;
+    EXPECT_EQ(file->second, encode_checkpoint(c))
+        << dir / name << " is not what this build writes; rerun with SAR_UPDATE_FUZZ_SEEDS=1";
+    EXPECT_NO_THROW(decode_checkpoint(file->second, name));
+  }
+}
+
+TEST(Checkpoint, InputsKeptFromFuzzingDecodeOrFailWithAnError) {
+  // tests/fuzz/regressions/checkpoint: inputs that once crashed or hung checkpoint_fuzz.
+  for (const auto& [name, bytes] : test::fuzz_inputs("regressions/checkpoint")) {
+    try {
+      EXPECT_EQ(encode_checkpoint(decode_checkpoint(bytes, name)), bytes) << name;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0U) << name << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": not a sar::Error: " << e.what();
+    }
+  }
 }
 
 }  // namespace

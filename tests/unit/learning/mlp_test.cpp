@@ -2,6 +2,7 @@
 #include "engine/learning/mlp.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -65,6 +66,14 @@ TEST(Mlp, HasTheParameterCountOfItsLayers) {
   EXPECT_EQ(net.momentum().size(), net.parameter_count());
   EXPECT_EQ(net.momentum().squaredNorm(), 0.0);
   EXPECT_EQ(describe_layers(net.layers()), "44-26-8");
+}
+
+TEST(Mlp, AParameterCountBeyond64BitsIsNoNetwork) {
+  // A checkpoint file can claim such layers (tests/fuzz/regressions/checkpoint); UBSan caught the
+  // signed overflow this used to be.
+  constexpr int kHuge = std::numeric_limits<int>::max();
+  EXPECT_EQ(Mlp::parameter_count_for({kHuge, kHuge, kHuge}), (std::int64_t{kHuge} + 1) * kHuge * 2);
+  EXPECT_EQ(Mlp::parameter_count_for({kHuge, kHuge, kHuge, kHuge}), -1);
 }
 
 TEST(Mlp, InitialisationIsDeterministicAndBoundedByFanIn) {

@@ -13,6 +13,7 @@
 #include "engine/core/error.h"
 #include "engine/core/yaml_reader.h"
 #include "tests/support/error_message.h"
+#include "tests/support/fuzz_inputs.h"
 
 namespace sar::world {
 namespace {
@@ -454,6 +455,19 @@ TEST(WorldLoader, NeverLetsAYamlExceptionEscape) {
       EXPECT_TRUE(starts_with(e.what(), kName + ":")) << "prefix " << n;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "prefix " << n << ": " << e.what();
+    }
+  }
+}
+
+TEST(WorldLoader, InputsKeptFromFuzzingLoadOrFailWithALocatedError) {
+  // tests/fuzz/regressions/world: inputs that once crashed or hung world_fuzz.
+  for (const auto& [name, text] : test::fuzz_inputs("regressions/world")) {
+    try {
+      parse_world(text, name);
+    } catch (const Error& e) {
+      EXPECT_TRUE(starts_with(e.what(), name + ":")) << name << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": not a sar::Error: " << e.what();
     }
   }
 }

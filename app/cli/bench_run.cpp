@@ -1,0 +1,135 @@
+#include "app/cli/bench_run.h"
+
+#include <array>
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <optional>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "app/cli/learning_run.h"
+#include "app/cli/render_session.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/learning/boltzmann.h"
+#include "engine/sensors/geometric_sensors.h"
+#include "engine/sensors/laser_scan.h"
+#include "engine/sensors/rendered_sensors.h"
+#include "engine/sensors/tag_detector.h"
+#include "render/gl.h"
+
+namespace sar::cli {
+namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+double seconds_since(WallClock::time_point start) {
+  return std::chrono::duration<double>(WallClock::now() - start).count();
+}
+
+/// CPU seconds of the whole process so far.
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The floor of the rendered backend: the same frames rendered, read back (what the rendered
+/// sensors read back: the grey image and the scan band of depth; all of it with noise on) and
+/// searched for tags, with nothing else in the loop (no physics, scan, map or learning).
+/// `overlapped`: as the rendered sensors take them, llvmpipe drawing frame k + 1 while the
+/// detector reads frame k; otherwise one frame after the other. Wall and CPU seconds.
+std::pair<double, double> floor_seconds(RenderSession& session, const Scene& scene,
+                                        const std::vector<Pose2>& poses, bool overlapped) {
+  sensors::TagDetector detector(scene.config.detector);
+  const sensors::ScanGeometry band(session.camera(), scene.config.scan);
+  sensors::RgbdSource& source = session.kinect_source();
+  const bool whole = scene.config.kinect.noise;
+  overlapped = overlapped && !whole;
+  std::array<sensors::RgbdFrame, 2> frames;
+  std::vector<sensors::TagDetection> tags;
+  source.capture(poses.front(), frames[0]);  // sizes the buffers
+  const WallClock::time_point start = WallClock::now();
+  const double cpu_start = process_cpu_seconds();
+  if (overlapped) source.begin(poses.front());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    sensors::RgbdFrame& frame = frames[i % 2];
+    if (whole) {
+      source.capture(poses[i], frame);
+    } else if (!overlapped) {
+      source.capture_depth_rows(poses[i], frame, band.first_row(), band.rows());
+    } else {
+      source.finish_depth_rows(frame, band.first_row(), band.rows());
+      if (i + 1 < poses.size()) source.begin(poses[i + 1]);
+    }
+    detector.detect(frame, session.camera(), scene.world, tags);
+  }
+  return {seconds_since(start), process_cpu_seconds() - cpu_start};
+}
+
+}  // namespace
+
+BackendBench bench_backend(const Scene& scene, const std::string& backend, long steps, std::uint64_t seed) {
+  BackendBench b;
+  b.backend = backend;
+  std::optional<RenderSession> session;
+  std::unique_ptr<sensors::Sensors> sensors;
+  const sensors::RenderedSensors* rendered = nullptr;
+  if (backend == "rendered") {
+    session.emplace(scene);
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    b.gl_renderer = renderer != nullptr ? renderer : "?";
+    auto r = std::make_unique<sensors::RenderedSensors>(session->kinect_source(), scene.world,
+                                                        session->camera(), scene.config, seed);
+    rendered = r.get();
+    sensors = std::move(r);
+  } else {
+    sensors = std::make_unique<sensors::GeometricSensors>(
+        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, seed);
+  }
+  Agent agent = make_agent(scene, "rl", seed, true);
+  experiment::EpisodeRunner runner(scene.world, scene.config, *sensors, *agent.policy, seed);
+  const learning::TauSchedule schedule(scene.config.learning.tau_max, scene.config.learning.tau_min, steps);
+  runner.reset_episode();  // the first frame also compiles llvmpipe's shaders: not timed
+
+  std::vector<Pose2> poses;  // every frame's pose, for the floor
+  poses.reserve(static_cast<std::size_t>(steps) * 8);
+  const experiment::FrameCallback on_frame = [&poses](const sensors::SensorFrame& f) { poses.push_back(f.pose); };
+
+  const double worker_detect_before = rendered != nullptr ? rendered->worker_ms(Stage::Detect) : 0.0;
+  const double worker_scan_before = rendered != nullptr ? rendered->worker_ms(Stage::Scan) : 0.0;
+  StageClock clock;
+  clock.install();
+  const WallClock::time_point start = WallClock::now();
+  const double cpu_start = process_cpu_seconds();
+  for (long step = 1; step <= steps; ++step) {
+    const double before = runner.robot().time();
+    const experiment::StepRecord r = runner.step(step, schedule.at(step - 1), on_frame);
+    b.sim_s += runner.robot().time() - before;
+    b.frames += r.frames;
+    if (r.exploration_complete) {
+      runner.reset_episode();
+      poses.push_back(runner.observation().pose);
+      b.frames += runner.observation().frames;
+    }
+  }
+  b.wall_s = seconds_since(start);
+  b.cpu_s = process_cpu_seconds() - cpu_start;
+  clock.uninstall();
+  b.steps = steps;
+  for (std::size_t s = 0; s < b.stage_ms.size(); ++s) b.stage_ms[s] = clock.ms(static_cast<Stage>(s));
+  if (rendered != nullptr) {
+    // The worker's time since the timed steps began: the first observation's frame is excluded.
+    b.worker_detect_ms = rendered->worker_ms(Stage::Detect) - worker_detect_before;
+    b.worker_scan_ms = rendered->worker_ms(Stage::Scan) - worker_scan_before;
+  }
+
+  if (session && !poses.empty()) {
+    std::tie(b.floor_s, b.floor_cpu_s) = floor_seconds(*session, scene, poses, false);
+    std::tie(b.overlapped_floor_s, std::ignore) = floor_seconds(*session, scene, poses, true);
+  }
+  return b;
+}
+
+}  // namespace sar::cli

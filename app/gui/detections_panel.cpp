@@ -1,0 +1,66 @@
+#include "app/gui/detections_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/gui/palette.h"
+
+namespace sar::gui {
+
+void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
+  if (begin_panel("Last step", r)) {
+    const world::World& w = ui.scene.world;
+    if (s.has_action)
+      ImGui::Text("action %s  reward %+.3f", sim::action_name(s.action), s.reward.total());
+    else
+      ImGui::TextDisabled("no step yet this episode");
+    ImGui::Text("bumpers");
+    for (auto [on, name] : {std::pair{s.bumps.left, "L"}, std::pair{s.bumps.front, "F"}, std::pair{s.bumps.right, "R"}}) {
+      ImGui::SameLine();
+      if (on) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "[%s]", name);
+      else ImGui::TextDisabled(" %s ", name);
+    }
+    ImGui::Text("victims %d / %d found", s.victims, s.valid_pairs);
+    if (!s.discovered.empty()) {
+      std::string list = "  pairs";
+      for (int p : s.discovered) list += " " + std::to_string(p);
+      ImGui::SameLine();
+      ImGui::TextColored(ImVec4(0.31f, 0.86f, 0.39f, 1.0f), "%s", list.c_str());
+    }
+    ImGui::Separator();
+    if (s.tags.empty()) ImGui::TextDisabled("no tags seen this step");
+    if (!s.tags.empty() && ImGui::BeginTable("tags", 4, ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn("tag");
+      ImGui::TableSetupColumn("role");
+      ImGui::TableSetupColumn("pair");
+      ImGui::TableSetupColumn("dist");
+      ImGui::TableHeadersRow();
+      for (const sensors::TagDetection& d : s.tags) {
+        const bool valid = d.pair >= 0 && w.pairs[static_cast<std::size_t>(d.pair)].valid;
+        const ImVec4 col = ImGui::ColorConvertU32ToFloat4(palette::tag_color(d.pair, valid));
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextColored(col, "%d", d.id);
+        ImGui::TableNextColumn();
+        ImGui::TextColored(col, "%s", d.pair >= 0 ? world::role_name(d.role) : "-");
+        ImGui::TableNextColumn();
+        if (d.pair >= 0) ImGui::TextColored(col, "%d %s", d.pair, valid ? "valid" : "invalid");
+        else ImGui::TextDisabled("-");
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f m", d.distance);
+      }
+      ImGui::EndTable();
+    }
+    for (int p : s.pairs) {
+      const bool valid = w.pairs[static_cast<std::size_t>(p)].valid;
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)), "pair %d in view: %s", p,
+                         valid ? "valid (a victim)" : "not valid");
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace sar::gui

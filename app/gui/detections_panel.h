@@ -1,0 +1,14 @@
+#pragma once
+/// DetectionsPanel: the last step's action, bumpers and reward, the tags and pairs in view, and
+/// the victims discovered this episode.
+
+#include "app/gui/layout.h"
+#include "app/gui/snapshot.h"
+#include "app/gui/ui_context.h"
+
+namespace sar::gui {
+
+/// Draws what the robot did and saw in the last step.
+void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui);
+
+}  // namespace sar::gui

@@ -1,0 +1,38 @@
+#pragma once
+/// GuiOptions: the flags of `sar gui`.
+
+#include <string>
+
+#include "app/cli/common.h"
+#include "app/cli/sensing.h"
+#include "app/gui/sim_run.h"
+
+namespace sar::gui {
+
+/// Everything `sar gui` was asked for.
+struct GuiOptions {
+  cli::SceneOptions scene;
+  cli::SimOptions sim;
+  std::string mode = "train";
+  std::string load;
+  bool headless = false;
+  long steps = 0;               ///< headless: steps to run before the screenshot
+  std::string screenshot;       ///< headless: the PNG; windowed: where P / F12 save
+  int width = 1280;
+  int height = 800;
+  bool play = false;            ///< windowed: start running
+  std::string speed = "1";      ///< steps per UI frame: 1, 2, 5, 10, 50 or max
+  long tau_decay = 0;           ///< steps tau decays over; 0: --steps when headless, else 1000
+};
+
+/// The simulation settings the options ask for.
+RunSettings run_settings(const GuiOptions& options);
+/// --speed as steps per frame (0 = as fast as possible).
+int steps_per_frame(const GuiOptions& options);
+
+/// Runs the GUI in a GLFW window until it is closed; throws sar::Error / RuntimeFailure.
+void run_window(const cli::Scene& scene, const GuiOptions& options);
+/// Runs --steps steps, renders the same UI into an EGL framebuffer, writes --screenshot.
+void run_headless(const cli::Scene& scene, const GuiOptions& options);
+
+}  // namespace sar::gui

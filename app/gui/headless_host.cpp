@@ -1,0 +1,85 @@
+// The headless host: an EGL context, ImGui's OpenGL3 renderer and no platform backend. It runs
+// the requested steps on the worker, then draws the UI with a fixed time step and the mouse
+// parked off-screen, and writes the framebuffer as a PNG (DESIGN.md §5b).
+#include <cfloat>
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "app/gui/app.h"
+#include "app/gui/gui_options.h"
+#include "app/gui/sim_worker.h"
+#include "app/gui/ui_target.h"
+#include "engine/core/error.h"
+#include "engine/learning/checkpoint.h"
+#include "render/egl_context.h"
+
+namespace sar::gui {
+namespace {
+
+/// ImGui's context and OpenGL3 renderer for the life of a scope.
+struct ImGuiSession {
+  ImGuiSession() {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    configure_imgui();
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
+      throw RuntimeFailure("ImGui: the OpenGL 3 renderer did not start (is libgl1 installed?)");
+  }
+  ~ImGuiSession() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+  }
+};
+
+}  // namespace
+
+void run_headless(const cli::Scene& scene, const GuiOptions& o) {
+  if (!o.load.empty()) learning::load_checkpoint(o.load);  // a bad file is an input error, up front
+  auto context = render::EglContext::create_headless();
+  ImGuiSession imgui;
+  ImGuiIO& io = ImGui::GetIO();
+
+  CommandQueue queue;
+  SnapshotBuffer snapshots;
+  SimWorker worker(scene, run_settings(o), false, false, queue, snapshots);
+  if (!o.load.empty()) queue.push(cmd::Load{o.load});
+  if (steps_per_frame(o) != 1) queue.push(cmd::SetSpeed{steps_per_frame(o)});
+  queue.push(cmd::RunSteps{o.steps});
+  const long pushed = queue.pushed();
+
+  GuiApp app(scene, queue, snapshots, AppSettings{true, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
+  // Wait for the worker to apply both commands and finish the steps.
+  for (;;) {
+    app.refresh();
+    const Snapshot& s = app.snapshot();
+    if (!s.fatal.empty()) {
+      if (s.fatal_is_runtime) throw RuntimeFailure(s.fatal);
+      throw Error(s.fatal);
+    }
+    if (s.version > 0 && s.applied_commands >= pushed && !s.busy) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (app.snapshot().message.rfind("error: ", 0) == 0) throw Error(app.snapshot().message.substr(7));
+
+  UiTarget target;
+  for (int frame = 0; frame < 3; ++frame) {  // ImGui settles its layout over the first frames
+    io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
+    io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+    io.DeltaTime = 1.0f / 60.0f;
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    ImGui_ImplOpenGL3_NewFrame();
+    app.frame(io.DisplaySize.x, io.DisplaySize.y, -1.0);
+    target.render(o.width, o.height);
+  }
+  render::write_png(o.screenshot, target.read_rgb());
+  worker.stop();
+  std::fprintf(stderr, "wrote %s (%dx%d) after %ld steps (%s sensors, seed %llu)\n", o.screenshot.c_str(), o.width,
+               o.height, app.snapshot().step, app.snapshot().sensors.c_str(),
+               static_cast<unsigned long long>(o.sim.seed));
+}
+
+}  // namespace sar::gui

@@ -1,0 +1,36 @@
+#pragma once
+/// PolicySwitch: one Policy the EpisodeRunner holds that forwards to the mode's current policy,
+/// so switching modes keeps the episode (map, pose) instead of rebuilding the runner.
+
+#include <cassert>
+
+#include "engine/agents/policy.h"
+
+namespace sar::gui {
+
+/// Forwards every call to the policy set last; it must outlive its use.
+class PolicySwitch : public agents::Policy {
+ public:
+  /// Routes calls to p from the next step on.
+  void set(agents::Policy& p) { current_ = &p; }
+  /// The policy in use.
+  agents::Policy& current() const {
+    assert(current_ != nullptr);
+    return *current_;
+  }
+
+  const char* name() const override { return current().name(); }
+  agents::Choice choose(const agents::PolicyInput& input, std::mt19937_64& rng) override {
+    return current().choose(input, rng);
+  }
+  void learn(const agents::Transition& t) override { current().learn(t); }
+  bool confirms_victim(const Eigen::VectorXd& state) override { return current().confirms_victim(state); }
+  void reset_episode() override { current().reset_episode(); }
+  bool done() const override { return current().done(); }
+  double learning_reward(const agents::Transition& t) const override { return current().learning_reward(t); }
+
+ private:
+  agents::Policy* current_ = nullptr;
+};
+
+}  // namespace sar::gui

@@ -1,0 +1,111 @@
+#pragma once
+/// Snapshot: a plain copy of everything the panels draw, made by the worker between two steps.
+/// The UI never touches the simulation; it reads the latest Snapshot (see SnapshotBuffer).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "app/gui/modes.h"
+#include "engine/core/pose2.h"
+#include "engine/experiment/reward_model.h"
+#include "engine/mapping/exploration_tracker.h"
+#include "engine/mapping/grid_geometry.h"
+#include "engine/sensors/laser_scan.h"
+#include "engine/sensors/rgbd_source.h"
+#include "engine/sensors/tag_detector.h"
+#include "engine/sim/action.h"
+#include "engine/sim/bumps.h"
+
+namespace sar::gui {
+
+/// The learner's view of the last decision: values, Boltzmann probabilities, the choice.
+struct Decision {
+  bool valid = false;         ///< false before the first step and in teleop
+  bool tabular = false;       ///< 3 table actions instead of 8 network outputs
+  std::vector<double> q;      ///< network: 8 outputs (7 motions + victim); table: 3 actions
+  std::vector<double> probs;  ///< Boltzmann probabilities of the motion actions at `tau`
+  int chosen = -1;            ///< index of the chosen action in probs, -1 when none
+  double tau = 0.0;           ///< temperature the choice was made at
+  long step = 0;              ///< step the decision was made for
+};
+
+/// Per-step series for the plots, oldest first, one entry per step since first_step.
+struct History {
+  long first_step = 1;
+  std::vector<float> total, collision, exploration, victim;  ///< reward and its terms
+  std::vector<float> coverage;                               ///< 0-1
+  std::vector<float> victims;                                ///< valid pairs found this episode
+  std::vector<float> tau;                                    ///< temperature used
+  std::size_t size() const { return total.size(); }
+};
+
+/// The state of the run and of the current step.
+struct Snapshot {
+  std::uint64_t version = 0;  ///< increases with every publish
+
+  // Run state (what the controls show).
+  Mode mode = Mode::Train;
+  bool running = false;       ///< playing (not paused)
+  bool busy = false;          ///< steps are pending (running, a single step or a RunSteps)
+  long applied_commands = 0;  ///< commands the worker has applied, in queue order
+  int steps_per_frame = 1;    ///< 0 = as fast as possible
+  std::optional<double> tau_override;
+  double alpha_nn = 0.0, alpha_rl = 0.0;  ///< in effect
+  bool alpha_overridden = false;
+  long schedule_steps = 1000;
+  double tau_next = 0.0;      ///< temperature the next step will use (NaN: none, teleop)
+  std::string sensors;        ///< "rendered" or "geometric"
+  std::uint64_t seed = 1;
+  std::string message;        ///< the worker's last notice ("saved ...", "error: ...")
+  std::string fatal;          ///< set when the simulation could not be built at all
+  bool fatal_is_runtime = false;  ///< ... because of the machine (no GL context), not the input
+
+  // Counters and rates.
+  long step = 0;              ///< steps taken since the start (all modes)
+  long training_steps = 0;    ///< steps the tau schedule has advanced (train, tabular)
+  long episode_step = 0;
+  int episode = 0;
+  double sim_time = 0.0;      ///< simulated seconds, all episodes
+  double steps_per_second = 0.0;
+  double realtime_factor = 0.0;  ///< simulated seconds per wall second while running
+
+  // Robot and sensing after the last step.
+  Pose2 pose;
+  sim::Bumps bumps;
+  bool has_action = false;
+  sim::Action action = sim::Action::Forward;  ///< the last step's action
+  experiment::Reward reward;                  ///< the last step's reward
+  double coverage = 0.0;
+  int victims = 0;
+  int valid_pairs = 0;
+  std::vector<int> discovered;                ///< valid pairs found this episode
+  sensors::LaserScan scan;
+  std::vector<double> sectors;
+  std::vector<sensors::TagDetection> tags;        ///< tags seen in any frame of the step
+  std::vector<sensors::TagDetection> frame_tags;  ///< tags of the step's last frame (the image shown)
+  std::vector<int> pairs;
+  std::vector<Eigen::Vector2f> trail;         ///< this episode's path, oldest first
+
+  // Maps.
+  mapping::GridGeometry map_geometry;
+  std::vector<std::uint8_t> map_cells;        ///< Costmap::data(), row 0 = south
+  mapping::ExplorationStep grid;
+  // Frontier mode only: the frontier cells found this step, the planned path and its goal (cells).
+  std::vector<Eigen::Vector2i> frontier_cells;
+  std::vector<Eigen::Vector2i> plan;
+  std::optional<Eigen::Vector2i> goal;
+
+  Decision decision;
+  History history;
+
+  // The last Kinect frame of the rendered backend (has_frame false for geometric sensors).
+  bool has_frame = false;
+  long frame_id = 0;                          ///< changes when frame does
+  sensors::RgbdFrame frame;
+};
+
+}  // namespace sar::gui

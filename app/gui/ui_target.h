@@ -1,0 +1,26 @@
+#pragma once
+/// UiTarget: the RGBA8 framebuffer the whole UI is drawn into, in the window and headless alike,
+/// so a screenshot is the same pixels either way (DESIGN.md §5b).
+
+#include <memory>
+
+#include "render/color_target.h"
+#include "render/png_io.h"
+
+namespace sar::gui {
+
+/// Renders ImGui's draw data into an offscreen target of the display's size.
+class UiTarget {
+ public:
+  /// Draws the last ImGui::Render() output into a width x height target (re-sized on demand).
+  void render(int width, int height);
+  /// Shows the target in the current window's default framebuffer.
+  void present(int window_width, int window_height) const;
+  /// The target's pixels as RGB, top row first.
+  render::Image read_rgb() const;
+
+ private:
+  std::unique_ptr<render::ColorTarget> target_;
+};
+
+}  // namespace sar::gui

@@ -1,0 +1,98 @@
+# The config of the GUI golden screenshot (tests/screenshot/gui_golden_test.cpp): a frozen copy of
+# assets/config/paper.yaml, so that tuning the defaults does not move the golden. Keys added to
+# the config later take their built-in defaults here.
+# The paper's run configuration ("Learning to Save Lives"), every field of engine/config/config.h
+# with its built-in default; `sar` reads this file unless --config names another. Every key is
+# optional: a file that leaves one out gets the default below. SI units, angles as noted.
+
+robot:                        # TurtleBot 2 / Kobuki base (DESIGN.md §5)
+  radius: 0.176               # m, base cylinder (Kobuki datasheet)
+  base_height: 0.11           # m, base cylinder height
+  mass: 6.0                   # kg, base with the Kinect and plates
+  forward_speed: 0.3          # m/s while executing an action (DESIGN.md §5)
+  turn_rate: 1.0              # rad/s while executing an action (DESIGN.md §5)
+
+kinect:                       # Kinect v1 RGB-D camera (DESIGN.md §5, Kinect datasheet)
+  width: 640                  # px, image width
+  height: 480                 # px, image height
+  horizontal_fov_deg: 57.0    # deg; fx = (width / 2) / tan(hfov / 2) = 589.4 (datasheet)
+  mount_x: -0.087             # m, optical centre ahead of the base centre (negative = behind)
+  mount_y: 0.0                # m, optical centre left of the base centre
+  mount_z: 0.297              # m, optical centre above the floor
+  depth_min: 0.45             # m, nearer depth is invalid (datasheet)
+  depth_max: 5.0              # m, farther depth is invalid (the paper's 5 m range)
+  noise: false                # axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Nguyen et al. 2012)
+
+scan:                         # depthimage_to_laserscan and the learner's sectors (DESIGN.md §5)
+  scan_height: 10             # px, image rows centred on cy that make one scan
+  range_min: 0.45             # m, shorter returns are dropped
+  range_max: 5.0              # m, longer returns are dropped; also the sector scaling (DESIGN.md §6)
+  sectors: 11                 # equal angular sectors of the FOV, state inputs 3-13 (paper §III.III)
+
+detector:                     # AprilTag detector (DESIGN.md §5)
+  family: tag36h11            # the only family the tags are printed in
+  decimate: 2.0               # quad_decimate, image downsampling before quad detection
+  sigma: 0.0                  # quad_sigma, Gaussian blur in px (0 = none)
+  threads: 1                  # detector worker threads
+  refine_edges: true          # refine quad edges on the full-resolution image
+
+learning:                     # Q-learning with a neural network (paper §II, §III.III, §IV.II)
+  hidden: [26]                # hidden layer sizes: MLP 44-26-8, sigmoid (paper §III.III)
+  alpha_nn: 0.3               # back-propagation learning rate alpha_NN (paper §IV.II)
+  beta_nn: 0.1                # back-propagation momentum beta_NN (paper §IV.II)
+  alpha_rl: 0.1               # Q-update learning rate alpha_RL (paper §IV.II)
+  gamma: 0.15                 # discount factor gamma_RL (paper §IV.II)
+  tau_max: 0.8                # Boltzmann temperature at the start of training (paper §IV.II)
+  tau_min: 0.01               # ... at the end of training and in evaluation (paper §IV.II)
+  forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (DESIGN.md §6)
+  replay: 8                   # NOT the paper's: after each online update, 8 more on transitions drawn from a
+                              #   replay buffer (Lin 1992); 0 = the paper's update, which learns to spin in place
+  replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
+  tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
+
+episode:                      # episode protocol (DESIGN.md §7)
+  coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
+  eval_max_steps: 1000        # steps per evaluation episode (paper §IV.III)
+  learn_during_eval: true     # the paper's agent keeps learning online during evaluation
+
+mapping:                      # cost map and exploration grid (paper §III.IV, DESIGN.md §6)
+  resolution: 0.05            # m per cost-map cell
+  grid_cells: 5               # exploration grid is 5 x 5 cells centred on the robot
+  grid_cell_size: 2.0         # m, side of one exploration grid cell (5 x 2 m = 10 m)
+
+sim:                          # Simbody and the action controller (DESIGN.md §5, §10)
+  accuracy: 0.001             # integrator accuracy (RK3; 1e-3 was robust and cheap, DESIGN.md §10)
+  max_step: 0.02              # s, largest integrator step (one per control period; error control shortens it in contact)
+  control_period: 0.02        # s of sim time between updates of the action controller
+  sensor_period: 0.6          # s of sim time between Kinect frames during an action (and one at its end)
+  forward_distance: 0.5       # m, the forward action (paper §III.III)
+  timeout_factor: 3.0         # an action gives up after 3 x its nominal duration + 1 s
+  bump_force: 2.0             # N, contact force on a bumper arc (left/front/right) that presses it
+  contact_stiffness: 200000.0 # N/m^1.5, Hunt-Crossley stiffness between the base and obstacles
+  contact_dissipation: 1.0    # s/m, Hunt-Crossley dissipation
+  contact_friction: 0.3       # Coulomb friction coefficient between the base and obstacles
+  traction: 0.6               # wheel-floor friction coefficient: the drive force is at most 0.6 m g
+
+rewards:                      # reward terms (paper §III.III-§III.V give their shape, not their sizes)
+  bump: -1.0                  # collision: a bumper pressed during the step
+  proximity_distance: 1.0     # m: forward with the nearest sector mean closer than this is penalised ...
+  proximity_penalty: -0.5     # ... by this much at 0 m, linearly less up to proximity_distance
+  forward: 0.2                # forward otherwise: small positive, so the policy does not just spin (with 0.05
+                              #   3 of 10 seeds stall; README "Where the learning stands" has the numbers)
+  exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
+  victim: 1.0                 # a valid pair discovered for the first time in the episode
+
+frontier:                     # frontier exploration baseline (Yamauchi 1997, DESIGN.md §7; ours, not the paper's)
+  # Target rule: the reachable, non-blacklisted cluster with the least
+  # A* path cost - size_weight x (cells x resolution); size_weight 0 = the nearest by path cost.
+  min_cluster_size: 4         # cells: 8-connected frontier clusters (free cells 4-adjacent to unknown) smaller than this are ignored
+  size_weight: 0.0            # m of path cost traded per m of frontier length (0 = nearest, as frontier_exploration)
+  inflation_margin: 0.08      # m added to robot.radius: cells nearer an obstacle are not traversable (covers the grid's half-cell error)
+  clearance_distance: 0.3     # m beyond the inflated radius over which a path pays for being near an obstacle
+  clearance_cost: 2.0         # extra cost per m of path at the inflated radius, falling linearly to 0 at clearance_distance
+  lookahead: 1.0              # m along the path: the farthest waypoint in clear sight within this is the heading target
+  heading_tolerance: 0.2      # rad: a larger heading error turns by the nearest of 15/30/60 deg, a smaller goes forward
+  target_radius: 0.15         # m: the target is kept while a frontier cell lies this near its goal
+  no_progress_steps: 8        # steps in a row without the path to the target getting shorter: blacklist it
+  bump_limit: 2               # bumps while pursuing one target: blacklist it
+  blacklist_radius: 0.3       # m: a frontier whose goal lies this near a blacklisted goal is never chosen again
