@@ -1,6 +1,5 @@
 // sar bench: steps/s of fixed-seed training per sensor backend, with a per-stage breakdown and,
 // for the rendered backend, the floor that rendering + readback + tag detection alone allow.
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -91,12 +90,7 @@ nlohmann::json backend_json(const BackendBench& b) {
     total += column_ms(b, c);
   }
   breakdown["total"] = total;
-  if (b.backend == "rendered") {
-    // The sensors' worker thread runs these while the stages above go on; tag_detection above is
-    // only the time the step waited for it.
-    const double n = static_cast<double>(std::max(1L, b.steps));
-    breakdown["worker"] = {{"tag_detection", b.worker_detect_ms / n}, {"scan", b.worker_scan_ms / n}};
-  }
+
   nlohmann::json j = {{"steps", b.steps},
                       {"steps_per_s", b.steps_per_s()},
                       {"frames_per_step", b.frames_per_step()},
@@ -137,13 +131,9 @@ void print_table(const BenchOptions& o, const BackendBench& rendered, const Back
     }
     std::printf(" %8.3f %8.3f\n", total, b->cpu_ms_per_step());
   }
-  std::printf("\n(ms/step on the stepping thread, which add up to the wall time; cpu: process CPU time over all\n"
-              " threads, llvmpipe's and the sensors' worker's included, less disturbed by load than wall time)\n");
-  if (rendered.steps > 0)
-    std::printf("rendered: the sensors' worker thread spends %.3f ms/step on tag detection and %.3f on scans,\n"
-                "  overlapped with the stages above (\"tags\" above is the time the step waits for it)\n",
-                rendered.worker_detect_ms / static_cast<double>(rendered.steps),
-                rendered.worker_scan_ms / static_cast<double>(rendered.steps));
+  std::printf("\n(ms/step: wall time per stage, adding up to the step; render is the drawing, waiting and\n"
+              " read-back llvmpipe's threads did not overlap with other work. cpu: process CPU time over all\n"
+              " threads, llvmpipe's included, less disturbed by load than wall time)\n");
   if (rendered.floor_s > 0.0) {
     std::printf("rendered runs at %.0f %% of its floor: render + readback + detection of the same %ld frames "
                 "alone, %.3f ms/step (cpu %.3f)\n",

@@ -75,15 +75,12 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   b.backend = backend;
   std::optional<RenderSession> session;
   std::unique_ptr<sensors::Sensors> sensors;
-  const sensors::RenderedSensors* rendered = nullptr;
   if (backend == "rendered") {
     session.emplace(scene);
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     b.gl_renderer = renderer != nullptr ? renderer : "?";
-    auto r = std::make_unique<sensors::RenderedSensors>(session->kinect_source(), scene.world,
-                                                        session->camera(), scene.config, seed);
-    rendered = r.get();
-    sensors = std::move(r);
+    sensors = std::make_unique<sensors::RenderedSensors>(session->kinect_source(), scene.world,
+                                                         session->camera(), scene.config, seed);
   } else {
     sensors = std::make_unique<sensors::GeometricSensors>(
         scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, seed);
@@ -97,8 +94,6 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   poses.reserve(static_cast<std::size_t>(steps) * 8);
   const experiment::FrameCallback on_frame = [&poses](const sensors::SensorFrame& f) { poses.push_back(f.pose); };
 
-  const double worker_detect_before = rendered != nullptr ? rendered->worker_ms(Stage::Detect) : 0.0;
-  const double worker_scan_before = rendered != nullptr ? rendered->worker_ms(Stage::Scan) : 0.0;
   StageClock clock;
   clock.install();
   const WallClock::time_point start = WallClock::now();
@@ -119,11 +114,7 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   clock.uninstall();
   b.steps = steps;
   for (std::size_t s = 0; s < b.stage_ms.size(); ++s) b.stage_ms[s] = clock.ms(static_cast<Stage>(s));
-  if (rendered != nullptr) {
-    // The worker's time since the timed steps began: the first observation's frame is excluded.
-    b.worker_detect_ms = rendered->worker_ms(Stage::Detect) - worker_detect_before;
-    b.worker_scan_ms = rendered->worker_ms(Stage::Scan) - worker_scan_before;
-  }
+
 
   if (session && !poses.empty()) {
     std::tie(b.floor_s, b.floor_cpu_s) = floor_seconds(*session, scene, poses, false);

@@ -26,8 +26,6 @@ struct BackendBench {
                                        ///< k's detection, as the rendered sensors do
   std::array<double, static_cast<std::size_t>(Stage::Count)> stage_ms{};  ///< totals per stage
   std::string gl_renderer;             ///< GL_RENDERER of the context (rendered only)
-  double worker_detect_ms = 0.0;       ///< rendered: tag detection on the sensors' worker thread,
-  double worker_scan_ms = 0.0;         ///< and depth -> scan there (overlapped with the stages)
 
   double steps_per_s() const { return wall_s > 0.0 ? static_cast<double>(steps) / wall_s : 0.0; }
   /// Steps per second the floor loop allows (negative when not measured).

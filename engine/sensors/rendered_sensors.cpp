@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
-#include <utility>
-#include <cstdlib>
+
+#include "engine/core/stage_clock.h"
 
 namespace sar::sensors {
 
@@ -13,66 +13,6 @@ RenderedSensors::RenderedSensors(RgbdSource& source, const world::World& world,
     : source_(source), world_(world), camera_(camera), scan_(camera, config.scan),
       detector_(config.detector) {
   if (config.kinect.noise) noise_.emplace(noise_seed);
-  worker_ = std::thread([this] { work(); });
-}
-
-RenderedSensors::~RenderedSensors() {
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  changed_.notify_all();
-  worker_.join();
-}
-
-void RenderedSensors::work() {
-  worker_clock_.install();
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (;;) {
-    changed_.wait(lock, [this] { return stop_ || done_ < read_; });
-    if (done_ == read_) break;  // stopped, nothing left
-    Slot& s = slot(done_);
-    lock.unlock();
-    std::exception_ptr failure;
-    try {
-      process(s);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-    lock.lock();
-    if (failure && !failure_) failure_ = failure;
-    ++done_;
-    changed_.notify_all();
-  }
-  worker_clock_.uninstall();
-}
-
-void RenderedSensors::process(Slot& s) {
-  SensorFrame& r = s.result;
-  r.pose = s.pose;
-  {
-    const StageScope stage(Stage::Scan);
-    scan_.from_depth(s.rgbd, r.scan);
-  }
-  const StageScope stage(Stage::Detect);
-  detector_.detect(s.rgbd, camera_, world_, r.tags);
-  std::sort(r.tags.begin(), r.tags.end(),
-            [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
-  pairs_in_view(r.tags, world_, r.pairs);
-}
-
-static const bool kSync = std::getenv("SAR_NO_WORKER") != nullptr;  // TEMPORARY A/B
-
-void RenderedSensors::enqueue() const {
-  if (kSync) {
-    ++read_;
-    return;
-  }
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++read_;
-  }
-  changed_.notify_all();
 }
 
 void RenderedSensors::read_in_flight() const {
@@ -80,7 +20,7 @@ void RenderedSensors::read_in_flight() const {
   Slot& s = slot(read_);
   source_.finish_depth_rows(s.rgbd, scan_.first_row(), scan_.rows());
   s.partial = true;
-  enqueue();
+  ++read_;
 }
 
 void RenderedSensors::submit(const Pose2& pose) {
@@ -95,7 +35,7 @@ void RenderedSensors::submit(const Pose2& pose) {
     source_.capture(pose, s.rgbd);
     noise_->apply(s.rgbd.depth);
     s.partial = false;
-    enqueue();
+    read_ = submitted_;
   } else {
     source_.begin(pose);  // read back by the next submit() or collect()
   }
@@ -107,17 +47,17 @@ void RenderedSensors::collect(SensorFrame& frame) {
     const StageScope stage(Stage::Render);
     read_in_flight();
   }
+  const Slot& s = slot(collected_++);
+  frame.pose = s.pose;
   {
-    // The caller's thread waits here for what the worker has not finished.
-    const StageScope stage(Stage::Detect);
-    if (kSync) { process(slot(collected_)); std::lock_guard<std::mutex> l(mutex_); done_ = collected_ + 1; }
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return done_ > collected_; });
-    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+    const StageScope stage(Stage::Scan);
+    scan_.from_depth(s.rgbd, frame.scan);
   }
-  // Swapping hands the slot the caller's old buffers to fill next time: nothing is allocated.
-  std::swap(frame, slot(collected_).result);
-  ++collected_;
+  const StageScope stage(Stage::Detect);
+  detector_.detect(s.rgbd, camera_, world_, frame.tags);
+  std::sort(frame.tags.begin(), frame.tags.end(),
+            [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
+  pairs_in_view(frame.tags, world_, frame.pairs);
 }
 
 void RenderedSensors::capture(const Pose2& pose, SensorFrame& frame) {
@@ -134,19 +74,14 @@ const RgbdFrame& RenderedSensors::last_frame() const {
   Slot& s = slot(collected_ - 1);
   if (s.partial) {
     if (!source_.complete(s.rgbd)) {
-      // The source has drawn another frame since (one in flight, or someone else's): read back
-      // the one in flight, then draw this one again (the renderer is deterministic).
+      // The source has drawn another frame since (the one in flight, or someone else's): read
+      // back the one in flight, then draw this one again (the renderer is deterministic).
       read_in_flight();
       source_.capture(s.pose, s.rgbd);
     }
     s.partial = false;
   }
   return s.rgbd;
-}
-
-double RenderedSensors::worker_ms(Stage s) const {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  return worker_clock_.ms(s);
 }
 
 }  // namespace sar::sensors

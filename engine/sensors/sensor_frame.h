@@ -22,15 +22,15 @@ struct SensorFrame {
 
 /// A sensor backend. Implementations reuse the frame's buffers between calls.
 ///
-/// Besides capture(), frames can be taken in two halves so that a backend works on them while its
-/// caller goes on (the rendered backend lets llvmpipe draw one frame and a worker thread search
-/// another while Simbody runs): submit() starts a frame, collect() finishes the oldest frame
+/// Besides capture(), frames can be taken in two halves so that a backend works on one while its
+/// caller goes on (the rendered backend lets llvmpipe draw frame k + 1 while the detector reads
+/// frame k, and while Simbody runs): submit() starts a frame, collect() finishes the oldest frame
 /// submitted and not yet collected, in submission order. At most kMaxPending frames may be
 /// pending; capture() needs none. The results are those capture() gives at the same poses.
 class Sensors {
  public:
   /// Frames that may be submitted and not yet collected.
-  static constexpr int kMaxPending = 3;
+  static constexpr int kMaxPending = 2;
 
   virtual ~Sensors() = default;
   /// Senses from a base at pose into frame (with no frame pending).

@@ -35,12 +35,9 @@ void expect_breakdown(const nlohmann::json& b, bool rendered) {
   EXPECT_GT(b["physics"].get<double>(), 0.0);
   if (rendered) {
     EXPECT_GT(b["render_readback"].get<double>(), 0.0);
-    // Detection runs on the sensors' worker thread; the stages only hold what the step waited.
-    EXPECT_GT(b["worker"]["tag_detection"].get<double>(), 0.0);
-    EXPECT_GE(b["worker"]["scan"].get<double>(), 0.0);
+    EXPECT_GT(b["tag_detection"].get<double>(), 0.0);
   } else {
     EXPECT_EQ(b["render_readback"].get<double>(), 0.0);
-    EXPECT_FALSE(b.contains("worker"));
   }
 }
 
