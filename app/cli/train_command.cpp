@@ -44,9 +44,13 @@ void save_frames(const std::string& dir, long step, const SensorStack& stack) {
                     render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
 }
 
-void save(const std::string& path, const Scene& scene, Agent& agent, std::mt19937_64& rng,
-          const learning::TauSchedule& schedule, long step, int episode) {
-  learning::save_checkpoint(path, experiment::make_checkpoint(scene.config, agent.state(rng), schedule, step, episode));
+/// The agent, the schedule and the episode in progress: what a resume needs to go on step for step.
+void save(const std::string& path, const Scene& scene, Agent& agent, experiment::EpisodeRunner& runner,
+          const learning::TauSchedule& schedule, long step) {
+  learning::Checkpoint c =
+      experiment::make_checkpoint(scene.config, agent.state(runner.rng()), schedule, step, runner.episode());
+  c.episode_state = experiment::encode_episode(runner.snapshot());
+  learning::save_checkpoint(path, c);
 }
 
 /// Stops the run before a non-finite number reaches the network's checkpoint (STYLE.md habit 10).
@@ -73,18 +77,31 @@ int run_train(const TrainOptions& o) {
   long first = 1;
   if (!o.resume.empty()) {
     const learning::Checkpoint ckpt = learning::load_checkpoint(o.resume);
-    experiment::AgentState st = agent.state(runner.rng());
-    experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
     if (static_cast<long>(ckpt.step) >= o.steps)
       throw Error("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
                   " steps; ask for more with --steps");
+    experiment::AgentState st = agent.state(runner.rng());
+    experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
     first = static_cast<long>(ckpt.step) + 1;
-    std::fprintf(stderr, "resuming %s at step %ld\n", o.resume.c_str(), first);
+    if (ckpt.episode_state.empty()) {
+      runner.reset_episode();  // a version-2 checkpoint: the agent only
+    } else {
+      runner.restore(experiment::decode_episode(ckpt.episode_state, o.resume), o.resume);
+    }
+    std::fprintf(stderr, "resuming %s at step %ld%s\n", o.resume.c_str(), first,
+                 ckpt.episode_state.empty() ? " (a checkpoint without its episode: a new episode starts)"
+                                      : (", episode " + std::to_string(runner.episode())).c_str());
+    if (ckpt.schedule_steps != o.steps)
+      std::fprintf(stderr,
+                   "note: the tau schedule now decays over --steps %ld, not the %lld steps the checkpoint's "
+                   "run planned, so the run differs from an unbroken one from here on\n",
+                   o.steps, static_cast<long long>(ckpt.schedule_steps));
+  } else {
+    runner.reset_episode();
   }
 
   std::unique_ptr<experiment::StepCsv> csv;
   if (!o.log.empty()) csv = std::make_unique<experiment::StepCsv>(o.log);
-  runner.reset_episode();
   Progress progress("train", o.steps);
   int completed = 0;
   const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, save, exit
@@ -100,7 +117,7 @@ int run_train(const TrainOptions& o) {
       runner.reset_episode();  // map and pose reset, training goes on (DESIGN.md §7)
     }
     if (o.checkpoint_every > 0 && step % o.checkpoint_every == 0 && !o.save.empty())
-      save(o.save, scene, agent, runner.rng(), schedule, step, runner.episode());
+      save(o.save, scene, agent, runner, schedule, step);
     char extra[96];
     std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  victims %d", runner.episode(),
                   runner.coverage(), runner.victims());
@@ -108,7 +125,7 @@ int run_train(const TrainOptions& o) {
   }
   progress.finish();
   if (csv) csv->close();
-  if (!o.save.empty()) save(o.save, scene, agent, runner.rng(), schedule, last, runner.episode());
+  if (!o.save.empty()) save(o.save, scene, agent, runner, schedule, last);
   if (const int sig = InterruptGuard::requested()) {
     std::fprintf(stderr, "interrupted (%s) after step %ld%s%s; continue with --resume\n",
                  sig == SIGINT ? "SIGINT" : "SIGTERM", last, o.save.empty() ? "" : ", checkpoint saved to ",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/core/error.h"
 #include "engine/core/stage_clock.h"
 
 namespace sar::experiment {
@@ -45,6 +46,60 @@ void EpisodeRunner::reset_episode() {
   sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
   after_sensing();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
+  encoder_.encode(obs_, grid_, state_);
+}
+
+EpisodeSnapshot EpisodeRunner::snapshot() const {
+  EpisodeSnapshot e;
+  e.episode = static_cast<std::uint32_t>(episode_);
+  e.robot = robot_.state();
+  e.noise = sensing_.sensors().random_state();
+  e.cells.assign(reinterpret_cast<const char*>(costmap_.data()), static_cast<std::size_t>(costmap_.geometry().cells()));
+  e.grid = grid_;
+  e.discovered = discovered_;
+  e.observation = obs_;
+  return e;
+}
+
+void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) {
+  auto fail = [&](const std::string& why) { throw input_error(where, 0, "the saved episode does not fit: " + why); };
+  // Everything that must fit this world and config, checked before anything changes.
+  if (e.episode < 1 || e.episode > 1000000000U) fail("episode " + std::to_string(e.episode) + " out of range");
+  const auto pairs = static_cast<int>(world_.pairs.size());
+  for (auto it = e.discovered.begin(); it != e.discovered.end(); ++it)
+    if (*it < 0 || *it >= pairs || !world_.pairs[static_cast<std::size_t>(*it)].valid ||
+        std::find(e.discovered.begin(), it, *it) != it)
+      fail("discovered pair " + std::to_string(*it) + " is not a valid pair of this world, or repeated");
+  const Observation& obs = e.observation;
+  for (int p : obs.pairs)
+    if (p < 0 || p >= pairs) fail("observed pair " + std::to_string(p) + " is not a pair of this world");
+  for (const sensors::TagDetection& t : obs.tags)
+    if (t.pair < -1 || t.pair >= pairs) fail("tag " + std::to_string(t.id) + " names pair " + std::to_string(t.pair));
+  if (static_cast<int>(obs.sectors.size()) != config_.scan.sectors)
+    fail(std::to_string(obs.sectors.size()) + " scan sectors, the config has " + std::to_string(config_.scan.sectors));
+  if (!costmap_.world_to_cell({e.robot.q[1], e.robot.q[2]})) fail("the robot is off the map");
+
+  // The parts that check themselves throw before changing what they own; the cost-map and the
+  // noise go first and are put back if a later part refuses.
+  const std::string old_cells(reinterpret_cast<const char*>(costmap_.data()),
+                              static_cast<std::size_t>(costmap_.geometry().cells()));
+  const std::string old_noise = sensing_.sensors().random_state();
+  try {
+    costmap_.assign(e.cells);
+    sensing_.sensors().restore_random_state(e.noise);
+    robot_.restore(e.robot);
+  } catch (const Error& error) {
+    costmap_.assign(old_cells);
+    sensing_.sensors().restore_random_state(old_noise);
+    fail(error.what());
+  }
+  policy_.reset_episode();
+  episode_ = static_cast<int>(e.episode);
+  discovered_ = e.discovered;
+  obs_ = obs;
+  grid_ = e.grid;
+  tracker_.resume(costmap_, grid_.state);
+  coverage_ = ground_truth_.coverage(costmap_);
   encoder_.encode(obs_, grid_, state_);
 }
 

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "engine/agents/policy.h"
 #include "engine/config/config.h"
+#include "engine/experiment/episode_snapshot.h"
 #include "engine/experiment/reward_model.h"
 #include "engine/experiment/state_encoder.h"
 #include "engine/experiment/step_sensing.h"
@@ -65,6 +67,14 @@ class EpisodeRunner {
   std::mt19937_64& rng() { return rng_; }
   /// Valid pairs discovered this episode, in order of discovery.
   const std::vector<int>& discovered() const { return discovered_; }
+
+  /// The episode in progress, between steps (see EpisodeSnapshot). The policy's own episode
+  /// memory is not in it: the learners (rl, tabular) have none.
+  EpisodeSnapshot snapshot() const;
+  /// Continues a snapshot() instead of starting with reset_episode(). Throws sar::Error naming
+  /// `where` when it does not fit this world and config (map size, pair indices, scan sectors, a
+  /// pose off the map, a non-finite robot state, noise on one side only); nothing changes then.
+  void restore(const EpisodeSnapshot& snapshot, const std::string& where);
 
  private:
   void map_frame(const sensors::SensorFrame& frame);

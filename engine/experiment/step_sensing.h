@@ -36,6 +36,8 @@ class StepSensing {
   sim::ActionResult step(sim::Action action, Observation& out, const FrameCallback& on_frame = {});
   /// One frame at the robot's current pose (the start of an episode).
   void observe(Observation& out, const FrameCallback& on_frame = {});
+  /// The backend it senses with.
+  sensors::Sensors& sensors() const { return sensors_; }
 
  private:
   void begin(Observation& out);

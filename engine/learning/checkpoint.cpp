@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/core/atomic_file.h"
+#include "engine/core/binary_io.h"
 #include "engine/core/error.h"
 #include "engine/learning/crc32.h"
 
@@ -20,82 +21,6 @@ constexpr std::string_view kMagic = "SARCKPT\n";
 constexpr std::size_t kVersionEnd = 12;  // magic, u32 version
 constexpr std::size_t kSizeEnd = 20;     // ..., u64 file size
 constexpr std::size_t kCrcBytes = 4;
-
-/// Appends little-endian fixed-width fields to a byte string.
-class Writer {
- public:
-  void u(std::uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFFU));
-  }
-  void f64(double v) { u(std::bit_cast<std::uint64_t>(v), 8); }
-  void str(const std::string& s) {
-    u(s.size(), 8);
-    out_ += s;
-  }
-  void ints(const std::vector<int>& v) {
-    u(v.size(), 8);
-    for (int x : v) u(static_cast<std::uint32_t>(x), 4);
-  }
-  void doubles(const std::vector<double>& v) {
-    u(v.size(), 8);
-    for (double x : v) f64(x);
-  }
-  std::string& bytes() { return out_; }
-
- private:
-  std::string out_;
-};
-
-/// Reads little-endian fields from [begin, end) of a byte string; every overrun is corruption,
-/// since the file size and checksum have been verified before parsing starts.
-class Reader {
- public:
-  Reader(const std::string& bytes, std::size_t begin, std::size_t end, const std::string& path)
-      : bytes_(bytes), pos_(begin), end_(end), path_(path) {}
-
-  std::uint64_t u(int n, const char* what) {
-    if (end_ - pos_ < static_cast<std::size_t>(n)) fail(std::string("'") + what + "' runs past the end");
-    std::uint64_t v = 0;
-    for (int i = 0; i < n; ++i)
-      v |= std::uint64_t{static_cast<unsigned char>(bytes_[pos_ + i])} << (8 * i);
-    pos_ += n;
-    return v;
-  }
-  double f64(const char* what) { return std::bit_cast<double>(u(8, what)); }
-  std::uint64_t count(const char* what, std::size_t element_bytes) {
-    const std::uint64_t n = u(8, what);
-    if (n > (end_ - pos_) / element_bytes)
-      fail(std::string("'") + what + "' claims " + std::to_string(n) +
-           " entries, longer than the file");
-    return n;
-  }
-  std::string str(const char* what) {
-    const std::uint64_t n = count(what, 1);
-    std::string s = bytes_.substr(pos_, n);
-    pos_ += n;
-    return s;
-  }
-  std::vector<int> ints(const char* what) {
-    std::vector<int> v(count(what, 4));
-    for (int& x : v) x = static_cast<std::int32_t>(static_cast<std::uint32_t>(u(4, what)));
-    return v;
-  }
-  std::vector<double> doubles(const char* what) {
-    std::vector<double> v(count(what, 8));
-    for (double& x : v) x = f64(what);
-    return v;
-  }
-  std::size_t left() const { return end_ - pos_; }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw input_error(path_, 0, "corrupt checkpoint: " + message);
-  }
-
- private:
-  const std::string& bytes_;
-  std::size_t pos_;
-  std::size_t end_;
-  const std::string& path_;
-};
 
 std::uint64_t read_le(const std::string& bytes, std::size_t at, int n) {
   std::uint64_t v = 0;
@@ -137,7 +62,7 @@ std::string inconsistency(const Checkpoint& c) {
 std::string encode_checkpoint(const Checkpoint& c) {
   if (const std::string why = inconsistency(c); !why.empty())
     throw Error("cannot save an inconsistent checkpoint: " + why);
-  Writer w;
+  BinaryWriter w;
   w.bytes() += kMagic;
   w.u(kCheckpointVersion, 4);
   w.u(0, 8);  // the file size, patched below
@@ -160,6 +85,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.doubles(c.replay.victims);
   w.u(c.replay.cursor, 8);
   w.str(c.replay.rng_state);
+  w.str(c.episode_state);
   std::string& bytes = w.bytes();
   const std::uint64_t size = bytes.size() + kCrcBytes;
   for (int i = 0; i < 8; ++i) bytes[kVersionEnd + i] = static_cast<char>((size >> (8 * i)) & 0xFFU);
@@ -179,9 +105,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
     throw error("not a sar checkpoint (no SARCKPT header)");
   if (n < kVersionEnd) throw truncated(kVersionEnd);
   const auto version = static_cast<std::uint32_t>(read_le(bytes, kMagic.size(), 4));
-  if (version != kCheckpointVersion)
-    throw error("checkpoint format version " + std::to_string(version) + ", this sar reads version " +
-                std::to_string(kCheckpointVersion));
+  if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
+    throw error("checkpoint format version " + std::to_string(version) + ", this sar reads versions " +
+                std::to_string(kOldestCheckpointVersion) + " to " + std::to_string(kCheckpointVersion));
   if (n < kSizeEnd) throw truncated(kSizeEnd);
   const std::uint64_t declared = read_le(bytes, kVersionEnd, 8);
   if (n < declared) throw truncated(declared);
@@ -192,7 +118,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   if (crc32(std::string_view(bytes).substr(0, body)) != read_le(bytes, body, 4))
     throw error("corrupt checkpoint (checksum mismatch)");
 
-  Reader r(bytes, kSizeEnd, body, path);
+  BinaryReader r(bytes, kSizeEnd, body, path, "checkpoint");
   Checkpoint c;
   c.config_hash = r.u(8, "config_hash");
   c.step = r.u(8, "step");
@@ -213,6 +139,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   c.replay.victims = r.doubles("replay victim targets");
   c.replay.cursor = r.u(8, "replay cursor");
   c.replay.rng_state = r.str("replay rng_state");
+  if (version >= 3) c.episode_state = r.str("episode state");
   if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
   if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);
   return c;

@@ -4,6 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
+#include <string>
+
+#include "engine/core/error.h"
 
 namespace sar::mapping {
 namespace {
@@ -139,6 +142,19 @@ void Costmap::clear_footprint(const Eigen::Vector2d& centre, double radius) {
 
 void Costmap::reset() {
   std::fill(cells_.begin(), cells_.end(), kUnknown);
+}
+
+void Costmap::assign(std::string_view cells) {
+  if (cells.size() != cells_.size())
+    throw Error("costmap: " + std::to_string(cells.size()) + " cells, this map has " +
+                std::to_string(cells_.size()) + " (" + std::to_string(width()) + " x " +
+                std::to_string(height()) + ")");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const auto v = static_cast<std::uint8_t>(cells[i]);
+    if (v != kFree && v != kLethal && v != kUnknown)
+      throw Error("costmap: cell value " + std::to_string(v) + " is not free (0), lethal (254) or unknown (255)");
+    cells_[i] = v;
+  }
 }
 
 int Costmap::known_cells() const { return geometry_.cells() - count(kUnknown); }

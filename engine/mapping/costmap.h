@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -84,6 +85,9 @@ class Costmap {
   void clear_footprint(const Eigen::Vector2d& centre, double radius);
   /// Makes every cell unknown again (a new episode).
   void reset();
+  /// Replaces every cell with cells (as data() gives them, width() * height() bytes); throws
+  /// sar::Error for another size or a value that is not kFree, kLethal or kUnknown.
+  void assign(std::string_view cells);
 
   /// Cells that are Free or Lethal (a full pass over the map, a few µs).
   int known_cells() const;

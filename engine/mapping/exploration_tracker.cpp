@@ -20,12 +20,16 @@ ExplorationStep ExplorationTracker::update(const Costmap& map, const Eigen::Alig
     step.sensing_increase =
         (before.sensing_unknown_area - previous_state_.sensing_unknown_area) / area;
   }
+  resume(map, step.state);
+  return step;
+}
+
+void ExplorationTracker::resume(const Costmap& map, const ExplorationGridState& state) {
   // assign() reuses the buffer: no allocation after the first update on a grid this size.
   previous_geometry_ = map.geometry();
   previous_cells_.assign(map.data(), map.data() + map.geometry().cells());
-  previous_state_ = step.state;
+  previous_state_ = state;
   has_previous_ = true;
-  return step;
 }
 
 }  // namespace sar::mapping

@@ -52,6 +52,9 @@ class ExplorationTracker {
   /// Reads the grid on map (after this step's scans) at robot and the deltas since the last update.
   ExplorationStep update(const Costmap& map, const Eigen::AlignedBox2d& bounds,
                          const Eigen::Vector2d& robot);
+  /// The memory update(map, ...) leaves when it returned a step with grid state `state`: how a
+  /// resumed run continues (map and state as they were after that update).
+  void resume(const Costmap& map, const ExplorationGridState& state);
   /// The grid it reads.
   const ExplorationGrid& grid() const { return grid_; }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/error.h"
 #include "engine/core/pose2.h"
 #include "engine/sensors/laser_scan.h"
 #include "engine/sensors/tag_detector.h"
@@ -37,6 +38,14 @@ class Sensors {
   virtual void capture(const Pose2& pose, SensorFrame& frame) = 0;
   /// "rendered" or "geometric".
   virtual const char* name() const = 0;
+
+  /// The state of the backend's random streams (the Kinect noise), for a checkpoint taken between
+  /// steps; "" when it has none.
+  virtual std::string random_state() const { return {}; }
+  /// Continues from random_state(); throws sar::Error when it does not fit this backend.
+  virtual void restore_random_state(const std::string& state) {
+    if (!state.empty()) throw Error("sensors: a random state was saved, but this backend has none");
+  }
 
   /// Starts a frame from a base at pose. By default it only remembers the pose.
   virtual void submit(const Pose2& pose) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/core/error.h"
 #include "engine/sim/drive_force.h"
 #include "engine/sim/obstacle_contact.h"
 #include "engine/sim/simbody.h"
@@ -124,6 +125,7 @@ struct Robot::Impl {
   const ObstacleContact* contact = nullptr;
   SimTK::State initial;
   std::unique_ptr<SimTK::RungeKutta3Integrator> integrator;
+  double first_step = 0.0;  // s, the integrator's first step after initialize() without a hint
   double path = 0.0, last_x = 0.0, last_y = 0.0;  // path length of the base centre
 };
 
@@ -157,6 +159,10 @@ Robot::Impl::Impl(const world::World& w, const Config& c)
   integrator->setMaximumStepSize(c.sim.max_step);
   integrator->setAllowInterpolation(false);      // every returned state is a real step end
   integrator->setReturnEveryInternalStep(true);  // bumpers are checked after every step
+  // What initialize() starts with when given no initial step: restore() sets another, so every
+  // reset() sets this one back.
+  integrator->initialize(initial);
+  first_step = integrator->getPredictedNextStepSize();
 }
 
 Robot::Robot(const world::World& world, const Config& config)
@@ -173,10 +179,44 @@ void Robot::reset(const Pose2& pose) {
   m.base.setQ(s, SimTK::Vec3(pose.yaw, pose.x, pose.y));
   m.base.setU(s, SimTK::Vec3(0.0));
   m.command = DriveCommand{};
+  m.integrator->setInitialStepSize(m.first_step);
   m.integrator->initialize(s);
   m.path = 0.0;
   m.last_x = pose.x;
   m.last_y = pose.y;
+}
+
+RobotState Robot::state() const {
+  const Impl& m = *impl_;
+  const SimTK::State& s = m.state();
+  const SimTK::Vec3 q = m.base.getQ(s), u = m.base.getU(s);
+  RobotState r;
+  r.q = {q[0], q[1], q[2]};
+  r.u = {u[0], u[1], u[2]};
+  r.time = s.getTime();
+  r.command = m.command;
+  r.step_size = m.integrator->getPredictedNextStepSize();
+  return r;
+}
+
+void Robot::restore(const RobotState& r) {
+  const DriveCommand& c = r.command;
+  for (double v : {r.q[0], r.q[1], r.q[2], r.u[0], r.u[1], r.u[2], r.time, c.t0, c.t1, c.v0, c.v1,
+                   c.omega0, c.omega1, r.step_size})
+    if (!std::isfinite(v)) throw Error("robot state: a non-finite number");
+  if (!(r.step_size > 0.0)) throw Error("robot state: the integrator step size must be positive");
+  if (r.time < 0.0) throw Error("robot state: negative time");
+  Impl& m = *impl_;
+  SimTK::State s = m.initial;
+  s.setTime(r.time);
+  m.base.setQ(s, SimTK::Vec3(r.q[0], r.q[1], r.q[2]));
+  m.base.setU(s, SimTK::Vec3(r.u[0], r.u[1], r.u[2]));
+  m.command = r.command;
+  m.integrator->setInitialStepSize(r.step_size);
+  m.integrator->initialize(s);
+  m.path = 0.0;
+  m.last_x = r.q[1];
+  m.last_y = r.q[2];
 }
 
 Pose2 Robot::pose() const {

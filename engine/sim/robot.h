@@ -2,6 +2,7 @@
 /// Robot: the TurtleBot 2 as a Simbody multibody system, driven through discrete actions.
 /// (C++17-clean and Simbody-free: the Simbody model lives behind a pimpl in robot.cpp.)
 
+#include <array>
 #include <functional>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "engine/core/pose2.h"
 #include "engine/sim/action.h"
 #include "engine/sim/bumps.h"
+#include "engine/sim/drive_command.h"
 #include "engine/world/world.h"
 
 namespace sar::sim {
@@ -22,6 +24,17 @@ struct ActionResult {
   Bumps bumped;           ///< arcs pressed at any moment of the action
   bool timed_out = false; ///< the controller gave up before reaching the target
   Pose2 end_pose;         ///< where the base came to rest
+};
+
+/// Everything that decides how the robot moves on from a moment between actions: the Simbody
+/// state, the drive command held outside it, and the integrator's next step size (the only memory
+/// RK3 carries from one internal step to the next). Restoring it continues bit for bit.
+struct RobotState {
+  std::array<double, 3> q{};  ///< yaw (unwrapped, rad), x, y (m)
+  std::array<double, 3> u{};  ///< yaw rate (rad/s), x and y velocity (m/s, ground frame)
+  double time = 0.0;          ///< s of simulated time since reset()
+  DriveCommand command;       ///< what the drive tracks
+  double step_size = 0.0;     ///< s, the integrator's predicted next step
 };
 
 /// Called with the base pose and the simulated time at every Kinect frame of an action.
@@ -51,6 +64,12 @@ class Robot {
   Bumps bumps() const;
   /// Total contact force on the base right now (N, world frame, floor plane).
   Eigen::Vector2d contact_force() const;
+
+  /// The state between actions, for a checkpoint.
+  RobotState state() const;
+  /// Continues from a state(); throws sar::Error when it holds a non-finite number or a step size
+  /// that is not positive.
+  void restore(const RobotState& state);
 
   /// Runs the action closed-loop in sim time until it is done, a bumper is pressed, or it times
   /// out. on_sensor (optional) is called every sim.sensor_period and once at the end.

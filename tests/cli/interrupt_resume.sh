@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# A training run killed at any moment leaves its last checkpoint loadable; SIGINT and SIGTERM
-# finish the step, write a final checkpoint and the CSV, and exit 130 / 143; --resume goes on.
+# A training run killed at any moment leaves its last checkpoint loadable, and --resume from it
+# takes exactly the steps of the unbroken run (the same CSV rows, the same final checkpoint, byte
+# for byte); SIGINT and SIGTERM finish the step, write a final checkpoint and the CSV, and exit
+# 130 / 143; --resume goes on.
 set -uo pipefail
 sar=$1; dir=$2
 rm -rf "$dir"; mkdir -p "$dir"
@@ -10,10 +12,16 @@ loads() { "$sar" eval --policy rl --load "$1" --max-steps 1 --sensors geometric 
 # Waits (up to 60 s) until a file exists.
 await() { for _ in $(seq 600); do test -e "$1" && return 0; sleep 0.1; done; fail "$1 never appeared"; }
 
-# SIGKILL at several moments after the first checkpoint: the checkpoint must always load.
+# The unbroken run the resumed ones must repeat.
+steps=1500
+"$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/u.ckpt" --log "$dir/u.csv" 2>/dev/null ||
+  fail "the unbroken run failed"
+
+# SIGKILL at several moments after the first checkpoint: the checkpoint must always load, and a
+# resume from it must finish the run exactly as the unbroken one did.
 for delay in 0 0.3 0.9; do
   rm -f "$dir/k.ckpt"
-  "$sar" train --steps 100000 --sensors geometric --seed 2 --save "$dir/k.ckpt" --checkpoint-every 7 \
+  "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --checkpoint-every 7 \
     --log "$dir/k.csv" 2>/dev/null &
   pid=$!
   await "$dir/k.ckpt"
@@ -22,6 +30,15 @@ for delay in 0 0.3 0.9; do
   test -e "$dir/k.ckpt" || fail "no checkpoint after ${delay} s"
   loads "$dir/k.ckpt" || fail "the checkpoint left by SIGKILL after ${delay} s does not load"
   test -e "$dir/k.csv" && fail "a killed run must not leave a half-written CSV in place"
+  "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --resume "$dir/k.ckpt" \
+    --log "$dir/r.csv" 2> "$dir/r.err" || fail "--resume after SIGKILL at ${delay} s failed"
+  first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$dir/r.err")
+  test -n "$first" || fail "after SIGKILL at ${delay} s: the resume did not say where it starts: $(cat "$dir/r.err")"
+  tail -n +$((first + 1)) "$dir/u.csv" | cmp -s - <(tail -n +2 "$dir/r.csv") ||
+    fail "after SIGKILL at ${delay} s: steps $first-$steps of the resumed run differ from the unbroken run's"
+  cmp -s "$dir/u.ckpt" "$dir/k.ckpt" ||
+    fail "after SIGKILL at ${delay} s: the resumed run's final checkpoint differs from the unbroken run's"
+  echo "SIGKILL after ${delay} s: resumed at step $first, steps $first-$steps identical to the unbroken run"
 done
 
 # SIGINT and SIGTERM: a clean stop with a final checkpoint, then --resume finishes the run.

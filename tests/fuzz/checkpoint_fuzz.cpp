@@ -4,7 +4,9 @@
 /// size field and its last 4 bytes (the CRC-32) patched to match, so that mutations reach the
 /// field parser and the consistency checks instead of dying at the checksum. decode_checkpoint
 /// must return a Checkpoint or throw sar::Error; an accepted checkpoint must encode back to the
-/// same bytes, and its network and rng state must restore the way a resume restores them.
+/// same bytes (a version-2 file: encode to a version-3 file that decodes to the same), its network
+/// and rng state must restore the way a resume restores them, and its episode must decode or throw
+/// sar::Error, and encode back to the same bytes.
 
 #include <cstddef>
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <string_view>
 
 #include "engine/core/error.h"
+#include "engine/experiment/episode_snapshot.h"
 #include "engine/learning/checkpoint.h"
 #include "engine/learning/crc32.h"
 
@@ -40,13 +43,21 @@ void decode_and_use(const std::string& bytes) {
   } catch (const sar::Error&) {
     return;  // bad input, reported the way the loader promises
   }
-  require(learning::encode_checkpoint(c) == bytes);
+  const std::string again = learning::encode_checkpoint(c);
+  if (bytes[8] == 2) require(learning::encode_checkpoint(learning::decode_checkpoint(again, "again")) == again);
+  else require(again == bytes);
   try {
     if (!c.layers.empty()) static_cast<void>(learning::unpack_mlp(c));
     std::mt19937_64 rng;
     learning::restore_rng(c.rng_state, rng);
   } catch (const sar::Error&) {
     // A well-formed file with contents this build refuses (an rng state that is not one).
+  }
+  try {
+    require(sar::experiment::encode_episode(sar::experiment::decode_episode(c.episode_state, "fuzz.ckpt")) ==
+            c.episode_state);
+  } catch (const sar::Error&) {
+    // An episode that is not one (an empty one included).
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/experiment/episode_snapshot.h"
 #include "engine/learning/crc32.h"
 #include "tests/support/error_message.h"
 #include "tests/support/fuzz_inputs.h"
@@ -51,6 +52,7 @@ Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
   for (int i = 0; i < 3; ++i)
     replay.add(x * i, i, -0.5 * i, x * (i + 1), i == 1 ? std::optional<double>(1.0) : std::nullopt);
   c.replay = replay.save();  // full, so the cursor (1) matters
+  c.episode_state = std::string("episode\0bytes\xff", 14);  // opaque to the checkpoint
   return c;
 }
 
@@ -117,6 +119,7 @@ TEST_F(CheckpointFile, RoundTripIsBitwiseExact) {
   EXPECT_TRUE(std::isnan(r.replay.victims[1]) || std::isnan(r.replay.victims[0]));
   EXPECT_EQ(r.replay.cursor, 1u);
   EXPECT_EQ(r.replay.rng_state, c.replay.rng_state);
+  EXPECT_EQ(r.episode_state, c.episode_state);
   EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));
 }
 
@@ -182,7 +185,25 @@ TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;
-  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads version 2");
+  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 3");
+  bytes[8] = 1;
+  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 3");
+}
+
+TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
+  // Version 2 is version 3 without the trailing episode string.
+  Checkpoint c = sample();
+  c.episode_state.clear();
+  std::string bytes = encode_checkpoint(c);
+  bytes.erase(bytes.size() - 4 - 8, 8);  // the empty episode string's count
+  bytes[8] = 2;
+  put_u64(bytes, 12, bytes.size());
+  reseal(bytes);
+  const Checkpoint r = decode_checkpoint(bytes, "old.ckpt");
+  EXPECT_TRUE(r.episode_state.empty());
+  EXPECT_EQ(r.parameters, c.parameters);
+  EXPECT_EQ(r.replay.rng_state, c.replay.rng_state);
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-3 file
 }
 
 TEST(Checkpoint, EveryTruncationIsReportedAsTruncated) {
@@ -211,9 +232,9 @@ TEST(Checkpoint, AnArrayLongerThanTheFileIsRejected) {
   const std::size_t parameters_at = layers_at + 8 + 3 * 4;
   put_u64(bytes, parameters_at, std::uint64_t{1} << 60);
   reseal(bytes);
-  EXPECT_EQ(load_error(bytes),
-            "run.ckpt: corrupt checkpoint: 'parameters' claims 1152921504606846976 entries, longer "
-            "than the file");
+  const std::string message = load_error(bytes);
+  EXPECT_EQ(message.rfind("run.ckpt: corrupt checkpoint: 'parameters' claims 1152921504606846976 entries, "
+                          "more than the ", 0), 0U) << message;
 }
 
 TEST(Checkpoint, LayerSizesThatDoNotMatchTheParameterCountAreRejected) {
@@ -252,6 +273,34 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
   EXPECT_THROW(unpack_mlp(sample({44, 30, 8}), other), Error);
 }
 
+/// A small episode snapshot (a 2 x 2 map, a 2-beam scan, one tag) for the fuzzer to mutate.
+experiment::EpisodeSnapshot tiny_episode() {
+  experiment::EpisodeSnapshot e;
+  e.episode = 2;
+  e.robot.q = {0.785, -4.0, -4.0};
+  e.robot.u = {0.1, 0.2, -0.3};
+  e.robot.time = 12.5;
+  e.robot.command.hold(0.3, 0.0);
+  e.robot.step_size = 0.02;
+  e.cells = std::string("\xff\xff\x00\xfe", 4);
+  e.grid.state.exploring[0] = 0.5;
+  e.grid.exploring_decrease = 0.25;
+  e.discovered = {1};
+  e.observation.pose = Pose2{-4.0, -4.0, 0.785};
+  e.observation.bumps.front = true;
+  e.observation.scan.range_min = 0.45;
+  e.observation.scan.range_max = 5.0;
+  e.observation.scan.ranges = {1.5F, -std::numeric_limits<float>::infinity()};
+  e.observation.scan.bearings = {0.1, -0.1};
+  e.observation.sectors = {0.45};
+  e.observation.tags.resize(1);
+  e.observation.tags[0].id = 3;
+  e.observation.tags[0].pair = 1;
+  e.observation.pairs = {1};
+  e.observation.frames = 2;
+  return e;
+}
+
 /// The checkpoint fuzzer's seeds (tests/fuzz/corpus/checkpoint/): tiny files a network learner
 /// and a tabular learner would write, with empty rng states to keep them small.
 std::vector<std::pair<std::string, Checkpoint>> fuzz_seeds() {
@@ -271,6 +320,7 @@ std::vector<std::pair<std::string, Checkpoint>> fuzz_seeds() {
   nn.replay.actions = {1};
   nn.replay.rewards = {-0.5};
   nn.replay.victims = {std::numeric_limits<double>::quiet_NaN()};
+  nn.episode_state = experiment::encode_episode(tiny_episode());
   Checkpoint tabular;
   tabular.policy = "tabular";
   tabular.step = 7;
