@@ -55,6 +55,7 @@ void run_eval(const EvalOptions& o) {
   Progress progress("eval " + o.policy, max_steps);
   for (long step = 1; step <= max_steps; ++step) {
     const experiment::StepRecord r = runner.step(step, tau);
+    if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     steps = step;
     if (csv) csv->write(r);
     if (r.bumps.any()) ++bumps;
@@ -85,6 +86,7 @@ void run_eval(const EvalOptions& o) {
       {"victims", runner.victims()},
       {"valid_pairs", scene.world.valid_pair_count()},
       {"bumped_steps", bumps},
+      {"physics_resets", runner.physics_resets()},
       {"policy_done", policy_done}};
   if (o.json) {
     std::cout << summary.dump(2) << "\n";

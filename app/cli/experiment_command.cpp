@@ -92,6 +92,7 @@ void run_one(const RunOptions& o) {
                             {"victims", r.victims},
                             {"valid_pairs", r.valid_pairs},
                             {"bumped_steps", r.bumped_steps},
+                            {"physics_resets", r.physics_resets},
                             {"learning_during_eval", r.learning_during_eval},
                             {"coverage_curve", r.coverage_curve},
                             {"victims_curve", r.victims_curve},
@@ -257,7 +258,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
   std::map<std::string, std::vector<Loaded>> by_arm;
   std::ostringstream runs_csv;
   runs_csv << "arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_victims,"
-              "coverage,victims,valid_pairs,bumped_steps\n";
+              "coverage,victims,valid_pairs,bumped_steps,physics_resets\n";
   for (const Job& job : jobs) {
     std::ifstream in(job.result);
     nlohmann::json j;
@@ -276,7 +277,11 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
              << j.at("sensors").get<std::string>() << "," << (j.at("learning_during_eval").get<bool>() ? 1 : 0)
              << "," << j.at("steps").get<long>() << "," << steps("steps_to_explore") << ","
              << steps("steps_to_victims") << "," << cov << "," << j.at("victims").get<int>() << ","
-             << j.at("valid_pairs").get<int>() << "," << j.at("bumped_steps").get<int>() << "\n";
+             << j.at("valid_pairs").get<int>() << "," << j.at("bumped_steps").get<int>() << ","
+             << j.at("physics_resets").get<int>() << "\n";
+    if (const int resets = j.at("physics_resets").get<int>(); resets > 0)
+      std::fprintf(stderr, "warning: %s seed %d: the physics diverged %d time%s (each an episode reset; runs.csv column physics_resets)\n",
+                   job.arm.name.c_str(), job.seed, resets, resets == 1 ? "" : "s");
     by_arm[job.arm.name].push_back({&job, std::move(j)});
   }
   write_text(o.out + "/runs.csv", runs_csv.str());

@@ -40,6 +40,12 @@ void Progress::update(long done, const std::string& extra) {
   print(done, extra, false);
 }
 
+void Progress::warn(const std::string& message) {
+  std::fprintf(stderr, "%swarning: %s\n", tty_ ? "\r\033[K" : "", message.c_str());
+  std::fflush(stderr);
+  last_print_ = {};  // redraw the bar at the next update
+}
+
 void Progress::finish(const std::string& extra) {
   // Plain output already printed its 100 % line; a terminal bar still needs its newline.
   if (tty_ || last_decile_ != 10) print(done_, extra, true);

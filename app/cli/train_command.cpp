@@ -108,6 +108,7 @@ int run_train(const TrainOptions& o) {
   long last = first - 1;
   for (long step = first; step <= o.steps && !InterruptGuard::requested(); ++step) {
     const experiment::StepRecord r = runner.step(step, schedule.at(step - 1));
+    if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     check_finite(r, agent, o.save);
     last = step;
     if (csv) csv->write(r);
@@ -132,8 +133,10 @@ int run_train(const TrainOptions& o) {
                  o.save.c_str());
     return InterruptGuard::exit_status();
   }
-  std::fprintf(stderr, "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s\n",
+  std::fprintf(stderr, "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s%s\n",
                o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
+               runner.physics_resets() > 0
+                   ? (", " + std::to_string(runner.physics_resets()) + " physics resets").c_str() : "",
                o.save.empty() ? "" : "; saved ", o.save.c_str());
   return 0;
 }

@@ -117,17 +117,21 @@ void read_sim(const YamlValue& s, SimConfig& c) {
   s.expect_keys({"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
                  "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
                  "contact_friction", "traction"});
-  s.read("accuracy", c.accuracy, Range{0.0, 0.1, true, false});
-  s.read("max_step", c.max_step, Range{0.0, 0.05, true, false});
-  s.read("control_period", c.control_period, Range{0.0, 0.5, true, false});
-  s.read("sensor_period", c.sensor_period, Range::positive());
+  // Bounds keep Simbody out of trouble, each measured here: below them an action never ends
+  // (the integrator or a sensor period creeping by 1e-9 s) or a wall too soft to trip the bumper
+  // lets the base drive through it; above them RK3 cannot advance (StepFailed) or a turn against
+  // a wall takes minutes of wall time. All are far outside anything physical for a TurtleBot.
+  s.read("accuracy", c.accuracy, Range::closed(1e-8, 0.1));
+  s.read("max_step", c.max_step, Range::closed(1e-4, 0.05));
+  s.read("control_period", c.control_period, Range::closed(1e-3, 0.5));
+  s.read("sensor_period", c.sensor_period, Range::closed(1e-3, 60.0));
   s.read("forward_distance", c.forward_distance, Range{0.0, 10.0, true, false});
-  s.read("timeout_factor", c.timeout_factor, Range::at_least(1.0));
-  s.read("bump_force", c.bump_force, Range::positive());
-  s.read("contact_stiffness", c.contact_stiffness, Range::positive());
-  s.read("contact_dissipation", c.contact_dissipation, Range::at_least(0.0));
-  s.read("contact_friction", c.contact_friction, Range::at_least(0.0));
-  s.read("traction", c.traction, Range::positive());
+  s.read("timeout_factor", c.timeout_factor, Range::closed(1.0, 100.0));
+  s.read("bump_force", c.bump_force, Range{0.0, 1000.0, true, false});
+  s.read("contact_stiffness", c.contact_stiffness, Range::closed(1e3, 1e10));
+  s.read("contact_dissipation", c.contact_dissipation, Range::closed(0.0, 100.0));
+  s.read("contact_friction", c.contact_friction, Range::closed(0.0, 10.0));
+  s.read("traction", c.traction, Range{0.0, 10.0, true, false});
 }
 
 void read_rewards(const YamlValue& s, RewardConfig& c) {

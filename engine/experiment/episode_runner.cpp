@@ -7,6 +7,12 @@
 
 namespace sar::experiment {
 
+std::string physics_reset_message(const StepRecord& r, int resets_so_far) {
+  return "step " + std::to_string(r.step) + ": " + r.physics_warning + "; episode " + std::to_string(r.episode) +
+         " starts over at the start pose (" + std::to_string(resets_so_far) + " physics reset" +
+         (resets_so_far == 1 ? "" : "s") + " so far)";
+}
+
 EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
                              sensors::Sensors& sensors, agents::Policy& policy, std::uint64_t seed)
     : world_(world),
@@ -109,10 +115,20 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
     const StageScope stage(Stage::Learn);
     choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
   }
-  sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
-    map_frame(f);
-    if (on_frame) on_frame(f);
-  });
+  try {
+    sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
+      map_frame(f);
+      if (on_frame) on_frame(f);
+    });
+  } catch (const sim::PhysicsDiverged& e) {
+    // Nothing of this step is learned from; the episode starts over from the world's start.
+    ++physics_resets_;
+    reset_episode();
+    StepRecord r = record(step, tau, choice, Reward{});
+    r.physics_reset = true;
+    r.physics_warning = e.what();
+    return r;
+  }
   after_sensing();
   const mapping::ExplorationStep next_grid = tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
   encoder_.encode(next_obs_, next_grid, next_state_);
@@ -145,6 +161,10 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
   std::swap(state_, next_state_);
   grid_ = next_grid;
 
+  return record(step, tau, choice, reward);
+}
+
+StepRecord EpisodeRunner::record(long step, double tau, const agents::Choice& choice, const Reward& reward) const {
   StepRecord r;
   r.step = step;
   r.episode = episode_;

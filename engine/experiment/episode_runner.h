@@ -39,7 +39,15 @@ struct StepRecord {
   sim::Bumps bumps;           ///< during the step
   int frames = 0;             ///< Kinect frames taken
   bool exploration_complete = false;  ///< coverage reached episode.coverage_complete
+  /// The physics diverged during the action (physics_warning says how): the step was dropped, not
+  /// learned from, and a new episode started; the fields after `tau` describe that new episode.
+  bool physics_reset = false;
+  std::string physics_warning;
 };
+
+/// The warning for a step whose physics diverged: "step N: <why>; episode E starts over at the
+/// start pose (K physics resets so far)".
+std::string physics_reset_message(const StepRecord& r, int resets_so_far);
 
 /// Runs steps of one policy in one world. The world, sensors and policy must outlive it.
 class EpisodeRunner {
@@ -50,8 +58,11 @@ class EpisodeRunner {
 
   /// Starts a new episode: fresh map, the robot at the world's start, a first observation.
   void reset_episode();
-  /// One step at temperature tau; `step` numbers the record.
+  /// One step at temperature tau; `step` numbers the record. A step whose physics diverges is a
+  /// warning and an episode reset (STYLE.md habit 10): see StepRecord::physics_reset.
   StepRecord step(long step, double tau, const FrameCallback& on_frame = {});
+  /// Steps whose physics diverged since construction.
+  int physics_resets() const { return physics_resets_; }
 
   double coverage() const { return coverage_; }
   int victims() const { return static_cast<int>(discovered_.size()); }
@@ -79,6 +90,7 @@ class EpisodeRunner {
  private:
   void map_frame(const sensors::SensorFrame& frame);
   void after_sensing();
+  StepRecord record(long step, double tau, const agents::Choice& choice, const Reward& reward) const;
 
   const world::World& world_;
   const Config& config_;
@@ -99,6 +111,7 @@ class EpisodeRunner {
   std::vector<int> discovered_;
   double coverage_ = 0.0;
   int episode_ = 0;
+  int physics_resets_ = 0;
 };
 
 }  // namespace sar::experiment

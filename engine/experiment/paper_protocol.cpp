@@ -39,6 +39,7 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
     throw Error("arm '" + arm.name + "': unknown policy '" + arm.policy + "'");
   }
 
+  int training_resets = 0;
   if (arm.train_steps > 0) {
     if (!network) throw Error("arm '" + arm.name + "': only the RL agent trains");
     agents::RlPolicy trainee(*network, world, config.learning, std::nullopt, true);
@@ -49,6 +50,7 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
       if (runner.step(step, tau.at(step - 1)).exploration_complete) runner.reset_episode();
       if (progress && (step % 25 == 0 || step == arm.train_steps)) progress(step, total);
     }
+    training_resets = runner.physics_resets();
   }
   if (network) {
     // The evaluation acts with the trained network; it keeps learning only if the config says so.
@@ -59,7 +61,7 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
 
   // The evaluation's own seed, so that it does not replay the training's random stream.
   EpisodeRunner runner(world, config, sensors, *policy, seed ^ 0x5EEDE5A1ULL);
-  RunResult r{arm.name, seed, arm.train_steps, 0, -1, -1, 0.0, 0, world.valid_pair_count(), 0, learn,
+  RunResult r{arm.name, seed, arm.train_steps, 0, -1, -1, 0.0, 0, world.valid_pair_count(), 0, 0, learn,
               {}, {}, {}, mapping::Costmap(world, config.mapping)};
   r.coverage_curve.reserve(static_cast<std::size_t>(max_steps));
   r.victims_curve.reserve(static_cast<std::size_t>(max_steps));
@@ -81,6 +83,7 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
   }
   r.coverage = runner.coverage();
   r.victims = runner.victims();
+  r.physics_resets = training_resets + runner.physics_resets();
   r.costmap = runner.costmap();
   if (progress) progress(total, total);
   return r;

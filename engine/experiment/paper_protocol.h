@@ -41,6 +41,7 @@ struct RunResult {
   int victims = 0;            ///< valid pairs discovered
   int valid_pairs = 0;
   int bumped_steps = 0;
+  int physics_resets = 0;     ///< steps whose physics diverged (training and evaluation), each an episode reset
   bool learning_during_eval = false;
   std::vector<double> coverage_curve;  ///< after each evaluation step (steps entries)
   std::vector<int> victims_curve;      ///< after each evaluation step

@@ -52,9 +52,14 @@ void StepSensing::finish(Observation& out, const FrameCallback& on_frame) {
 sim::ActionResult StepSensing::step(sim::Action action, Observation& out, const FrameCallback& on_frame) {
   begin(out);
   sim::ActionResult r;
-  {
+  try {
     const StageScope physics(Stage::Physics);
     r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, on_frame); });
+  } catch (const sim::PhysicsDiverged&) {
+    // The frames already submitted are collected (and dropped), so the backend is idle again.
+    const StageScope not_physics(Stage::Other);
+    for (; pending_ > 0; --pending_) sensors_.collect(frame_);
+    throw;
   }
   out.bumps = r.bumped;
   finish(out, on_frame);

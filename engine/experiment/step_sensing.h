@@ -32,7 +32,8 @@ class StepSensing {
  public:
   StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config);
 
-  /// Executes action, sensing along the way, and fills out.
+  /// Executes action, sensing along the way, and fills out. When the physics diverges it collects
+  /// the frames still pending and rethrows sim::PhysicsDiverged; out is then incomplete.
   sim::ActionResult step(sim::Action action, Observation& out, const FrameCallback& on_frame = {});
   /// One frame at the robot's current pose (the start of an episode).
   void observe(Observation& out, const FrameCallback& on_frame = {});

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <regex>
+#include <string>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -43,6 +47,9 @@ constexpr double kMinSettle = 0.04;  // s
 constexpr double kMaxSettle = 0.5;   // s
 constexpr double kRestSpeed = 2e-3;  // m/s
 constexpr double kRestRate = 5e-3;   // rad/s
+// Beyond these the physics has diverged: the base drives at 0.3 m/s and turns at about 1 rad/s.
+constexpr double kMaxSpeed = 10.0;  // m/s
+constexpr double kMaxRate = 50.0;   // rad/s
 
 SimTK::MassProperties base_mass(const RobotConfig& rc) {
   // Solid cylinder of radius r and height h, centre of mass at the body origin.
@@ -70,6 +77,22 @@ double approach_speed(double error, double max_rate, double decel, double gain) 
 double ramp(double target, double previous, double step) {
   if (std::abs(target) <= std::abs(previous) || target * previous < 0.0) return target;
   return target > previous ? std::min(target, previous + step) : std::max(target, previous - step);
+}
+
+// A Simbody exception's text on one line: whitespace runs collapsed, the "SimTK Exception thrown
+// at <file>:<line>:" and "Error detected by Simbody method" preambles dropped, at most 240 chars.
+std::string one_line(const char* what) {
+  std::string text;
+  for (const char* c = what; *c != '\0'; ++c) {
+    const bool space = *c == ' ' || *c == '\n' || *c == '\t' || *c == '\r';
+    if (space && (text.empty() || text.back() == ' ')) continue;
+    text.push_back(space ? ' ' : *c);
+  }
+  static const std::regex preamble(R"(SimTK Exception thrown at [^ ]+:[0-9]+: |Error detected by Simbody method )");
+  text = std::regex_replace(text, preamble, "");
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > 240) text = text.substr(0, 237) + "...";
+  return text;
 }
 
 bool newly_pressed(const Bumps& b, const Bumps& ignored) {
@@ -107,9 +130,37 @@ struct Robot::Impl {
     command.hold(v, omega);
     integrator->reinitialize(SimTK::Stage::Dynamics, false);
   }
+  // Throws PhysicsDiverged unless the state is one a TurtleBot can be in.
+  void check_plausible() const {
+    const SimTK::State& s = state();
+    const SimTK::Vec3 q = base.getQ(s), u = base.getU(s);
+    char why[160] = "";
+    if (!q.isFinite() || !u.isFinite() || !std::isfinite(s.getTime()))
+      std::snprintf(why, sizeof why, "the state is not finite");
+    else if (std::hypot(u[1], u[2]) > kMaxSpeed || std::abs(u[0]) > kMaxRate)
+      std::snprintf(why, sizeof why, "the base moves at %.3g m/s, %.3g rad/s", std::hypot(u[1], u[2]), u[0]);
+    else if (q[1] < bounds[0] || q[1] > bounds[2] || q[2] < bounds[1] || q[2] > bounds[3])
+      std::snprintf(why, sizeof why, "the base centre (%.3f, %.3f) left the world", q[1], q[2]);
+    else
+      for (const Rect2& r : obstacles)
+        if (disc_rect_penetration(r, q[1], q[2], 0.0).hit) {
+          std::snprintf(why, sizeof why, "the base centre (%.3f, %.3f) is inside an obstacle", q[1], q[2]);
+          break;
+        }
+    if (why[0] != '\0') diverged(why);
+  }
+  [[noreturn]] void diverged(const std::string& why) const {
+    char at[48];
+    std::snprintf(at, sizeof at, "physics diverged at t = %.3f s: ", time());
+    throw PhysicsDiverged(at + why);
+  }
   // One internal integrator step towards t (stepTo may also return without advancing).
   void step_towards(double t) {
-    integrator->stepTo(t);
+    try {
+      integrator->stepTo(t);
+    } catch (const std::exception& e) {  // SimTK::Integrator::StepFailed and kin
+      diverged("Simbody: " + one_line(e.what()));
+    }
     const SimTK::Vec3 now = q();
     path += std::hypot(now[1] - last_x, now[2] - last_y);
     last_x = now[1];
@@ -126,6 +177,8 @@ struct Robot::Impl {
   SimTK::State initial;
   std::unique_ptr<SimTK::RungeKutta3Integrator> integrator;
   double first_step = 0.0;  // s, the integrator's first step after initialize() without a hint
+  std::vector<Rect2> obstacles;      // footprints, for the tunnelling check
+  double bounds[4] = {0, 0, 0, 0};   // the world's box: min x, min y, max x, max y
   double path = 0.0, last_x = 0.0, last_y = 0.0;  // path length of the base centre
 };
 
@@ -148,7 +201,17 @@ Robot::Impl::Impl(const world::World& w, const Config& c)
   cp.stiffness = c.sim.contact_stiffness;
   cp.dissipation = c.sim.contact_dissipation;
   cp.friction = c.sim.contact_friction;
-  auto* obstacle_contact = new ObstacleContact(forces, base, footprints(w), cp);
+  obstacles = footprints(w);
+  if (!w.bounds.isEmpty()) {  // a world built in code may leave them unset: no bounds check then
+    bounds[0] = w.bounds.min().x();
+    bounds[1] = w.bounds.min().y();
+    bounds[2] = w.bounds.max().x();
+    bounds[3] = w.bounds.max().y();
+  } else {
+    bounds[0] = bounds[1] = -std::numeric_limits<double>::infinity();
+    bounds[2] = bounds[3] = std::numeric_limits<double>::infinity();
+  }
+  auto* obstacle_contact = new ObstacleContact(forces, base, obstacles, cp);
   contact = obstacle_contact;
   SimTK::Force::Custom(forces, obstacle_contact);  // the subsystem owns it
 
@@ -243,6 +306,7 @@ void Robot::drive(double v, double omega, double dt) {
   m.hold_command(v, omega);
   const double t_end = m.time() + dt;
   while (m.time() < t_end - kEps) m.step_towards(t_end);
+  m.check_plausible();
 }
 
 ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
@@ -327,6 +391,7 @@ ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
         next_sensor += sc.sensor_period;
       }
     }
+    m.check_plausible();
   }
 
   result.bumped |= m.bumps();

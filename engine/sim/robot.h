@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "engine/config/config.h"
+#include "engine/core/error.h"
 #include "engine/core/pose2.h"
 #include "engine/sim/action.h"
 #include "engine/sim/bumps.h"
@@ -35,6 +36,16 @@ struct RobotState {
   double time = 0.0;          ///< s of simulated time since reset()
   DriveCommand command;       ///< what the drive tracks
   double step_size = 0.0;     ///< s, the integrator's predicted next step
+};
+
+/// The physics diverged during an action: Simbody's integrator could not advance (its
+/// Integrator::StepFailed), the state became non-finite or implausibly fast (over 10 m/s or
+/// 50 rad/s), or the base centre ended up inside an obstacle or outside the world (tunnelling).
+/// The robot's state means nothing afterwards: reset() it. STYLE.md habit 10 makes this a
+/// warning and an episode reset, not an abort (EpisodeRunner::step).
+class PhysicsDiverged : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
 };
 
 /// Called with the base pose and the simulated time at every Kinect frame of an action.
@@ -72,10 +83,12 @@ class Robot {
   void restore(const RobotState& state);
 
   /// Runs the action closed-loop in sim time until it is done, a bumper is pressed, or it times
-  /// out. on_sensor (optional) is called every sim.sensor_period and once at the end.
+  /// out. on_sensor (optional) is called every sim.sensor_period and once at the end. Throws
+  /// PhysicsDiverged when the physics diverges.
   ActionResult execute(Action action, const SensorCallback& on_sensor = {});
 
-  /// Low level, for teleoperation and tests: hold a (v, omega) command for dt seconds.
+  /// Low level, for teleoperation and tests: hold a (v, omega) command for dt seconds. Throws
+  /// PhysicsDiverged when the physics diverges.
   void drive(double v, double omega, double dt);
 
  private:

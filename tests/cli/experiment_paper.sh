@@ -11,7 +11,7 @@ for f in runs.csv summary.csv exploration.png victims.png costmap_rl-250.png cos
 done
 test "$(wc -l < "$dir/runs.csv")" -eq 11 || { echo "runs.csv: want 10 runs"; cat "$dir/runs.csv"; exit 1; }
 test "$(wc -l < "$dir/summary.csv")" -eq 6 || { echo "summary.csv: want 5 arms"; exit 1; }
-head -1 "$dir/runs.csv" | grep -q '^arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_victims,coverage,victims,valid_pairs,bumped_steps$'
+head -1 "$dir/runs.csv" | grep -q '^arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_victims,coverage,victims,valid_pairs,bumped_steps,physics_resets$'
 # Every arm ran both seeds; the frontier agent explored the room inside 120 steps.
 for arm in rl-250 rl-500 rl-1000 random frontier; do
   test "$(grep -c "^$arm," "$dir/runs.csv")" -eq 2 || { echo "arm $arm: want 2 runs"; exit 1; }

@@ -244,6 +244,21 @@ TEST(ConfigLoader, RejectsOtherOutOfRangeValues) {
             "c.yaml:1: mapping.grid_cells: must be odd (the robot sits in the centre cell), got 4");
 }
 
+TEST(ConfigLoader, RejectsPhysicsValuesThatHangOrBreakSimbody) {
+  // Each measured on this Simbody: a sensor or control period of 1e-9 s never ends an action; a
+  // dissipation of 1e18 makes RK3 throw StepFailed; a stiffness of 20 lets the base drive into
+  // the wall before the bumper trips; a friction of 1e5 makes one turn at a wall take 15 s.
+  EXPECT_EQ(error_of("sim: {sensor_period: 1.0e-9}\n"), "c.yaml:1: sim.sensor_period must be in [0.001, 60], got 1e-09");
+  EXPECT_EQ(error_of("sim: {control_period: 1.0e-9, max_step: 1.0e-9}\n"),
+            "c.yaml:1: sim.max_step must be in [1e-04, 0.05], got 1e-09");
+  EXPECT_EQ(error_of("sim: {accuracy: 1.0e-14}\n"), "c.yaml:1: sim.accuracy must be in [1e-08, 0.1], got 1e-14");
+  EXPECT_EQ(error_of("sim: {contact_dissipation: 1.0e18}\n"),
+            "c.yaml:1: sim.contact_dissipation must be in [0, 100], got 1e+18");
+  EXPECT_EQ(error_of("sim: {contact_stiffness: 20}\n"), "c.yaml:1: sim.contact_stiffness must be in [1000, 10000000000], got 20");
+  EXPECT_EQ(error_of("sim: {contact_friction: 1.0e5}\n"), "c.yaml:1: sim.contact_friction must be in [0, 10], got 100000");
+  EXPECT_EQ(error_of("sim: {timeout_factor: 1.0e300}\n"), "c.yaml:1: sim.timeout_factor must be in [1, 100], got 1e+300");
+}
+
 TEST(ConfigLoader, RejectsBadFrontierValues) {
   EXPECT_EQ(error_of("frontier:\n  min_cluster_size: 0\n"), "c.yaml:2: frontier.min_cluster_size must be >= 1, got 0");
   EXPECT_EQ(error_of("frontier: {inflation_margin: -0.01}\n"),
