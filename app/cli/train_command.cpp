@@ -84,7 +84,7 @@ int run_train(const TrainOptions& o) {
     experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
     first = static_cast<long>(ckpt.step) + 1;
     if (ckpt.episode_state.empty()) {
-      runner.reset_episode();  // a version-2 checkpoint: the agent only
+      runner.reset_episode();  // a version-2 checkpoint holds the agent only
     } else {
       runner.restore(experiment::decode_episode(ckpt.episode_state, o.resume), o.resume);
     }

@@ -52,6 +52,10 @@ void SimRun::build_runner() {
 void SimRun::new_episode() {
   if (runner_->episode() > 0) sim_time_before_ += runner_->robot().time();
   runner_->reset_episode();
+  episode_started();
+}
+
+void SimRun::episode_started() {
   episode_step_ = 0;
   explored_at_ = victims_at_ = -1;
   trail_.clear();
@@ -177,6 +181,10 @@ experiment::StepRecord SimRun::step() {
   frames_ += last_.frames;
   if (mode_ == Mode::Train || mode_ == Mode::Tabular) ++training_steps_;
   history_.push(last_);
+  if (last_.physics_reset) {  // the runner has started the new episode already
+    episode_started();
+    return last_;
+  }
   if (evaluates(mode_)) {
     if (explored_at_ < 0 && last_.exploration_complete) explored_at_ = episode_step_;
     if (victims_at_ < 0 && runner_->all_victims_found()) victims_at_ = episode_step_;
@@ -210,8 +218,10 @@ std::string SimRun::save(const std::string& path) {
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
   cli::ensure_parent_dir(path);
-  learning::save_checkpoint(path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
-                                                              schedule, training_steps_, episode()));
+  learning::Checkpoint c = experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
+                                                       schedule, training_steps_, episode());
+  c.episode_state = experiment::encode_episode(runner_->snapshot());  // `sar train --resume` goes on with it
+  learning::save_checkpoint(path, c);
   return "saved the " + learner + " learner to " + path + " (" + std::to_string(training_steps_) +
          " training steps)";
 }

@@ -69,6 +69,8 @@ class SimRun {
   Mode mode() const { return mode_; }
   long steps() const { return step_; }
   int episode() const { return episodes_before_ + runner_->episode(); }
+  /// Steps whose physics diverged (each an episode reset) since the episode runner was built.
+  int physics_resets() const { return runner_->physics_resets(); }
   double sim_time() const;
   Pose2 pose() const { return runner_->observation().pose; }
   const std::string& sensors() const { return settings_.sensors; }
@@ -82,6 +84,8 @@ class SimRun {
   double tau_for(Mode mode) const;
   Decision decide(double tau);
   void new_episode();
+  /// The run's side of a new episode the runner has started (trail, counters, decision).
+  void episode_started();
 
   const cli::Scene& scene_;
   RunSettings settings_;

@@ -158,7 +158,11 @@ void SimWorker::step_once() {
   }
   const double sim_before = run_->sim_time();
   try {
-    run_->step();
+    const experiment::StepRecord r = run_->step();
+    if (r.physics_reset) {  // a warning and an episode reset, the run goes on (STYLE.md habit 10)
+      notice_ = "warning: " + experiment::physics_reset_message(r, run_->physics_resets());
+      log(notice_);
+    }
   } catch (const std::exception& e) {
     running_ = false;
     single_steps_ = run_remaining_ = 0;

@@ -68,7 +68,7 @@ EpisodeSnapshot EpisodeRunner::snapshot() const {
 }
 
 void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) {
-  auto fail = [&](const std::string& why) { throw input_error(where, 0, "the saved episode does not fit: " + why); };
+  auto fail = [&](const std::string& why) { throw input_error(where, 0, "the saved episode does not fit this world and config: " + why); };
   // Everything that must fit this world and config, checked before anything changes.
   if (e.episode < 1 || e.episode > 1000000000U) fail("episode " + std::to_string(e.episode) + " out of range");
   const auto pairs = static_cast<int>(world_.pairs.size());

@@ -1,6 +1,8 @@
 #include "engine/experiment/episode_snapshot.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "engine/core/binary_io.h"
 
@@ -67,7 +69,7 @@ void write_observation(BinaryWriter& out, const Observation& obs) {
   const sensors::LaserScan& s = obs.scan;
   for (double v : {s.angle_min, s.angle_max, s.angle_increment, s.range_min, s.range_max}) out.f64(v);
   out.u(s.ranges.size(), 8);
-  for (float r : s.ranges) out.f64(static_cast<double>(r));
+  for (float r : s.ranges) out.u(std::bit_cast<std::uint32_t>(r), 4);
   out.doubles(s.bearings);
   out.doubles(obs.sectors);
   out.u(obs.tags.size(), 8);
@@ -90,8 +92,8 @@ Observation read_observation(BinaryReader& in) {
   s.angle_increment = in.f64("scan angle_increment");
   s.range_min = in.f64("scan range_min");
   s.range_max = in.f64("scan range_max");
-  s.ranges.resize(in.count("scan ranges", 8));
-  for (float& r : s.ranges) r = static_cast<float>(in.f64("scan ranges"));
+  s.ranges.resize(in.count("scan ranges", 4));
+  for (float& r : s.ranges) r = std::bit_cast<float>(static_cast<std::uint32_t>(in.u(4, "scan ranges")));
   s.bearings = in.doubles("scan bearings");
   if (s.bearings.size() != s.ranges.size())
     in.fail(std::to_string(s.ranges.size()) + " scan ranges but " + std::to_string(s.bearings.size()) +

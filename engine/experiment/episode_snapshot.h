@@ -29,8 +29,9 @@ struct EpisodeSnapshot {
 /// v0, v1, omega0, omega1, step size (f64 each); str noise; str cells; grid exploring[8],
 /// sensing[16], the two unknown areas and the two deltas (f64); [i32] discovered; the observation
 /// (pose x, y, yaw; u8 bumper bits; scan angle_min, angle_max, angle_increment, range_min,
-/// range_max; [f64] ranges; [f64] bearings; [f64] sectors; u64 tag count and each tag's fields;
-/// [i32] pairs; i32 frames). Doubles are bit-exact, the scan's float ranges too.
+/// range_max; [f32] ranges; [f64] bearings; [f64] sectors; u64 tag count and each tag's fields;
+/// [i32] pairs; i32 frames). Every float and double is stored as its bits, so any bytes that
+/// decode encode back to themselves.
 std::string encode_episode(const EpisodeSnapshot& snapshot);
 /// Parses encode_episode's bytes; throws sar::Error "<where>: corrupt episode: ..." for bytes that
 /// cannot be a snapshot (overruns, trailing bytes, a tag role or bumper bits out of range, ranges

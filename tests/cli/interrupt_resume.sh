@@ -41,6 +41,14 @@ for delay in 0 0.3 0.9; do
   echo "SIGKILL after ${delay} s: resumed at step $first, steps $first-$steps identical to the unbroken run"
 done
 
+# A checkpoint of a run in another world is refused with one line and exit status 2.
+other_world="$(dirname "$0")/../../assets/worlds/two_rooms.yaml"
+"$sar" train --steps $((steps + 10)) --sensors geometric --seed 2 --world "$other_world" --resume "$dir/u.ckpt" \
+  2> "$dir/w.err"; rc=$?
+test "$rc" -eq 2 || fail "resuming in another world: exit status $rc, want 2"
+test "$(wc -l < "$dir/w.err")" -eq 1 && grep -q "^error: .*u.ckpt: the saved episode does not fit this world and config" "$dir/w.err" ||
+  fail "resuming in another world: $(cat "$dir/w.err")"
+
 # SIGINT and SIGTERM: a clean stop with a final checkpoint, then --resume finishes the run.
 for sig in INT TERM; do
   want=$([ "$sig" = INT ] && echo 130 || echo 143)

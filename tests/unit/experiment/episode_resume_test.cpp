@@ -166,7 +166,7 @@ TEST(EpisodeResume, AnEpisodeOfAnotherWorldIsRefusedAndChangesNothing) {
     other.runner().restore(decode_episode(c.episode_state, "run.ckpt"), "run.ckpt");
     ADD_FAILURE() << "an episode of another world was accepted";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("run.ckpt: the saved episode does not fit: ", 0), 0U) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("run.ckpt: the saved episode does not fit this world and config: ", 0), 0U) << e.what();
   }
   EXPECT_TRUE(encode_episode(other.runner().snapshot()) == encode_episode(before)) << "the refused restore changed the runner";
 }

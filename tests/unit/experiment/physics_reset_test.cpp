@@ -1,5 +1,6 @@
 // EpisodeRunner when the physics diverges (STYLE.md habit 10): a counted warning and an episode
 // reset, nothing learned from the broken step, and the run goes on.
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,7 @@ TEST(PhysicsReset, ADivergingStepIsACountedWarningAndAnEpisodeResetAndTheRunGoes
   EXPECT_EQ(runner.victims(), 0);
   EXPECT_EQ(reset->physics_warning.rfind("physics diverged at t = ", 0), 0U) << reset->physics_warning;
   const std::string message = physics_reset_message(*reset, runner.physics_resets());
+  std::printf("[ warning ] %s\n", message.c_str());
   EXPECT_EQ(message.rfind("step " + std::to_string(reset->step) + ": physics diverged", 0), 0U) << message;
   EXPECT_NE(message.find("episode 2 starts over at the start pose (1 physics reset so far)"), std::string::npos)
       << message;

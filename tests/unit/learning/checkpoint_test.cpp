@@ -352,7 +352,15 @@ TEST(Checkpoint, InputsKeptFromFuzzingDecodeOrFailWithAnError) {
   // tests/fuzz/regressions/checkpoint: inputs that once crashed or hung checkpoint_fuzz.
   for (const auto& [name, bytes] : test::fuzz_inputs("regressions/checkpoint")) {
     try {
-      EXPECT_EQ(encode_checkpoint(decode_checkpoint(bytes, name)), bytes) << name;
+      const Checkpoint c = decode_checkpoint(bytes, name);
+      EXPECT_EQ(encode_checkpoint(c), bytes) << name;
+      // Its episode, as the fuzzer checks it: decodes and encodes back, or is a sar::Error.
+      try {
+        EXPECT_EQ(experiment::encode_episode(experiment::decode_episode(c.episode_state, name)), c.episode_state)
+            << name << ": the episode does not encode back to its bytes";
+      } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0U) << name << ": " << e.what();
+      }
     } catch (const Error& e) {
       EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0U) << name << ": " << e.what();
     } catch (const std::exception& e) {
