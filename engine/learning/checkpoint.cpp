@@ -1,7 +1,6 @@
 #include "engine/learning/checkpoint.h"
 
 #include <algorithm>
-#include <bit>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>

@@ -149,12 +149,12 @@ void Costmap::assign(std::string_view cells) {
     throw Error("costmap: " + std::to_string(cells.size()) + " cells, this map has " +
                 std::to_string(cells_.size()) + " (" + std::to_string(width()) + " x " +
                 std::to_string(height()) + ")");
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const auto v = static_cast<std::uint8_t>(cells[i]);
+  for (char c : cells) {  // all checked before any changes
+    const auto v = static_cast<std::uint8_t>(c);
     if (v != kFree && v != kLethal && v != kUnknown)
       throw Error("costmap: cell value " + std::to_string(v) + " is not free (0), lethal (254) or unknown (255)");
-    cells_[i] = v;
   }
+  std::copy(cells.begin(), cells.end(), reinterpret_cast<char*>(cells_.data()));
 }
 
 int Costmap::known_cells() const { return geometry_.cells() - count(kUnknown); }

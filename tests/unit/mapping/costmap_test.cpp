@@ -8,11 +8,13 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "engine/core/error.h"
 #include "tests/unit/mapping/scan_fixture.h"
 
 namespace sar::mapping {
@@ -301,6 +303,22 @@ TEST(Costmap, UpdateOf640BeamsIsTimed) {
   RecordProperty("update_640_beams_wall_us", std::to_string(wall_us));
   RecordProperty("update_640_beams_cpu_us", std::to_string(cpu_us));
   EXPECT_GT(map.known_cells(), 0);
+}
+
+TEST(Costmap, AssignTakesBackItsOwnCellsAndRefusesOthersWithoutChangingAnything) {
+  Costmap map = small_map();
+  map.set(1, 2, kFree);
+  map.set(3, 4, kLethal);
+  const std::string saved(reinterpret_cast<const char*>(map.data()), 100);
+  Costmap other = small_map();
+  other.assign(saved);
+  expect_cells(other, {{1, 2}}, {{3, 4}});
+
+  std::string bad = saved;
+  bad[99] = 7;  // not a costmap_2d value
+  EXPECT_THROW(other.assign(bad), Error);
+  EXPECT_THROW(other.assign(saved.substr(0, 99)), Error);
+  expect_cells(other, {{1, 2}}, {{3, 4}});
 }
 
 }  // namespace
