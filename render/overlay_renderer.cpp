@@ -9,14 +9,9 @@ OverlayRenderer::OverlayRenderer() : program_("overlay.vert", "overlay.frag") {
   glGenBuffers(1, &vbo_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  auto attrib = [](GLuint index, GLint n, std::size_t offset) {
-    glEnableVertexAttribArray(index);
-    glVertexAttribPointer(index, n, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex),
-                          reinterpret_cast<const void*>(offset));
-  };
-  attrib(0, 3, offsetof(OverlayVertex, position));
-  attrib(1, 4, offsetof(OverlayVertex, color));
-  attrib(2, 2, offsetof(OverlayVertex, uv));
+  float_attrib(0, 3, sizeof(OverlayVertex), offsetof(OverlayVertex, position));
+  float_attrib(1, 4, sizeof(OverlayVertex), offsetof(OverlayVertex, color));
+  float_attrib(2, 2, sizeof(OverlayVertex), offsetof(OverlayVertex, uv));
   glBindVertexArray(0);
 }
 

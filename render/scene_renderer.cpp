@@ -63,16 +63,11 @@ SceneRenderer::Mesh SceneRenderer::upload(const std::vector<Vertex>& v) {
   glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(),
                GL_STATIC_DRAW);
-  auto attrib = [](GLuint index, GLint n, std::size_t offset) {
-    glEnableVertexAttribArray(index);
-    glVertexAttribPointer(index, n, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          reinterpret_cast<const void*>(offset));
-  };
-  attrib(0, 3, offsetof(Vertex, position));
-  attrib(1, 3, offsetof(Vertex, normal));
-  attrib(2, 3, offsetof(Vertex, color));
-  attrib(3, 2, offsetof(Vertex, uv));
-  attrib(4, 1, offsetof(Vertex, layer));
+  float_attrib(0, 3, sizeof(Vertex), offsetof(Vertex, position));
+  float_attrib(1, 3, sizeof(Vertex), offsetof(Vertex, normal));
+  float_attrib(2, 3, sizeof(Vertex), offsetof(Vertex, color));
+  float_attrib(3, 2, sizeof(Vertex), offsetof(Vertex, uv));
+  float_attrib(4, 1, sizeof(Vertex), offsetof(Vertex, layer));
   glBindVertexArray(0);
   m.count = static_cast<GLsizei>(v.size());
   return m;
