@@ -31,12 +31,26 @@ world::World load(const std::string& name) {
 }
 
 /// One episode in geometric mode, stopped like `sar eval` (done, or the step budget).
+/// The frontier agent at the start of an episode in geometric mode (w must outlive it; the
+/// config is copied, since the runner keeps a reference).
+struct FrontierEpisode {
+  FrontierEpisode(const world::World& w, const Config& c, std::uint64_t seed)
+      : config(c),
+        policy(config),
+        sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed),
+        runner(w, config, sensors, policy, seed) {
+    runner.reset_episode();
+  }
+  const Config config;
+  FrontierPolicy policy;
+  sensors::GeometricSensors sensors;
+  experiment::EpisodeRunner runner;
+};
+
 Episode explore(const world::World& w, const Config& config, std::uint64_t seed) {
-  FrontierPolicy policy(config);
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
-                                    seed);
-  experiment::EpisodeRunner runner(w, config, sensors, policy, seed);
-  runner.reset_episode();
+  FrontierEpisode e(w, config, seed);
+  FrontierPolicy& policy = e.policy;
+  experiment::EpisodeRunner& runner = e.runner;
   Episode run;
   for (long step = 1; step <= config.episode.eval_max_steps; ++step) {
     const experiment::StepRecord r = runner.step(step, config.learning.tau_min);
@@ -162,27 +176,19 @@ TEST(FrontierPolicy, IsDoneOnAFullyKnownMap) {
 
 TEST(FrontierPolicy, NeedsTheCostmap) {
   const world::World w = load("paper_room.yaml");
-  const Config config;
-  FrontierPolicy policy(config);
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
-  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
-  runner.reset_episode();
+  FrontierEpisode e(w, Config{}, 1);
   std::mt19937_64 rng(1);
-  const PolicyInput input{runner.state(), runner.observation(), 0.01};
-  EXPECT_EQ(test::error_message_of([&] { policy.choose(input, rng); }, "no costmap"),
+  const PolicyInput input{e.runner.state(), e.runner.observation(), 0.01};
+  EXPECT_EQ(test::error_message_of([&] { e.policy.choose(input, rng); }, "no costmap"),
             "frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
 }
 
 TEST(FrontierPolicy, UsesOnlyTheRlAgentsMotionActions) {
   const world::World w = load("paper_room.yaml");
-  const Config config;
-  FrontierPolicy policy(config);
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
-  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
-  runner.reset_episode();
+  FrontierEpisode e(w, Config{}, 1);
   int forwards = 0, turns = 0;
   for (long step = 1; step <= 60; ++step) {
-    const sim::Action a = runner.step(step, 0.01).action;
+    const sim::Action a = e.runner.step(step, 0.01).action;
     EXPECT_NE(a, sim::Action::L90);
     EXPECT_NE(a, sim::Action::R90);
     (a == sim::Action::Forward ? forwards : turns)++;
