@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
@@ -65,6 +67,37 @@ void check_finite(const experiment::StepRecord& r, const Agent& agent, const std
                        (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
 }
 
+/// Restores the checkpoint o.resume names into agent and runner and returns the first step to
+/// take. Says on stderr where it resumes, and why the run will differ from an unbroken one if it
+/// will (another --steps, other sensors, a checkpoint without its episode).
+long resume(const TrainOptions& o, const Scene& scene, Agent& agent, experiment::EpisodeRunner& runner,
+            const std::string& sensors) {
+  const learning::Checkpoint ckpt = learning::load_checkpoint(o.resume);
+  if (static_cast<long>(ckpt.step) >= o.steps)
+    throw Error("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
+                " steps; ask for more with --steps");
+  experiment::AgentState st = agent.state(runner.rng());
+  experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
+  const long first = static_cast<long>(ckpt.step) + 1;
+  std::vector<std::string> notes;
+  if (ckpt.episode_state.empty()) {
+    runner.reset_episode();  // a version-2 checkpoint holds the agent only
+    notes.push_back("the checkpoint holds no episode (format version 2), so a new episode starts");
+  } else {
+    const experiment::EpisodeSnapshot episode = experiment::decode_episode(ckpt.episode_state, o.resume);
+    runner.restore(episode, o.resume);
+    if (episode.sensors != sensors)
+      notes.push_back("the checkpoint's run sensed with " + episode.sensors + " sensors, this one with " + sensors);
+  }
+  if (ckpt.schedule_steps != o.steps)
+    notes.push_back("the tau schedule now decays over --steps " + std::to_string(o.steps) + ", not the " +
+                    std::to_string(ckpt.schedule_steps) + " steps the checkpoint's run planned");
+  std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", o.resume.c_str(), first, runner.episode());
+  for (const std::string& n : notes)
+    std::fprintf(stderr, "note: %s, so the run differs from an unbroken one from here on\n", n.c_str());
+  return first;
+}
+
 int run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
   for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
@@ -75,30 +108,8 @@ int run_train(const TrainOptions& o) {
   learning::TauSchedule schedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps);
 
   long first = 1;
-  if (!o.resume.empty()) {
-    const learning::Checkpoint ckpt = learning::load_checkpoint(o.resume);
-    if (static_cast<long>(ckpt.step) >= o.steps)
-      throw Error("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
-                  " steps; ask for more with --steps");
-    experiment::AgentState st = agent.state(runner.rng());
-    experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
-    first = static_cast<long>(ckpt.step) + 1;
-    if (ckpt.episode_state.empty()) {
-      runner.reset_episode();  // a version-2 checkpoint holds the agent only
-    } else {
-      runner.restore(experiment::decode_episode(ckpt.episode_state, o.resume), o.resume);
-    }
-    std::fprintf(stderr, "resuming %s at step %ld%s\n", o.resume.c_str(), first,
-                 ckpt.episode_state.empty() ? " (a checkpoint without its episode: a new episode starts)"
-                                      : (", episode " + std::to_string(runner.episode())).c_str());
-    if (ckpt.schedule_steps != o.steps)
-      std::fprintf(stderr,
-                   "note: the tau schedule now decays over --steps %ld, not the %lld steps the checkpoint's "
-                   "run planned, so the run differs from an unbroken one from here on\n",
-                   o.steps, static_cast<long long>(ckpt.schedule_steps));
-  } else {
-    runner.reset_episode();
-  }
+  if (!o.resume.empty()) first = resume(o, scene, agent, runner, stack.sensors().name());
+  else runner.reset_episode();
 
   std::unique_ptr<experiment::StepCsv> csv;
   if (!o.log.empty()) csv = std::make_unique<experiment::StepCsv>(o.log);

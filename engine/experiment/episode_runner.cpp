@@ -58,6 +58,7 @@ void EpisodeRunner::reset_episode() {
 EpisodeSnapshot EpisodeRunner::snapshot() const {
   EpisodeSnapshot e;
   e.episode = static_cast<std::uint32_t>(episode_);
+  e.sensors = sensing_.sensors().name();
   e.robot = robot_.state();
   e.noise = sensing_.sensors().random_state();
   e.cells.assign(reinterpret_cast<const char*>(costmap_.data()), static_cast<std::size_t>(costmap_.geometry().cells()));

@@ -82,7 +82,8 @@ class EpisodeRunner {
   /// The episode in progress, between steps (see EpisodeSnapshot). The policy's own episode
   /// memory is not in it: the learners (rl, tabular) have none.
   EpisodeSnapshot snapshot() const;
-  /// Continues a snapshot() instead of starting with reset_episode(). Throws sar::Error naming
+  /// Continues a snapshot() instead of starting with reset_episode(); one sensed by another
+  /// backend is accepted (the caller may say so: the run then differs). Throws sar::Error naming
   /// `where` when it does not fit this world and config (map size, pair indices, scan sectors, a
   /// pose off the map, a non-finite robot state, noise on one side only); nothing changes then.
   void restore(const EpisodeSnapshot& snapshot, const std::string& where);

@@ -152,6 +152,7 @@ mapping::ExplorationStep read_grid(BinaryReader& in) {
 std::string encode_episode(const EpisodeSnapshot& e) {
   BinaryWriter out;
   out.u(e.episode, 4);
+  out.str(e.sensors);
   write_robot(out, e.robot);
   out.str(e.noise);
   out.str(e.cells);
@@ -165,6 +166,7 @@ EpisodeSnapshot decode_episode(const std::string& bytes, const std::string& wher
   BinaryReader in(bytes, 0, bytes.size(), where, "episode");
   EpisodeSnapshot e;
   e.episode = static_cast<std::uint32_t>(in.u(4, "episode"));
+  e.sensors = in.str("sensors");
   e.robot = read_robot(in);
   e.noise = in.str("sensor noise");
   e.cells = in.str("costmap");

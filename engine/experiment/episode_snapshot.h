@@ -17,6 +17,7 @@ namespace sar::experiment {
 /// these: the state vector, the coverage, the exploration tracker's memory).
 struct EpisodeSnapshot {
   std::uint32_t episode = 0;         ///< the episode's number, from 1
+  std::string sensors;               ///< the backend that sensed it ("geometric", "rendered")
   sim::RobotState robot;             ///< Simbody state, drive command, integrator step
   std::string noise;                 ///< Sensors::random_state(), "" without Kinect noise
   std::string cells;                 ///< the cost-map's cells (Costmap::data())
@@ -25,7 +26,7 @@ struct EpisodeSnapshot {
   Observation observation;           ///< what the last step observed
 };
 
-/// The snapshot's bytes. Field order: u32 episode; robot q[3], u[3], time, drive command t0, t1,
+/// The snapshot's bytes. Field order: u32 episode; str sensors; robot q[3], u[3], time, drive command t0, t1,
 /// v0, v1, omega0, omega1, step size (f64 each); str noise; str cells; grid exploring[8],
 /// sensing[16], the two unknown areas and the two deltas (f64); [i32] discovered; the observation
 /// (pose x, y, yaw; u8 bumper bits; scan angle_min, angle_max, angle_increment, range_min,

@@ -15,6 +15,7 @@ namespace {
 EpisodeSnapshot sample() {
   EpisodeSnapshot e;
   e.episode = 3;
+  e.sensors = "geometric";
   e.robot.q = {7.5, -4.0, std::nextafter(-4.0, 0.0)};  // an unwrapped yaw
   e.robot.u = {-0.0, 1e-300, -0.25};
   e.robot.time = 1234.5;
@@ -67,6 +68,7 @@ TEST(EpisodeSnapshot, RoundTripIsBitwiseExact) {
   EXPECT_TRUE(std::signbit(r.robot.u[0]));
   EXPECT_EQ(r.robot.command.t1, 1234.52);
   EXPECT_EQ(r.cells, sample().cells);
+  EXPECT_EQ(r.sensors, "geometric");
   EXPECT_EQ(r.discovered, (std::vector<int>{4, 0}));
   ASSERT_EQ(r.observation.scan.ranges.size(), 5u);
   EXPECT_TRUE(std::isnan(r.observation.scan.ranges[3]));
@@ -108,7 +110,7 @@ TEST(EpisodeSnapshot, FieldsOutOfRangeAreErrors) {
 
 TEST(EpisodeSnapshot, ACountLongerThanTheDataIsRejectedBeforeAllocating) {
   std::string bytes = encode_episode(sample());
-  const std::size_t noise_at = 4 + 8 * 14;  // episode, robot
+  const std::size_t noise_at = 4 + 8 + 9 + 8 * 14;  // episode, sensors "geometric", robot
   for (int i = 0; i < 8; ++i) bytes[noise_at + i] = static_cast<char>(0xFF);
   const std::string message = decode_error(bytes);
   EXPECT_NE(message.find("'sensor noise' claims 18446744073709551615 entries"), std::string::npos) << message;

@@ -277,6 +277,7 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
 experiment::EpisodeSnapshot tiny_episode() {
   experiment::EpisodeSnapshot e;
   e.episode = 2;
+  e.sensors = "geometric";
   e.robot.q = {0.785, -4.0, -4.0};
   e.robot.u = {0.1, 0.2, -0.3};
   e.robot.time = 12.5;
