@@ -49,10 +49,8 @@ void save_frames(const std::string& dir, long step, const SensorStack& stack) {
 /// The agent, the schedule and the episode in progress: what a resume needs to go on step for step.
 void save(const std::string& path, const Scene& scene, Agent& agent, experiment::EpisodeRunner& runner,
           const learning::TauSchedule& schedule, long step) {
-  learning::Checkpoint c =
-      experiment::make_checkpoint(scene.config, agent.state(runner.rng()), schedule, step, runner.episode());
-  c.episode_state = experiment::encode_episode(runner.snapshot());
-  learning::save_checkpoint(path, c);
+  learning::save_checkpoint(path, experiment::make_checkpoint(scene.config, agent.state(runner.rng()), schedule,
+                                                              step, runner.episode(), runner));
 }
 
 /// Stops the run before a non-finite number reaches the network's checkpoint (STYLE.md habit 10).

@@ -218,10 +218,8 @@ std::string SimRun::save(const std::string& path) {
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
   cli::ensure_parent_dir(path);
-  learning::Checkpoint c = experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
-                                                       schedule, training_steps_, episode());
-  c.episode_state = experiment::encode_episode(runner_->snapshot());  // `sar train --resume` goes on with it
-  learning::save_checkpoint(path, c);
+  learning::save_checkpoint(path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
+                                                              schedule, training_steps_, episode(), *runner_));
   return "saved the " + learner + " learner to " + path + " (" + std::to_string(training_steps_) +
          " training steps)";
 }

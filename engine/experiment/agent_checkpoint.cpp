@@ -2,11 +2,13 @@
 
 #include "engine/config/config_hash.h"
 #include "engine/core/error.h"
+#include "engine/experiment/episode_runner.h"
 
 namespace sar::experiment {
 
 learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
-                                     const learning::TauSchedule& schedule, long step, int episode) {
+                                     const learning::TauSchedule& schedule, long step, int episode,
+                                     const EpisodeRunner& runner) {
   learning::Checkpoint c;
   c.config_hash = config_hash(config);
   c.step = static_cast<std::uint64_t>(step);
@@ -21,6 +23,7 @@ learning::Checkpoint make_checkpoint(const Config& config, const AgentState& age
   c.tau_max = schedule.tau_max();
   c.tau_min = schedule.tau_min();
   c.schedule_steps = schedule.total_steps();
+  c.episode_state = encode_episode(runner.snapshot());
   return c;
 }
 

@@ -13,6 +13,8 @@
 
 namespace sar::experiment {
 
+class EpisodeRunner;
+
 /// The learner a run trains: "rl" (the Q-network) or "tabular".
 struct AgentState {
   std::string policy = "rl";
@@ -21,9 +23,11 @@ struct AgentState {
   std::mt19937_64* rng = nullptr;         ///< action-selection generator
 };
 
-/// A checkpoint of the agent after `step` steps of `episode` episodes under schedule.
+/// A checkpoint of the agent after `step` steps of `episode` episodes under schedule, with the
+/// episode the runner is in (its snapshot), so that a resume goes on step for step.
 learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
-                                     const learning::TauSchedule& schedule, long step, int episode);
+                                     const learning::TauSchedule& schedule, long step, int episode,
+                                     const EpisodeRunner& runner);
 /// Restores a checkpoint into agent; throws sar::Error naming path when it does not fit: another
 /// policy, other layer sizes, or (when require_same_config) a run made with another config.
 void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& path,

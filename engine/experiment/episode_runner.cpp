@@ -61,7 +61,7 @@ EpisodeSnapshot EpisodeRunner::snapshot() const {
   e.sensors = sensing_.sensors().name();
   e.robot = robot_.state();
   e.noise = sensing_.sensors().random_state();
-  e.cells.assign(reinterpret_cast<const char*>(costmap_.data()), static_cast<std::size_t>(costmap_.geometry().cells()));
+  e.cells = costmap_.cells();
   e.grid = grid_;
   e.discovered = discovered_;
   e.observation = obs_;
@@ -88,8 +88,7 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
 
   // The parts that check themselves throw before changing what they own; the cost-map and the
   // noise go first and are put back if a later part refuses.
-  const std::string old_cells(reinterpret_cast<const char*>(costmap_.data()),
-                              static_cast<std::size_t>(costmap_.geometry().cells()));
+  const std::string old_cells(costmap_.cells());
   const std::string old_noise = sensing_.sensors().random_state();
   try {
     costmap_.assign(e.cells);

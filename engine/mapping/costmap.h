@@ -95,6 +95,10 @@ class Costmap {
   int count(std::uint8_t value) const;
   /// The cells, row-major from the south-west corner (width() * height() bytes), for display.
   const std::uint8_t* data() const { return cells_.data(); }
+  /// The same cells as bytes, what assign() takes back.
+  std::string_view cells() const {
+    return {reinterpret_cast<const char*>(cells_.data()), cells_.size()};
+  }
 
  private:
   /// Clears the cells of one beam from the origin (grid units) and records its hit in marks_.

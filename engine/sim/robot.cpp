@@ -236,17 +236,10 @@ Robot::Robot(const world::World& world, const Config& config)
 Robot::~Robot() = default;
 
 void Robot::reset(const Pose2& pose) {
-  Impl& m = *impl_;
-  SimTK::State s = m.initial;
-  s.setTime(0.0);
-  m.base.setQ(s, SimTK::Vec3(pose.yaw, pose.x, pose.y));
-  m.base.setU(s, SimTK::Vec3(0.0));
-  m.command = DriveCommand{};
-  m.integrator->setInitialStepSize(m.first_step);
-  m.integrator->initialize(s);
-  m.path = 0.0;
-  m.last_x = pose.x;
-  m.last_y = pose.y;
+  RobotState rest;  // at rest, time 0, no command
+  rest.q = {pose.yaw, pose.x, pose.y};
+  rest.step_size = impl_->first_step;
+  restore(rest);
 }
 
 RobotState Robot::state() const {

@@ -78,9 +78,7 @@ class TrainingRun {
   /// The checkpoint's bytes after `step` steps, episode included, as `sar train` writes them.
   std::string checkpoint(long step, long total) {
     const learning::TauSchedule tau(config_.learning.tau_max, config_.learning.tau_min, total);
-    learning::Checkpoint c = make_checkpoint(config_, agent(), tau, step, runner_->episode());
-    c.episode_state = encode_episode(runner_->snapshot());
-    return learning::encode_checkpoint(c);
+    return learning::encode_checkpoint(make_checkpoint(config_, agent(), tau, step, runner_->episode(), *runner_));
   }
 
   /// Continues from checkpoint() bytes, as `sar train --resume` does.

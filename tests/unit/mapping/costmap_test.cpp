@@ -309,7 +309,8 @@ TEST(Costmap, AssignTakesBackItsOwnCellsAndRefusesOthersWithoutChangingAnything)
   Costmap map = small_map();
   map.set(1, 2, kFree);
   map.set(3, 4, kLethal);
-  const std::string saved(reinterpret_cast<const char*>(map.data()), 100);
+  const std::string saved(map.cells());
+  ASSERT_EQ(saved.size(), 100u);
   Costmap other = small_map();
   other.assign(saved);
   expect_cells(other, {{1, 2}}, {{3, 4}});
