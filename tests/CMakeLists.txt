@@ -101,6 +101,10 @@ sar_cli_test(ExperimentNeedsOut 2 "^error: .*--out is required" experiment paper
 sar_cli_test(ExperimentRejectsZeroSeeds 2 "^error: --seeds: .*0" experiment paper --seeds 0 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentRejectsAnUnknownSensor 2 "^error: --sensors: fast not in" experiment paper --sensors fast --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentRunRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" experiment run --arm rl-7 --sensors geometric --out ${SAR_CLI_OUT}/x.json)
+# Training, evaluation and the experiment give the CSV rows, JSON and checkpoints recorded before
+# the episode protocol got one owner (engine/experiment), byte for byte.
+add_test(NAME Cli.ProtocolOutputsEqualTheRecordedReference
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol_reference.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/protocol)
 add_test(NAME Cli.KilledOrInterruptedTrainingLosesNothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/interrupt)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
