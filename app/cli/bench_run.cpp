@@ -9,9 +9,10 @@
 #include <utility>
 #include <vector>
 
-#include "app/cli/learning_run.h"
 #include "app/cli/render_session.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/sensors/laser_scan.h"
@@ -85,30 +86,22 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
     sensors = std::make_unique<sensors::GeometricSensors>(
         scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, seed);
   }
-  Agent agent = make_agent(scene, "rl", seed, true);
+  experiment::Agent agent = experiment::make_agent("rl", scene.world, scene.config, seed, true);
   experiment::EpisodeRunner runner(scene.world, scene.config, *sensors, *agent.policy, seed);
-  const learning::TauSchedule schedule(scene.config.learning.tau_max, scene.config.learning.tau_min, steps);
-  runner.reset_episode();  // the first frame also compiles llvmpipe's shaders: not timed
+  experiment::TrainingRun run(
+      runner, learning::TauSchedule(scene.config.learning.tau_max, scene.config.learning.tau_min, steps));
+  run.start();  // the first frame also compiles llvmpipe's shaders: not timed
 
-  std::vector<Pose2> poses;  // every frame's pose, for the floor
+  std::vector<Pose2> poses;  // every frame's pose (of steps and of episode starts), for the floor
   poses.reserve(static_cast<std::size_t>(steps) * 8);
-  const experiment::FrameCallback on_frame = [&poses](const sensors::SensorFrame& f) { poses.push_back(f.pose); };
+  runner.observe_frames([&poses](const sensors::SensorFrame& f) { poses.push_back(f.pose); });
 
   StageClock clock;
   clock.install();
   const WallClock::time_point start = WallClock::now();
   const double cpu_start = process_cpu_seconds();
-  for (long step = 1; step <= steps; ++step) {
-    const double before = runner.robot().time();
-    const experiment::StepRecord r = runner.step(step, schedule.at(step - 1), on_frame);
-    b.sim_s += runner.robot().time() - before;
-    b.frames += r.frames;
-    if (r.exploration_complete) {
-      runner.reset_episode();
-      poses.push_back(runner.observation().pose);
-      b.frames += runner.observation().frames;
-    }
-  }
+  while (!run.finished()) b.sim_s += run.step().sim_seconds;
+  b.frames = static_cast<long>(poses.size());
   b.wall_s = seconds_since(start);
   b.cpu_s = process_cpu_seconds() - cpu_start;
   clock.uninstall();

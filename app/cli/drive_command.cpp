@@ -48,7 +48,7 @@ void run_drive(const DriveOptions& o) {
   robot.reset(pose);
   // Every action runs as a full step: Kinect frames every sensor period and at its end.
   experiment::StepSensing stepper(robot, stack.sensors(), scene.config);
-  experiment::Observation obs;
+  sensors::Observation obs;
   nlohmann::json results = nlohmann::json::array();
   int frames = 0;
   const auto t0 = std::chrono::steady_clock::now();

@@ -7,11 +7,12 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
-#include "app/cli/learning_run.h"
 #include "app/cli/progress.h"
 #include "app/cli/sensing.h"
 #include "engine/core/error.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
 #include "engine/experiment/step_csv.h"
 
 namespace sar::cli {
@@ -30,18 +31,20 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o) {
   const Scene scene = load_scene(o.scene);
   if (!o.out.empty()) ensure_parent_dir(o.out);
-  if (o.policy == "random" && !o.load.empty()) throw Error("--load: the random walk takes no checkpoint");
-  if (o.policy == "frontier" && !o.load.empty()) throw Error("--load: the frontier agent takes no checkpoint");
-  const bool learn = scene.config.episode.learn_during_eval && o.policy != "frontier";  // nothing to learn
-  Agent agent = make_agent(scene, o.policy, o.sim.seed, learn);
+  const bool trained = !experiment::learner_of(o.policy).empty() && o.policy != "random";
+  if (!o.load.empty() && !trained)
+    throw InputError(o.policy == "random" ? "--load: the random walk takes no checkpoint"
+                                          : "--load: the frontier agent takes no checkpoint");
+  experiment::Agent agent = experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed,
+                                                   scene.config.episode.learn_during_eval);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
   if (!o.load.empty()) {
     const learning::Checkpoint ckpt = learning::load_checkpoint(o.load);
-    experiment::AgentState st = agent.state(runner.rng());
-    st.rng = nullptr;  // the evaluation's own seed drives action selection
+    // The evaluation's own seed drives action selection: the checkpoint's generator is not restored.
+    experiment::AgentState st = agent.state(nullptr);
     experiment::restore_checkpoint(ckpt, o.load, scene.config, st, false);
-  } else if (o.policy != "random" && o.policy != "frontier") {
+  } else if (trained) {
     std::fprintf(stderr, "warning: no --load: evaluating an untrained %s agent\n", o.policy.c_str());
   }
 
@@ -49,31 +52,23 @@ void run_eval(const EvalOptions& o) {
   const double tau = scene.config.learning.tau_min;  // the random walk fixes its own tau = 1
   std::unique_ptr<experiment::StepCsv> csv;
   if (!o.out.empty()) csv = std::make_unique<experiment::StepCsv>(o.out);
-  runner.reset_episode();
-  long explored_at = -1, victims_at = -1, steps = 0, bumps = 0;
-  bool policy_done = false;
+  experiment::EvaluationEpisode evaluation(runner, max_steps);
+  evaluation.start();
   Progress progress("eval " + o.policy, max_steps);
-  for (long step = 1; step <= max_steps; ++step) {
-    const experiment::StepRecord r = runner.step(step, tau);
+  while (!evaluation.done()) {
+    const experiment::StepRecord r = evaluation.step(tau);
     if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
-    steps = step;
     if (csv) csv->write(r);
-    if (r.bumps.any()) ++bumps;
-    if (explored_at < 0 && r.exploration_complete) explored_at = step;
-    if (victims_at < 0 && runner.all_victims_found()) victims_at = step;
     char extra[80];
     std::snprintf(extra, sizeof extra, "coverage %.2f  victims %d/%d", r.coverage, r.victims,
                   scene.world.valid_pair_count());
-    progress.update(step, extra);
-    if (explored_at > 0 && victims_at > 0) break;
-    // The frontier agent ends its episode when no frontier is left (DESIGN.md §7).
-    if (agent.policy->done()) {
-      policy_done = true;
-      break;
-    }
+    progress.update(r.step, extra);
   }
   progress.finish();
   if (csv) csv->close();
+  const experiment::EvaluationMeasures& m = evaluation.measures();
+  const long steps = m.steps, explored_at = m.steps_to_explore, victims_at = m.steps_to_victims;
+  const bool policy_done = m.policy_done, learn = agent.policy->learns();
   const nlohmann::json summary = {
       {"policy", o.policy},
       {"sensors", stack.sensors().name()},
@@ -85,7 +80,7 @@ void run_eval(const EvalOptions& o) {
       {"coverage", runner.coverage()},
       {"victims", runner.victims()},
       {"valid_pairs", scene.world.valid_pair_count()},
-      {"bumped_steps", bumps},
+      {"bumped_steps", m.bumped_steps},
       {"physics_resets", runner.physics_resets()},
       {"policy_done", policy_done}};
   if (o.json) {

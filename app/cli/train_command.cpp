@@ -10,12 +10,13 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/interrupt.h"
-#include "app/cli/learning_run.h"
 #include "app/cli/progress.h"
 #include "app/cli/sensing.h"
 #include "engine/core/error.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
+#include "engine/experiment/training_run.h"
 #include "render/depth_colormap.h"
 #include "render/png_io.h"
 
@@ -47,34 +48,38 @@ void save_frames(const std::string& dir, long step, const SensorStack& stack) {
 }
 
 /// The agent, the schedule and the episode in progress: what a resume needs to go on step for step.
-void save(const std::string& path, const Scene& scene, Agent& agent, experiment::EpisodeRunner& runner,
-          const learning::TauSchedule& schedule, long step) {
-  learning::save_checkpoint(path, experiment::make_checkpoint(scene.config, agent.state(runner.rng()), schedule,
-                                                              step, runner.episode(), runner));
+void save(const std::string& path, const Scene& scene, experiment::Agent& agent,
+          experiment::EpisodeRunner& runner, const experiment::TrainingRun& run) {
+  learning::save_checkpoint(
+      path, experiment::make_checkpoint(scene.config, agent.state(&runner.rng()), run.schedule(),
+                                        run.steps_done(), runner.episode(), runner));
 }
 
 /// Stops the run before a non-finite number reaches the network's checkpoint (STYLE.md habit 10).
-void check_finite(const experiment::StepRecord& r, const Agent& agent, const std::string& save) {
-  const char* what = !std::isfinite(r.reward.total()) ? "the reward"
-                     : (agent.network && !std::isfinite(r.q)) ? "the chosen Q-value"
-                     : (agent.network && !agent.network->network().parameters().allFinite()) ? "a network weight"
-                                                                                             : nullptr;
+void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent,
+                  const std::string& save) {
+  const learning::QLearner* network = agent.learners.network.get();
+  const char* what = !std::isfinite(r.reward.total())                     ? "the reward"
+                     : (network && !std::isfinite(r.choice.q))              ? "the chosen Q-value"
+                     : (network && !network->network().parameters().allFinite()) ? "a network weight"
+                                                                                 : nullptr;
   if (what == nullptr) return;
   throw RuntimeFailure("step " + std::to_string(r.step) + ": " + what +
                        " is not a finite number; training stopped" +
                        (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
 }
 
-/// Restores the checkpoint o.resume names into agent and runner and returns the first step to
-/// take. Says on stderr where it resumes, and why the run will differ from an unbroken one if it
+/// Restores the checkpoint o.resume names into agent and runner and continues the run after its
+/// steps. Says on stderr where it resumes, and why the run will differ from an unbroken one if it
 /// will (another --steps, other sensors, a checkpoint without its episode).
-long resume(const TrainOptions& o, const Scene& scene, Agent& agent, experiment::EpisodeRunner& runner,
+void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
+            experiment::EpisodeRunner& runner, experiment::TrainingRun& run,
             const std::string& sensors) {
   const learning::Checkpoint ckpt = learning::load_checkpoint(o.resume);
   if (static_cast<long>(ckpt.step) >= o.steps)
-    throw Error("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
-                " steps; ask for more with --steps");
-  experiment::AgentState st = agent.state(runner.rng());
+    throw InputError("--resume: " + o.resume + " already has " + std::to_string(ckpt.step) +
+                     " steps; ask for more with --steps");
+  experiment::AgentState st = agent.state(&runner.rng());
   experiment::restore_checkpoint(ckpt, o.resume, scene.config, st, true);
   const long first = static_cast<long>(ckpt.step) + 1;
   std::vector<std::string> notes;
@@ -90,52 +95,47 @@ long resume(const TrainOptions& o, const Scene& scene, Agent& agent, experiment:
   if (ckpt.schedule_steps != o.steps)
     notes.push_back("the tau schedule now decays over --steps " + std::to_string(o.steps) + ", not the " +
                     std::to_string(ckpt.schedule_steps) + " steps the checkpoint's run planned");
+  run.resume(first - 1);
   std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", o.resume.c_str(), first, runner.episode());
   for (const std::string& n : notes)
     std::fprintf(stderr, "note: %s, so the run differs from an unbroken one from here on\n", n.c_str());
-  return first;
 }
 
 int run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
   for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
   if (!o.frames.empty()) ensure_dir(o.frames);
-  Agent agent = make_agent(scene, o.policy, o.sim.seed, true);
+  experiment::Agent agent = experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed, true);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
-  learning::TauSchedule schedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps);
-
-  long first = 1;
-  if (!o.resume.empty()) first = resume(o, scene, agent, runner, stack.sensors().name());
-  else runner.reset_episode();
+  experiment::TrainingRun run(
+      runner, learning::TauSchedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps),
+      o.save.empty() ? 0 : o.checkpoint_every);
+  if (!o.resume.empty()) resume(o, scene, agent, runner, run, stack.sensors().name());
+  else run.start();
+  const long first = run.steps_done() + 1;
 
   std::unique_ptr<experiment::StepCsv> csv;
   if (!o.log.empty()) csv = std::make_unique<experiment::StepCsv>(o.log);
   Progress progress("train", o.steps);
-  int completed = 0;
   const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, save, exit
-  long last = first - 1;
-  for (long step = first; step <= o.steps && !InterruptGuard::requested(); ++step) {
-    const experiment::StepRecord r = runner.step(step, schedule.at(step - 1));
+  while (!run.finished() && !InterruptGuard::requested()) {
+    const experiment::StepRecord r = run.step();
     if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     check_finite(r, agent, o.save);
-    last = step;
     if (csv) csv->write(r);
-    if (!o.frames.empty() && step % o.every == 0) save_frames(o.frames, step, stack);
-    if (r.exploration_complete) {
-      ++completed;
-      runner.reset_episode();  // map and pose reset, training goes on (DESIGN.md §7)
-    }
-    if (o.checkpoint_every > 0 && step % o.checkpoint_every == 0 && !o.save.empty())
-      save(o.save, scene, agent, runner, schedule, step);
+    if (!o.frames.empty() && r.step % o.every == 0) save_frames(o.frames, r.step, stack);
+    if (run.checkpoint_due()) save(o.save, scene, agent, runner, run);
     char extra[96];
     std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  victims %d", runner.episode(),
                   runner.coverage(), runner.victims());
-    progress.update(step, extra);
+    progress.update(r.step, extra);
   }
+  const long last = run.steps_done();
+  const int completed = run.completed_episodes();
   progress.finish();
   if (csv) csv->close();
-  if (!o.save.empty()) save(o.save, scene, agent, runner, schedule, last);
+  if (!o.save.empty()) save(o.save, scene, agent, runner, run);
   if (const int sig = InterruptGuard::requested()) {
     std::fprintf(stderr, "interrupted (%s) after step %ld%s%s; continue with --resume\n",
                  sig == SIGINT ? "SIGINT" : "SIGTERM", last, o.save.empty() ? "" : ", checkpoint saved to ",

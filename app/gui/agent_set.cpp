@@ -1,53 +1,55 @@
 #include "app/gui/agent_set.h"
 
+#include "engine/core/error.h"
+
 namespace sar::gui {
 
-AgentSet::AgentSet(const cli::Scene& scene, std::uint64_t seed)
-    : scene_(scene),
-      seed_(seed),
-      network_(std::make_unique<learning::QLearner>(scene.config.learning, seed)),
-      table_(std::make_unique<learning::TabularQ>(scene.config.learning)),
-      frontier_(scene.config) {
-  const LearningConfig& lc = scene.config.learning;
-  train_ = std::make_unique<agents::RlPolicy>(*network_, scene.world, lc, std::nullopt, true, "rl");
-  evaluate_ = std::make_unique<agents::RlPolicy>(*network_, scene.world, lc, std::nullopt,
-                                                 scene.config.episode.learn_during_eval, "rl");
-  random_ = std::make_unique<agents::RlPolicy>(*network_, scene.world, lc, 1.0, false, "random");
-  tabular_ = std::make_unique<agents::TabularPolicy>(*table_, scene.config, true);
-  weights_[0] = lc.forward_weight;
-  for (int i = 1; i < 7; ++i) weights_[i] = 1.0;
+AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_t seed)
+    : config_(config), seed_(seed) {
+  learners_.add_for("rl", config.learning, seed);
+  learners_.add_for("tabular", config.learning, seed);
+  using experiment::make_policy;
+  train_ = make_policy("rl", learners_, world, config, true);
+  evaluate_ = make_policy("rl", learners_, world, config, config.episode.learn_during_eval);
+  random_ = make_policy("random", learners_, world, config, false);
+  tabular_ = make_policy("tabular", learners_, world, config, true);
+  std::unique_ptr<agents::Policy> frontier = make_policy("frontier", learners_, world, config, false);
+  frontier_.reset(dynamic_cast<agents::FrontierPolicy*>(frontier.get()));
+  if (!frontier_) throw LogicError("AgentSet: 'frontier' is not the frontier policy");
+  frontier.release();
 }
 
-agents::Policy* AgentSet::policy(Mode mode) {
+agents::Policy& AgentSet::policy(Mode mode) {
   switch (mode) {
-    case Mode::Train: return train_.get();
-    case Mode::Evaluate: return evaluate_.get();
-    case Mode::RandomWalk: return random_.get();
-    case Mode::Tabular: return tabular_.get();
-    case Mode::Teleop: return &teleop_;
-    case Mode::Frontier: return &frontier_;
+    case Mode::Train: return *train_;
+    case Mode::Evaluate: return *evaluate_;
+    case Mode::RandomWalk: return *random_;
+    case Mode::Tabular: return *tabular_;
+    case Mode::Teleop: return teleop_;
+    case Mode::Frontier: return *frontier_;
   }
-  return nullptr;
+  throw LogicError("AgentSet: no policy for mode " + std::to_string(static_cast<int>(mode)));
 }
 
 void AgentSet::set_learning_rates(std::optional<double> alpha_nn, std::optional<double> alpha_rl) {
-  LearningConfig lc = scene_.config.learning;
+  LearningConfig lc = config_.learning;
   if (alpha_nn) lc.alpha_nn = *alpha_nn;
   if (alpha_rl) lc.alpha_rl = *alpha_rl;
   overridden_ = alpha_nn.has_value() || alpha_rl.has_value();
   // The learners copy their rates at construction: rebuild them in place (the policies hold
   // references to these objects) and carry the weights, momentum, replay buffer and table over.
   learning::QLearner network(lc, seed_);
-  network.network() = network_->network();
-  network.replay() = network_->replay();  // the transitions gathered so far, and their sampler
-  *network_ = std::move(network);
+  network.network() = learners_.network->network();
+  network.replay() = learners_.network->replay();  // the transitions gathered so far, and their sampler
+  *learners_.network = std::move(network);
   learning::TabularQ table(lc);
-  table.set_table(std::vector<double>(table_->table().begin(), table_->table().end()));
-  *table_ = table;
+  const auto& old = learners_.table->table();
+  table.set_table(std::vector<double>(old.begin(), old.end()));
+  *learners_.table = table;
 }
 
 experiment::AgentState AgentSet::state(const std::string& learner, std::mt19937_64& rng) {
-  return experiment::AgentState{learner, network_.get(), table_.get(), &rng};
+  return experiment::AgentState{learner, learners_.network.get(), learners_.table.get(), &rng};
 }
 
 }  // namespace sar::gui

@@ -68,7 +68,7 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
       dl->PushClipRect(p0, ImVec2(p0.x + side, p0.y + side), true);
       // Exploration grid: every cell outlined in the sensing colour, the exploring ring's outer
       // edge in its own.
-      const Eigen::Vector2d robot = s.pose.position();
+      const Eigen::Vector2d robot = s.observation.pose.position();
       for (int row = 0; row < mapping::ExplorationGrid::kCells; ++row)
         for (int col = 0; col < mapping::ExplorationGrid::kCells; ++col) {
           if (row == 2 && col == 2) continue;
@@ -99,10 +99,10 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
         dl->AddLine(ImVec2(q.x - 5, q.y - 5), ImVec2(q.x + 5, q.y + 5), palette::kFrontier, 2.0f);
         dl->AddLine(ImVec2(q.x - 5, q.y + 5), ImVec2(q.x + 5, q.y - 5), palette::kFrontier, 2.0f);
       }
-      const ImVec2 c = at(s.pose.x, s.pose.y);
+      const ImVec2 c = at(s.observation.pose.x, s.observation.pose.y);
       const float rad = std::max(3.0f, static_cast<float>(0.176 / span_x) * side);
       dl->AddCircleFilled(c, rad, palette::kRobot);
-      const Eigen::Vector2d h = s.pose.position() + 0.5 * s.pose.heading();
+      const Eigen::Vector2d h = s.observation.pose.position() + 0.5 * s.observation.pose.heading();
       dl->AddLine(c, at(h.x(), h.y()), palette::kRobot, 2.0f);
       dl->PopClipRect();
     }

@@ -13,12 +13,13 @@ namespace sar::gui {
 void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
   if (begin_panel("Last step", r)) {
     const world::World& w = ui.scene.world;
-    if (s.has_action)
-      ImGui::Text("action %s  reward %+.3f", sim::action_name(s.action), s.reward.total());
+    if (s.last)
+      ImGui::Text("action %s  reward %+.3f", sim::action_name(s.last->choice.action),
+                  s.last->reward.total());
     else
       ImGui::TextDisabled("no step yet this episode");
     ImGui::Text("bumpers");
-    for (auto [on, name] : {std::pair{s.bumps.left, "L"}, std::pair{s.bumps.front, "F"}, std::pair{s.bumps.right, "R"}}) {
+    for (auto [on, name] : {std::pair{s.observation.bumps.left, "L"}, std::pair{s.observation.bumps.front, "F"}, std::pair{s.observation.bumps.right, "R"}}) {
       ImGui::SameLine();
       if (on) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "[%s]", name);
       else ImGui::TextDisabled(" %s ", name);
@@ -31,14 +32,14 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
       ImGui::TextColored(ImVec4(0.31f, 0.86f, 0.39f, 1.0f), "%s", list.c_str());
     }
     ImGui::Separator();
-    if (s.tags.empty()) ImGui::TextDisabled("no tags seen this step");
-    if (!s.tags.empty() && ImGui::BeginTable("tags", 4, ImGuiTableFlags_SizingStretchProp)) {
+    if (s.observation.tags.empty()) ImGui::TextDisabled("no tags seen this step");
+    if (!s.observation.tags.empty() && ImGui::BeginTable("tags", 4, ImGuiTableFlags_SizingStretchProp)) {
       ImGui::TableSetupColumn("tag");
       ImGui::TableSetupColumn("role");
       ImGui::TableSetupColumn("pair");
       ImGui::TableSetupColumn("dist");
       ImGui::TableHeadersRow();
-      for (const sensors::TagDetection& d : s.tags) {
+      for (const sensors::TagDetection& d : s.observation.tags) {
         const bool valid = d.pair >= 0 && w.pairs[static_cast<std::size_t>(d.pair)].valid;
         const ImVec4 col = ImGui::ColorConvertU32ToFloat4(palette::tag_color(d.pair, valid));
         ImGui::TableNextRow();
@@ -54,7 +55,7 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
       }
       ImGui::EndTable();
     }
-    for (int p : s.pairs) {
+    for (int p : s.observation.pairs) {
       const bool valid = w.pairs[static_cast<std::size_t>(p)].valid;
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)), "pair %d in view: %s", p,
                          valid ? "valid (a victim)" : "not valid");

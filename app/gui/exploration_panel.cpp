@@ -44,7 +44,7 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     const Eigen::AlignedBox2d& world = ui.scene.world.bounds;
     auto draw_cell = [&](mapping::GridCellRef c, double f, ImU32 ring) {
       const auto [a, b] = box(c);
-      const Eigen::AlignedBox2d inside = grid.cell_box(s.pose.position(), c).intersection(world);
+      const Eigen::AlignedBox2d inside = grid.cell_box(s.observation.pose.position(), c).intersection(world);
       if (inside.isEmpty() || inside.volume() < 1e-6) {
         // Wholly outside the world: not unexplored, not an input worth reading (it reads 0).
         dl->AddRectFilled(a, b, palette::rgba(40, 40, 44));
@@ -69,7 +69,7 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     dl->AddRectFilled(a, b, palette::rgba(30, 30, 34));
     const ImVec2 c(0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
     dl->AddCircleFilled(c, cell * 0.18f, palette::kRobot);
-    const Eigen::Vector2d h = s.pose.heading();
+    const Eigen::Vector2d h = s.observation.pose.heading();
     dl->AddLine(c, ImVec2(c.x + cell * 0.4f * static_cast<float>(h.x()), c.y - cell * 0.4f * static_cast<float>(h.y())),
                 palette::kRobot, 2.0f);
     dl->AddText(ImVec2(p0.x + 2, p0.y - 1), palette::rgba(255, 255, 255, 160), "N");
@@ -81,7 +81,7 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     ImGui::Text("sensing ring:   increase %+.3f", s.grid.sensing_increase);
     ImGui::PopStyleColor();
     const double cs = ui.scene.config.mapping.grid_cell_size;
-    ImGui::TextDisabled("in cells of %.0f m2; reward %+.3f", cs * cs, s.reward.exploration);
+    ImGui::TextDisabled("in cells of %.0f m2; reward %+.3f", cs * cs, s.last ? s.last->reward.exploration : 0.0);
   }
   ImGui::End();
 }

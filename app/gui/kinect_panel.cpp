@@ -34,11 +34,11 @@ void KinectPanel::update_images(const Snapshot& s) {
   }
   previewing_ = true;
   frame_id_ = -1;
-  if (have_ && s.pose.x == preview_pose_.x && s.pose.y == preview_pose_.y && s.pose.yaw == preview_pose_.yaw) return;
-  preview_.capture(s.pose, preview_frame_);
+  if (have_ && s.observation.pose.x == preview_pose_.x && s.observation.pose.y == preview_pose_.y && s.observation.pose.yaw == preview_pose_.yaw) return;
+  preview_.capture(s.observation.pose, preview_frame_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   upload(preview_frame_, preview_camera_.depth_min, preview_camera_.depth_max);
-  preview_pose_ = s.pose;
+  preview_pose_ = s.observation.pose;
 }
 
 void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size, const UiContext& ui) const {

@@ -11,7 +11,7 @@
 namespace sar::gui {
 namespace {
 
-constexpr const char* kNetworkLabels[8] = {"F", "R60", "R30", "R15", "L15", "L30", "L60", "vict"};
+constexpr const char* kNetworkLabels[sim::kMotions + 1] = {"F", "R60", "R30", "R15", "L15", "L30", "L60", "vict"};
 constexpr const char* kTableLabels[3] = {"L90", "F", "R90"};
 
 /// "0.35" -> ".35", "-0.26" -> "-.26": narrow enough for a bar's width.
@@ -66,40 +66,44 @@ ChartY bars(ImDrawList* dl, ImVec2 p0, ImVec2 size, const double* v, int n, int 
 
 void draw_qvalues_panel(const Rect& r, const Snapshot& s) {
   const Decision& d = s.decision;
+  const agents::Choice& c = d.choice;
   if (begin_panel("Q-values (last decision)", r, ImGuiWindowFlags_NoScrollbar)) {
-    if (!d.valid || d.q.empty()) {
-      ImGui::TextDisabled("no decision yet");
+    if (c.values.empty()) {
+      // Only the learners compute values; the others choose another way.
+      ImGui::TextDisabled(s.mode == Mode::Frontier ? "the frontier planner chooses by path cost: no values"
+                          : s.mode == Mode::Teleop ? "teleop: you choose, nothing is computed"
+                                                   : "no decision yet");
     } else {
+      const std::vector<double>& q = c.values;
+      const int chosen = c.output;
       const ImVec2 avail = ImGui::GetContentRegionAvail();
       const float line = ImGui::GetTextLineHeightWithSpacing();
       ImDrawList* dl = ImGui::GetWindowDrawList();
-      const int motions = static_cast<int>(d.probs.size());
-      const int slots = d.tabular ? 3 : 8;
+      const int motions = static_cast<int>(c.probabilities.size());
+      const int slots = d.tabular ? 3 : sim::kMotions + 1;
       const char* const* labels = d.tabular ? kTableLabels : kNetworkLabels;
-      const bool advisory = s.mode == Mode::Teleop || s.mode == Mode::Frontier;  // the network does not drive
-      if (d.chosen >= 0) ImGui::Text("step %ld: %s chose %s", d.step, mode_info(s.mode).id, labels[d.chosen]);
+      if (chosen >= 0) ImGui::Text("step %ld: %s chose %s", d.step, mode_info(s.mode).id, labels[chosen]);
       else ImGui::TextDisabled("current state, nothing chosen yet");
-      if (advisory) ImGui::TextDisabled("(the network's view only)");
       const float chart_h = std::max(40.0f, (avail.y - 3.0f * line) * 0.55f);
       ImVec2 p0 = ImGui::GetCursorScreenPos();
       double lo = 0.0, hi = 0.0;
       for (int i = 0; i < motions; ++i)
-        if (std::isfinite(d.q[static_cast<std::size_t>(i)])) {
-          lo = std::min(lo, d.q[static_cast<std::size_t>(i)]);
-          hi = std::max(hi, d.q[static_cast<std::size_t>(i)]);
+        if (std::isfinite(q[static_cast<std::size_t>(i)])) {
+          lo = std::min(lo, q[static_cast<std::size_t>(i)]);
+          hi = std::max(hi, q[static_cast<std::size_t>(i)]);
         }
       const double pad = 0.15 * std::max(1e-6, hi - lo);
       lo -= lo < 0 ? pad : 0;
       hi += pad;
       const float motion_w = avail.x * motions / slots;
-      bars(dl, p0, ImVec2(motion_w, chart_h), d.q.data(), motions, motions, lo, hi, d.chosen, labels, "%.2f",
+      bars(dl, p0, ImVec2(motion_w, chart_h), q.data(), motions, motions, lo, hi, chosen, labels, "%.2f",
            palette::kBar);
-      if (!d.tabular && d.q.size() > 7) {
+      if (!d.tabular && q.size() > static_cast<std::size_t>(sim::kMotions)) {
         // The victim output on its own 0-1 axis, with the 0.5 "victim here" threshold.
         const ImVec2 vp(p0.x + motion_w, p0.y);
         const ImVec2 vs(avail.x - motion_w, chart_h);
-        const double v = d.q[7];
-        const ChartY y = bars(dl, vp, vs, &v, 1, 1, std::min(0.0, 1.15 * v), std::max(1.0, v), -1, labels + 7,
+        const double v = q[sim::kMotions];
+        const ChartY y = bars(dl, vp, vs, &v, 1, 1, std::min(0.0, 1.15 * v), std::max(1.0, v), -1, labels + sim::kMotions,
                               "%.2f", v > 0.5 ? palette::kValidPair : palette::rgba(140, 140, 140));
         const float ty = y.at(0.5);
         dl->AddLine(ImVec2(vp.x, ty), ImVec2(vp.x + vs.x, ty), palette::rgba(255, 255, 255), 1.5f);
@@ -109,10 +113,10 @@ void draw_qvalues_panel(const Rect& r, const Snapshot& s) {
         dl->AddText(lp, palette::rgba(255, 255, 255), "0.5");
       }
       ImGui::Dummy(ImVec2(avail.x, chart_h));
-      ImGui::Text("Boltzmann p(a) at tau %.3f", d.tau);
+      ImGui::Text("Boltzmann p(a) at tau %.3f", c.tau);
       p0 = ImGui::GetCursorScreenPos();
       const float prob_h = std::max(30.0f, ImGui::GetContentRegionAvail().y - 2);
-      bars(dl, p0, ImVec2(motion_w, prob_h), d.probs.data(), motions, motions, 0.0, 1.0, d.chosen, labels, "%.2f",
+      bars(dl, p0, ImVec2(motion_w, prob_h), c.probabilities.data(), motions, motions, 0.0, 1.0, chosen, labels, "%.2f",
            palette::rgba(120, 190, 140));
       ImGui::Dummy(ImVec2(avail.x, prob_h));
     }

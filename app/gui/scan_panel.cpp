@@ -26,7 +26,7 @@ void arc(ImDrawList* dl, ImVec2 c, float r, double a0, double a1, ImU32 col, flo
 
 void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
   if (begin_panel("Laser scan", r, ImGuiWindowFlags_NoScrollbar)) {
-    const sensors::LaserScan& scan = s.scan;
+    const sensors::LaserScan& scan = s.observation.scan;
     const double range_max = scan.range_max > 0 ? scan.range_max : ui.scene.config.scan.range_max;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float text_h = 2.0f * ImGui::GetTextLineHeightWithSpacing();
@@ -74,18 +74,18 @@ void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
       dl->AddRectFilled(ImVec2(p.x - 1, p.y - 1), ImVec2(p.x + 1, p.y + 1), palette::kScanHit);
     }
     // Sector k spans an equal share of the beams' bearings, right (k = 0) to left.
-    const std::size_t k_n = s.sectors.size();
+    const std::size_t k_n = s.observation.sectors.size();
     if (n > 1 && k_n > 0) {
       const double lo = scan.bearings.front(), hi = scan.bearings.back();
       for (std::size_t k = 0; k < k_n; ++k) {
         const double a0 = lo + (hi - lo) * k / k_n, a1 = lo + (hi - lo) * (k + 1) / k_n;
-        arc(dl, c, scale * static_cast<float>(s.sectors[k]), a0 + 0.004, a1 - 0.004, palette::kSector, 3.0f);
+        arc(dl, c, scale * static_cast<float>(s.observation.sectors[k]), a0 + 0.004, a1 - 0.004, palette::kSector, 3.0f);
       }
     }
     dl->AddCircleFilled(c, 4.0f, palette::kRobot);
     ImGui::Dummy(ImVec2(avail.x, plot_h));
     std::string means = "sectors R-L:";
-    for (double m : s.sectors) {
+    for (double m : s.observation.sectors) {
       char t[16];
       std::snprintf(t, sizeof t, " %.1f", m);
       means += t;

@@ -17,6 +17,7 @@
 #include "app/gui/snapshot.h"
 #include "app/gui/step_history.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
 
 namespace sar::gui {
 
@@ -43,8 +44,8 @@ class SimRun {
   void restart(std::uint64_t seed);
   /// Switches the sensor backend (a new episode); throws sar::Error and keeps the old one on failure.
   void set_sensors(const std::string& backend);
-  /// Switches mode; entering evaluate or frontier starts a fresh episode (DESIGN.md §7). Throws
-  /// for unbuilt modes.
+  /// Switches mode; entering evaluate or frontier starts a fresh evaluation episode
+  /// (experiment::EvaluationEpisode). Throws InputError for a mode this build lacks.
   void set_mode(Mode mode);
   void set_tau_override(std::optional<double> tau) { tau_override_ = tau; }
   void set_learning_rates(std::optional<double> alpha_nn, std::optional<double> alpha_rl) {
@@ -53,13 +54,15 @@ class SimRun {
   void set_schedule_steps(long steps);
   /// The action of the next teleop step.
   void set_teleop(sim::Action action) { agents_->teleop().set_next(action); }
+  /// The policy of the current mode.
+  const agents::Policy& policy() const { return policy_.current(); }
   /// Writes a checkpoint of the mode's learner; returns a notice.
   std::string save(const std::string& path);
   /// Restores whichever learner the checkpoint holds; returns a notice; throws sar::Error.
   std::string load(const std::string& path);
 
-  /// Evaluate and frontier modes run one episode, as `sar eval` does: done when it explored
-  /// everything and found every victim, hit its step limit, or (frontier) has no frontier left.
+  /// Evaluate and frontier modes run one evaluation episode, as `sar eval` does
+  /// (experiment::EvaluationEpisode::done()).
   bool evaluation_done() const;
   /// True for the modes that run single evaluation episodes.
   static bool evaluates(Mode m) { return m == Mode::Evaluate || m == Mode::Frontier; }
@@ -71,7 +74,7 @@ class SimRun {
   int episode() const { return episodes_before_ + runner_->episode(); }
   /// Steps whose physics diverged (each an episode reset) since the episode runner was built.
   int physics_resets() const { return runner_->physics_resets(); }
-  double sim_time() const;
+  double sim_time() const { return sim_time_; }
   Pose2 pose() const { return runner_->observation().pose; }
   const std::string& sensors() const { return settings_.sensors; }
   std::uint64_t seed() const { return settings_.seed; }
@@ -82,7 +85,7 @@ class SimRun {
  private:
   void build_runner();
   double tau_for(Mode mode) const;
-  Decision decide(double tau);
+  /// A new episode: an evaluation episode in the modes that evaluate, else the runner's.
   void new_episode();
   /// The run's side of a new episode the runner has started (trail, counters, decision).
   void episode_started();
@@ -94,18 +97,17 @@ class SimRun {
   PolicySwitch policy_;
   std::unique_ptr<cli::SensorStack> stack_;
   std::unique_ptr<experiment::EpisodeRunner> runner_;
+  std::unique_ptr<experiment::EvaluationEpisode> evaluation_;  ///< in the modes that evaluate
   std::optional<double> tau_override_;
 
   long step_ = 0;
   long training_steps_ = 0;
   long episode_step_ = 0;
-  int episodes_before_ = 0;        ///< episodes of runners replaced by a sensor switch
-  double sim_time_before_ = 0.0;   ///< simulated time of finished episodes
+  int episodes_before_ = 0;  ///< episodes of runners replaced by a sensor switch
+  double sim_time_ = 0.0;    ///< simulated seconds of every step so far
   long frames_ = 0;
-  long explored_at_ = -1, victims_at_ = -1;  ///< evaluate: episode steps at which they happened
-  experiment::StepRecord last_;
-  bool has_last_ = false;
-  Decision decision_;
+  std::optional<experiment::StepRecord> last_;  ///< this episode's last step
+  bool show_choice_ = false;  ///< the snapshot shows last_'s choice (not a fresh assessment)
   StepHistory history_;
   std::vector<Eigen::Vector2f> trail_;
   std::vector<sensors::TagDetection> frame_tags_;  // of the last frame taken

@@ -10,27 +10,22 @@
 #include <Eigen/Core>
 
 #include "app/gui/modes.h"
-#include "engine/core/pose2.h"
-#include "engine/experiment/reward_model.h"
+#include "engine/agents/policy.h"
+#include "engine/experiment/episode_runner.h"
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/mapping/grid_geometry.h"
-#include "engine/sensors/laser_scan.h"
+#include "engine/sensors/observation.h"
 #include "engine/sensors/rgbd_source.h"
 #include "engine/sensors/tag_detector.h"
-#include "engine/sim/action.h"
-#include "engine/sim/bumps.h"
 
 namespace sar::gui {
 
-/// The learner's view of the last decision: values, Boltzmann probabilities, the choice.
+/// The policy's last decision (its Choice: values, probabilities, the output chosen), or before
+/// the first step of an episode what it makes of the current state (choice.output -1).
 struct Decision {
-  bool valid = false;         ///< false before the first step and in teleop
-  bool tabular = false;       ///< 3 table actions instead of 8 network outputs
-  std::vector<double> q;      ///< network: 8 outputs (7 motions + victim); table: 3 actions
-  std::vector<double> probs;  ///< Boltzmann probabilities of the motion actions at `tau`
-  int chosen = -1;            ///< index of the chosen action in probs, -1 when none
-  double tau = 0.0;           ///< temperature the choice was made at
-  long step = 0;              ///< step the decision was made for
+  bool tabular = false;  ///< the table's 3 actions instead of the network's 8 outputs
+  agents::Choice choice;
+  long step = 0;         ///< step the decision was made for
 };
 
 /// Per-step series for the plots, oldest first, one entry per step since first_step.
@@ -73,22 +68,16 @@ struct Snapshot {
   double steps_per_second = 0.0;
   double realtime_factor = 0.0;  ///< simulated seconds per wall second while running
 
-  // Robot and sensing after the last step.
-  Pose2 pose;
-  sim::Bumps bumps;
-  bool has_action = false;
-  sim::Action action = sim::Action::Forward;  ///< the last step's action
-  experiment::Reward reward;                  ///< the last step's reward
+  // The last step and what the robot observed after it (the episode's first observation before
+  // its first step).
+  std::optional<experiment::StepRecord> last;     ///< none before the episode's first step
+  sensors::Observation observation;
   double coverage = 0.0;
   int victims = 0;
   int valid_pairs = 0;
-  std::vector<int> discovered;                ///< valid pairs found this episode
-  sensors::LaserScan scan;
-  std::vector<double> sectors;
-  std::vector<sensors::TagDetection> tags;        ///< tags seen in any frame of the step
+  std::vector<int> discovered;                    ///< valid pairs found this episode
   std::vector<sensors::TagDetection> frame_tags;  ///< tags of the step's last frame (the image shown)
-  std::vector<int> pairs;
-  std::vector<Eigen::Vector2f> trail;         ///< this episode's path, oldest first
+  std::vector<Eigen::Vector2f> trail;             ///< this episode's path, oldest first
 
   // Maps.
   mapping::GridGeometry map_geometry;

@@ -63,7 +63,7 @@ void View3DPanel::toolbar(const Snapshot& s) {
   if (ImGui::SmallButton(follow_ ? "Following" : "Follow robot")) {
     follow_ = !follow_;
     if (follow_) {
-      camera_ = render::OrbitCamera::chase(s.pose);
+      camera_ = render::OrbitCamera::chase(s.observation.pose);
       follow_yaw_ = kPi;
     }
   }
@@ -92,8 +92,8 @@ void View3DPanel::handle_mouse(const Snapshot& s) {
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) camera_.zoom(std::pow(0.88, io.MouseWheel));
   if (follow_) {
-    camera_.target = Eigen::Vector3d(s.pose.x, s.pose.y, 0.3);
-    camera_.yaw = wrap_angle(s.pose.yaw + follow_yaw_);
+    camera_.target = Eigen::Vector3d(s.observation.pose.x, s.observation.pose.y, 0.3);
+    camera_.yaw = wrap_angle(s.observation.pose.yaw + follow_yaw_);
   }
 }
 
@@ -127,7 +127,7 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
   }
   const render::ViewCamera cam = camera_.camera(width, height);
   target_->begin(0.16f, 0.17f, 0.20f);
-  scene_.draw(cam, s.pose);
+  scene_.draw(cam, s.observation.pose);
 
   if (show_map_ && costmap_.width() > 0) {
     const mapping::GridGeometry& g = s.map_geometry;
@@ -141,31 +141,31 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
       lines_.push_back(OverlayRenderer::vertex({s.trail[i - 1].x(), s.trail[i - 1].y(), 0.02}, kTrailColor));
       lines_.push_back(OverlayRenderer::vertex({s.trail[i].x(), s.trail[i].y(), 0.02}, kTrailColor));
     }
-  if (show_scan_ && !s.scan.ranges.empty()) {
-    const Eigen::Vector3d o = ui.camera.world_from_optical(s.pose).translation();
+  if (show_scan_ && !s.observation.scan.ranges.empty()) {
+    const Eigen::Vector3d o = ui.camera.world_from_optical(s.observation.pose).translation();
     auto end = [&](std::size_t i, double r) {
-      const double a = s.pose.yaw + s.scan.bearings[i];
+      const double a = s.observation.pose.yaw + s.observation.scan.bearings[i];
       return Eigen::Vector3d(o.x() + r * std::cos(a), o.y() + r * std::sin(a), o.z());
     };
-    const std::size_t n = std::min(s.scan.ranges.size(), s.scan.bearings.size());
+    const std::size_t n = std::min(s.observation.scan.ranges.size(), s.observation.scan.bearings.size());
     // Rays to the returns; +inf (nothing within range_max) faintly to range_max; -inf (a surface
     // nearer than range_min, REP 117) a solid stub to range_min.
     for (std::size_t i = 0; i < n; i += 8) {
-      const float r = s.scan.ranges[i];
-      const double len = std::isfinite(r) ? static_cast<double>(r) : r > 0 ? s.scan.range_max : s.scan.range_min;
+      const float r = s.observation.scan.ranges[i];
+      const double len = std::isfinite(r) ? static_cast<double>(r) : r > 0 ? s.observation.scan.range_max : s.observation.scan.range_min;
       const Eigen::Vector4f& c = std::isfinite(r) ? kRayColor : r > 0 ? kNoReturnColor : kHitColor;
       lines_.push_back(OverlayRenderer::vertex(o, c));
       lines_.push_back(OverlayRenderer::vertex(end(i, len), c));
     }
     // The scan's outline: consecutive finite returns that lie on one surface.
     for (std::size_t i = 1; i < n; ++i) {
-      const float a = s.scan.ranges[i - 1], b = s.scan.ranges[i];
+      const float a = s.observation.scan.ranges[i - 1], b = s.observation.scan.ranges[i];
       if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a - b) > 0.25f) continue;
       lines_.push_back(OverlayRenderer::vertex(end(i - 1, a), kHitColor));
       lines_.push_back(OverlayRenderer::vertex(end(i, b), kHitColor));
     }
   }
-  for (const sensors::TagDetection& d : s.tags) {
+  for (const sensors::TagDetection& d : s.observation.tags) {
     const world::Tag* t = world_.find_tag(d.id);
     if (t == nullptr) continue;
     const bool valid = d.pair >= 0 && world_.pairs[static_cast<std::size_t>(d.pair)].valid;

@@ -161,7 +161,7 @@ sim::Action FrontierPolicy::steer(const Costmap& map, const Pose2& pose) {
 
 Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/) {
   if (!input.costmap)
-    throw Error("frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
+    throw LogicError("frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
   const Costmap& map = *input.costmap;
   if (!planner_ || !(planner_->geometry() == map.geometry())) {
     const FrontierConfig& f = params_;
@@ -183,7 +183,7 @@ Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/
   }
   planner.remember_obstacles(map);
   const auto robot = map.world_to_cell(pose.position());
-  if (!robot) throw Error("frontier policy: the robot is off the map");
+  if (!robot) throw LogicError("frontier policy: the robot is off the map");
   finder_.find(map, [&](int x, int y) { return planner.traversable(map, x, y); });
 
   if (target_) {

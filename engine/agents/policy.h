@@ -1,41 +1,58 @@
 #pragma once
 /// Policy: what chooses the robot's next action — the RL agent, the random walk, the tabular
-/// learner, frontier exploration, and (later) teleoperation.
+/// learner, frontier exploration, teleoperation.
 
+#include <limits>
 #include <random>
+#include <vector>
 
 #include <Eigen/Core>
 
-#include "engine/experiment/step_sensing.h"
 #include "engine/mapping/costmap.h"
+#include "engine/sensors/observation.h"
 #include "engine/sim/action.h"
 
 namespace sar::agents {
 
 /// What a policy sees when it chooses.
 struct PolicyInput {
-  const Eigen::VectorXd& state;            ///< the 44 inputs of the current state
-  const experiment::Observation& obs;      ///< the observation they were encoded from
-  double tau;                              ///< Boltzmann temperature for this step
-  const mapping::Costmap* costmap = nullptr;  ///< the episode's map after that observation (map-based policies)
+  const Eigen::VectorXd& state;               ///< the 44 inputs of the current state
+  const sensors::Observation& obs;            ///< the observation they were encoded from
+  double tau;                                 ///< Boltzmann temperature for this step
+  const mapping::Costmap* costmap = nullptr;  ///< the episode's map after obs (map-based policies)
 };
 
-/// A policy's choice, with what the logs show about it.
+/// A policy's choice, with what it computed to make it (the logs and the GUI show these).
 struct Choice {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
   sim::Action action = sim::Action::Forward;
-  int output = 0;              ///< index of the chosen output (network or table column)
-  double q = 0.0;              ///< the chosen action's value (NaN when the policy has none)
-  double victim_output = 0.0;  ///< the network's victim output (NaN when the policy has none)
+  int output = -1;              ///< index of the chosen output in values (-1: none)
+  double q = kNone;             ///< the chosen action's value (NaN when the policy has none)
+  double victim_output = kNone; ///< the network's victim output (NaN when the policy has none)
+  double tau = kNone;           ///< the temperature the choice was drawn at (NaN: none)
+  /// Every output the policy computed for the state: the network's motions then its victim
+  /// output, or the table's row; empty for a policy without values (frontier, teleop).
+  std::vector<double> values;
+  /// The probability each motion output had of being chosen (values' first entries); empty
+  /// when the choice was not drawn.
+  std::vector<double> probabilities;
+};
+
+/// Which reward a policy learns from (experiment/reward_model.h computes both).
+enum class LearningSignal {
+  Shaped,     ///< the three terms: collision, exploration, victim
+  Collision,  ///< the paper's first, tabular learner: collision avoidance only
 };
 
 /// One transition to learn from.
 struct Transition {
   const Eigen::VectorXd& state;
-  const experiment::Observation& obs;       ///< observation of `state`
+  const sensors::Observation& obs;       ///< observation of `state`
   const Choice& choice;
-  double reward;
+  double reward;                         ///< of the policy's learning_signal()
   const Eigen::VectorXd& next_state;
-  const experiment::Observation& next_obs;  ///< observation of `next_state`
+  const sensors::Observation& next_obs;  ///< observation of `next_state`
 };
 
 /// The interface every agent implements.
@@ -46,20 +63,24 @@ class Policy {
   virtual const char* name() const = 0;
   /// Chooses the next action.
   virtual Choice choose(const PolicyInput& input, std::mt19937_64& rng) = 0;
+  /// What the policy makes of a state without choosing (no random draw): its values and the
+  /// probabilities of its actions at input.tau; the action is not set. Empty by default.
+  virtual Choice assess(const PolicyInput& /*input*/) { return {}; }
   /// Learns from a transition (fixed policies ignore it).
   virtual void learn(const Transition& /*t*/) {}
+  /// True when learn() changes the policy.
+  virtual bool learns() const { return false; }
+  /// The reward learn() is given.
+  virtual LearningSignal learning_signal() const { return LearningSignal::Shaped; }
   /// A policy that judges victims itself (the RL agent's victim output) says whether a valid
   /// pair in view counts as discovered in `state`; baselines count the detection itself.
   virtual bool confirms_victim(const Eigen::VectorXd& /*state*/) { return true; }
   /// Called at the start of every episode.
   virtual void reset_episode() {}
   /// True once the policy has nothing left to do this episode (the frontier agent: no frontier
-  /// left); the episode loop then ends the episode. Decided in choose(), so the step on which it
-  /// turns true has already been taken.
+  /// left); the evaluation then ends. Decided in choose(), so the step on which it turns true
+  /// has already been taken.
   virtual bool done() const { return false; }
-  /// The reward the policy learns from; t.reward is the shared reward model's total. The tabular
-  /// learner replaces it with the paper's collision-only reward.
-  virtual double learning_reward(const Transition& t) const { return t.reward; }
 };
 
 }  // namespace sar::agents

@@ -1,12 +1,14 @@
 #include "engine/agents/rl_policy.h"
 
-#include <cassert>
-
+#include "engine/core/error.h"
 #include "engine/learning/boltzmann.h"
 
 namespace sar::agents {
 
-std::optional<double> victim_target(const experiment::Observation& obs, const world::World& world) {
+static_assert(learning::QLearner::kDefaultOutputs == sim::kMotions + 1,
+              "the network's outputs are the motions and the victim output");
+
+std::optional<double> victim_target(const sensors::Observation& obs, const world::World& world) {
   if (obs.pairs.empty()) return std::nullopt;
   for (int p : obs.pairs)
     if (world.pairs[static_cast<std::size_t>(p)].valid) return 1.0;
@@ -17,19 +19,36 @@ RlPolicy::RlPolicy(learning::QLearner& learner, const world::World& world,
                    const LearningConfig& config, std::optional<double> fixed_tau, bool learn,
                    const char* name)
     : learner_(learner), world_(world), fixed_tau_(fixed_tau), learn_(learn), name_(name) {
-  assert(learner.motion_actions() == 7);
-  weights_[0] = config.forward_weight;  // output 0 is forward (DESIGN.md §6)
-  for (int i = 1; i < 7; ++i) weights_[i] = 1.0;
+  if (learner.motion_actions() != sim::kMotions)
+    throw LogicError("RlPolicy: the network has " + std::to_string(learner.motion_actions()) +
+                     " motion outputs, the action set " + std::to_string(sim::kMotions));
+  weights_.fill(1.0);
+  weights_[0] = config.forward_weight;  // output 0 is forward
+}
+
+Choice RlPolicy::values(const PolicyInput& input) {
+  const Eigen::VectorXd& q = learner_.q(input.state);
+  Choice c;
+  c.tau = fixed_tau_.value_or(input.tau);
+  c.values.assign(q.data(), q.data() + q.size());
+  c.victim_output = q[learner_.victim_index()];
+  c.probabilities.resize(sim::kMotions);
+  return c;
+}
+
+Choice RlPolicy::assess(const PolicyInput& input) {
+  Choice c = values(input);
+  learning::boltzmann_probabilities(c.values.data(), weights_.data(), sim::kMotions, c.tau,
+                                    c.probabilities.data());
+  return c;
 }
 
 Choice RlPolicy::choose(const PolicyInput& input, std::mt19937_64& rng) {
-  const Eigen::VectorXd& q = learner_.q(input.state);
-  const double tau = fixed_tau_.value_or(input.tau);
-  Choice c;
-  c.output = learning::boltzmann_select(q.data(), weights_, 7, tau, rng);
+  Choice c = values(input);
+  c.output = learning::boltzmann_select(c.values.data(), weights_.data(), sim::kMotions, c.tau,
+                                        rng, c.probabilities.data());
   c.action = sim::network_action(c.output);
-  c.q = q[c.output];
-  c.victim_output = q[learner_.victim_index()];
+  c.q = c.values[static_cast<std::size_t>(c.output)];
   return c;
 }
 

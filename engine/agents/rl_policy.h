@@ -1,7 +1,8 @@
 #pragma once
 /// RlPolicy: the paper's agent — a Q-network (QLearner) with Boltzmann selection over the seven
-/// motion outputs (forward weighted 3), trained online; with a fixed τ = 1 it is the random walk.
+/// motion outputs (forward weighted), trained online; with a fixed τ = 1 it is the random walk.
 
+#include <array>
 #include <optional>
 
 #include "engine/agents/policy.h"
@@ -20,22 +21,27 @@ class RlPolicy : public Policy {
 
   const char* name() const override { return name_; }
   Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
+  Choice assess(const PolicyInput& input) override;
   void learn(const Transition& t) override;
+  bool learns() const override { return learn_; }
   /// The agent's victim output above 0.5. The random walk (a fixed τ) is a baseline: it counts
-  /// the detection itself (DESIGN.md §7), whatever its untrained victim output says.
+  /// the detection itself, whatever its untrained victim output says.
   bool confirms_victim(const Eigen::VectorXd& state) override;
 
  private:
+  /// The network's outputs for the input's state and their probabilities (not yet drawn).
+  Choice values(const PolicyInput& input);
+
   learning::QLearner& learner_;
   const world::World& world_;
   std::optional<double> fixed_tau_;
   bool learn_;
   const char* name_;
-  double weights_[7];  ///< Boltzmann weights of the motion outputs (forward first)
+  std::array<double, sim::kMotions> weights_;  ///< Boltzmann weights of the motion outputs
 };
 
-/// Victim output target for a state whose observation saw these pairs (DESIGN.md §6): 1 when a
-/// valid pair is in view, 0 when only invalid ones are, none when no pair is.
-std::optional<double> victim_target(const experiment::Observation& obs, const world::World& world);
+/// Victim output target for a state whose observation saw these pairs: 1 when a valid pair is
+/// in view, 0 when only invalid ones are, none when no pair is.
+std::optional<double> victim_target(const sensors::Observation& obs, const world::World& world);
 
 }  // namespace sar::agents

@@ -1,28 +1,43 @@
 #pragma once
-/// sar::Error: bad input or a failed operation, with a message that names the place.
+/// The three kinds of failure, which the CLI tells apart by type: bad input (exit status 2), a
+/// failure of the machine (exit status 1), and a broken invariant — a bug in sar, which is
+/// neither the user's fault nor the machine's (reported as an internal error, exit status 1).
 
 #include <stdexcept>
 #include <string>
 
 namespace sar {
 
-/// Thrown for bad input (files, flags) and runtime failures; the CLI prints "error: <what()>".
+/// What InputError and RuntimeFailure share: a one-line message that names the place; the CLI
+/// prints "error: <what()>". Not thrown itself: a failure is one of the two.
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
+/// Bad input — a file, flag or value the user gave: "error: <what()>", exit status 2.
+class InputError : public Error {
+ public:
+  explicit InputError(const std::string& message) : Error(message) {}
+};
+
 /// A failure of the machine rather than of the input (no GL context, a write that failed):
-/// the CLI prints "error: <what()>" and exits 1 instead of 2.
+/// "error: <what()>", exit status 1.
 class RuntimeFailure : public Error {
  public:
-  using Error::Error;
+  explicit RuntimeFailure(const std::string& message) : Error(message) {}
+};
+
+/// A broken invariant: code called against its contract. Not an Error: no user can fix it.
+class LogicError : public std::logic_error {
+ public:
+  explicit LogicError(const std::string& message) : std::logic_error(message) {}
 };
 
 /// A located input error: "<file>:<line>: <message>" (line is 1-based; 0 means no line).
-inline Error input_error(const std::string& file, int line, const std::string& message) {
-  if (line > 0) return Error(file + ":" + std::to_string(line) + ": " + message);
-  return Error(file + ": " + message);
+inline InputError input_error(const std::string& file, int line, const std::string& message) {
+  if (line > 0) return InputError(file + ":" + std::to_string(line) + ": " + message);
+  return InputError(file + ": " + message);
 }
 
 }  // namespace sar

@@ -8,9 +8,10 @@
 namespace sar::experiment {
 
 std::string physics_reset_message(const StepRecord& r, int resets_so_far) {
-  return "step " + std::to_string(r.step) + ": " + r.physics_warning + "; episode " + std::to_string(r.episode) +
-         " starts over at the start pose (" + std::to_string(resets_so_far) + " physics reset" +
-         (resets_so_far == 1 ? "" : "s") + " so far)";
+  return "step " + std::to_string(r.step) + ": " + r.physics_warning + "; episode " +
+         std::to_string(r.episode) + " starts over at the start pose (" +
+         std::to_string(resets_so_far) + " physics reset" + (resets_so_far == 1 ? "" : "s") +
+         " so far)";
 }
 
 EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
@@ -30,16 +31,16 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
 
 EpisodeRunner::~EpisodeRunner() = default;
 
-void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
+void EpisodeRunner::map_frames() {
   const StageScope stage(Stage::Costmap);
-  const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
-  costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
-}
-
-void EpisodeRunner::after_sensing() {
-  const StageScope stage(Stage::Costmap);
+  for (const sensors::SensorFrame& frame : sensing_.frames()) {
+    const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
+    costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
+  }
   costmap_.clear_footprint(robot_.pose().position(), config_.robot.radius);
   coverage_ = ground_truth_.coverage(costmap_);
+  if (observer_)
+    for (const sensors::SensorFrame& frame : sensing_.frames()) observer_(frame);
 }
 
 void EpisodeRunner::reset_episode() {
@@ -49,10 +50,14 @@ void EpisodeRunner::reset_episode() {
   discovered_.clear();
   robot_.reset(world_.start);
   policy_.reset_episode();
-  sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
-  after_sensing();
+  sensing_.observe(obs_);
+  map_frames();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
   encoder_.encode(obs_, grid_, state_);
+}
+
+agents::Choice EpisodeRunner::assess(double tau) {
+  return policy_.assess({state_, obs_, tau, &costmap_});
 }
 
 EpisodeSnapshot EpisodeRunner::snapshot() const {
@@ -69,21 +74,28 @@ EpisodeSnapshot EpisodeRunner::snapshot() const {
 }
 
 void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) {
-  auto fail = [&](const std::string& why) { throw input_error(where, 0, "the saved episode does not fit this world and config: " + why); };
+  auto fail = [&](const std::string& why) {
+    throw input_error(where, 0, "the saved episode does not fit this world and config: " + why);
+  };
   // Everything that must fit this world and config, checked before anything changes.
-  if (e.episode < 1 || e.episode > 1000000000U) fail("episode " + std::to_string(e.episode) + " out of range");
+  if (e.episode < 1 || e.episode > 1000000000U)
+    fail("episode " + std::to_string(e.episode) + " out of range");
   const auto pairs = static_cast<int>(world_.pairs.size());
   for (auto it = e.discovered.begin(); it != e.discovered.end(); ++it)
     if (*it < 0 || *it >= pairs || !world_.pairs[static_cast<std::size_t>(*it)].valid ||
         std::find(e.discovered.begin(), it, *it) != it)
-      fail("discovered pair " + std::to_string(*it) + " is not a valid pair of this world, or repeated");
-  const Observation& obs = e.observation;
+      fail("discovered pair " + std::to_string(*it) +
+           " is not a valid pair of this world, or repeated");
+  const sensors::Observation& obs = e.observation;
   for (int p : obs.pairs)
-    if (p < 0 || p >= pairs) fail("observed pair " + std::to_string(p) + " is not a pair of this world");
+    if (p < 0 || p >= pairs)
+      fail("observed pair " + std::to_string(p) + " is not a pair of this world");
   for (const sensors::TagDetection& t : obs.tags)
-    if (t.pair < -1 || t.pair >= pairs) fail("tag " + std::to_string(t.id) + " names pair " + std::to_string(t.pair));
+    if (t.pair < -1 || t.pair >= pairs)
+      fail("tag " + std::to_string(t.id) + " names pair " + std::to_string(t.pair));
   if (static_cast<int>(obs.sectors.size()) != config_.scan.sectors)
-    fail(std::to_string(obs.sectors.size()) + " scan sectors, the config has " + std::to_string(config_.scan.sectors));
+    fail(std::to_string(obs.sectors.size()) + " scan sectors, the config has " +
+         std::to_string(config_.scan.sectors));
   if (!costmap_.world_to_cell({e.robot.q[1], e.robot.q[2]})) fail("the robot is off the map");
 
   // The parts that check themselves throw before changing what they own; the cost-map and the
@@ -94,7 +106,7 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
     costmap_.assign(e.cells);
     sensing_.sensors().restore_random_state(e.noise);
     robot_.restore(e.robot);
-  } catch (const Error& error) {
+  } catch (const InputError& error) {
     costmap_.assign(old_cells);
     sensing_.sensors().restore_random_state(old_noise);
     fail(error.what());
@@ -109,33 +121,10 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
   encoder_.encode(obs_, grid_, state_);
 }
 
-StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_frame) {
-  agents::Choice choice;
-  {
-    const StageScope stage(Stage::Learn);
-    choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
-  }
-  try {
-    sensing_.step(choice.action, next_obs_, [&](const sensors::SensorFrame& f) {
-      map_frame(f);
-      if (on_frame) on_frame(f);
-    });
-  } catch (const sim::PhysicsDiverged& e) {
-    // Nothing of this step is learned from; the episode starts over from the world's start.
-    ++physics_resets_;
-    reset_episode();
-    StepRecord r = record(step, tau, choice, Reward{});
-    r.physics_reset = true;
-    r.physics_warning = e.what();
-    return r;
-  }
-  after_sensing();
-  const mapping::ExplorationStep next_grid = tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
-  encoder_.encode(next_obs_, next_grid, next_state_);
-
+int EpisodeRunner::discover_victims() {
   // A valid pair seen this step is discovered the first time — for the RL agent only when its
-  // victim output says "victim here" in the new state (DESIGN.md §7).
-  int new_victims = 0;
+  // victim output says "victim here" in the new state (the policy's confirms_victim).
+  int found = 0;
   bool confirmed = false, asked = false;
   for (int p : next_obs_.pairs) {
     if (!world_.pairs[static_cast<std::size_t>(p)].valid) continue;
@@ -147,37 +136,72 @@ StepRecord EpisodeRunner::step(long step, double tau, const FrameCallback& on_fr
     }
     if (!confirmed) break;
     discovered_.push_back(p);
-    ++new_victims;
+    ++found;
   }
-  const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
-  agents::Transition t{state_, obs_, choice, reward.total(), next_state_, next_obs_};
+  return found;
+}
+
+StepRecord EpisodeRunner::step(long step, double tau) {
+  // 1. The policy chooses on the current state.
+  agents::Choice choice;
   {
     const StageScope stage(Stage::Learn);
-    t.reward = policy_.learning_reward(t);
-    policy_.learn(t);
+    choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
+  }
+  // 2. Simbody executes the action; the Kinect takes a frame every sensor period and at its end.
+  const double started = robot_.time();
+  try {
+    sensing_.step(choice.action, next_obs_);
+  } catch (const sim::PhysicsDiverged& e) {
+    // Nothing of this step is learned from; the episode starts over from the world's start.
+    ++physics_resets_;
+    reset_episode();
+    StepRecord r = record(step, tau, std::move(choice), Reward{}, 0.0);
+    r.physics_reset = true;
+    r.physics_warning = e.what();
+    return r;
+  }
+  const double sim_seconds = robot_.time() - started;
+  // 3. The frames update the cost-map; the coverage follows.
+  map_frames();
+  // 4. The exploration grid around the new pose, and the next state.
+  const mapping::ExplorationStep next_grid =
+      tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
+  encoder_.encode(next_obs_, next_grid, next_state_);
+  // 5. Victims discovered; 6. the reward; 7. the policy learns from the transition.
+  const int new_victims = discover_victims();
+  const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
+  {
+    const StageScope stage(Stage::Learn);
+    const agents::LearningSignal signal = policy_.learning_signal();
+    const double learned = signal == agents::LearningSignal::Shaped
+                               ? reward.total()
+                               : rewards_.collision_only(choice.action, obs_, next_obs_,
+                                                         config_.learning.tabular_proximity);
+    policy_.learn({state_, obs_, choice, learned, next_state_, next_obs_});
   }
 
   std::swap(obs_, next_obs_);
   std::swap(state_, next_state_);
   grid_ = next_grid;
 
-  return record(step, tau, choice, reward);
+  return record(step, tau, std::move(choice), reward, sim_seconds);
 }
 
-StepRecord EpisodeRunner::record(long step, double tau, const agents::Choice& choice, const Reward& reward) const {
+StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice,
+                                 const Reward& reward, double sim_seconds) const {
   StepRecord r;
   r.step = step;
   r.episode = episode_;
-  r.action = choice.action;
+  r.choice = std::move(choice);
   r.tau = tau;
   r.reward = reward;
-  r.q = choice.q;
-  r.victim_output = choice.victim_output;
   r.coverage = coverage_;
   r.victims = victims();
   r.pose = obs_.pose;
   r.bumps = obs_.bumps;
   r.frames = obs_.frames;
+  r.sim_seconds = sim_seconds;
   r.exploration_complete = exploration_complete();
   return r;
 }

@@ -1,10 +1,14 @@
 #pragma once
-/// EpisodeRunner: the whole loop of DESIGN.md §1 for one agent — choose, act in Simbody, sense,
-/// map, encode, reward, learn — and the episode bookkeeping (coverage, victims discovered).
+/// EpisodeRunner: one step of the loop for one agent, in stages — the policy chooses, Simbody
+/// executes the action while the Kinect senses, the frames update the cost-map, the exploration
+/// grid and the state are encoded, victims are discovered, the reward is computed and the policy
+/// learns — and the episode's bookkeeping (coverage, victims discovered).
+/// docs/architecture.md §3 walks through the stages.
 
 #include <cstdint>
-#include <memory>
+#include <functional>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +24,7 @@
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/mapping/ground_truth.h"
 #include "engine/sensors/camera_model.h"
+#include "engine/sensors/observation.h"
 #include "engine/sim/robot.h"
 
 namespace sar::experiment {
@@ -28,16 +33,15 @@ namespace sar::experiment {
 struct StepRecord {
   long step = 0;          ///< global step number, from 1
   int episode = 0;        ///< from 1
-  sim::Action action = sim::Action::Forward;
-  double tau = 0.0;
+  agents::Choice choice;  ///< what the policy chose, and what it computed to choose it
+  double tau = 0.0;       ///< the temperature the runner was given
   Reward reward;
-  double q = 0.0;             ///< the chosen action's value
-  double victim_output = 0.0;
   double coverage = 0.0;      ///< after the step
   int victims = 0;            ///< valid pairs discovered so far this episode
   Pose2 pose;                 ///< after the step
   sim::Bumps bumps;           ///< during the step
   int frames = 0;             ///< Kinect frames taken
+  double sim_seconds = 0.0;   ///< simulated time the action took (0 for a physics reset)
   bool exploration_complete = false;  ///< coverage reached episode.coverage_complete
   /// The physics diverged during the action (physics_warning says how): the step was dropped, not
   /// learned from, and a new episode started; the fields after `tau` describe that new episode.
@@ -49,6 +53,9 @@ struct StepRecord {
 /// start pose (K physics resets so far)".
 std::string physics_reset_message(const StepRecord& r, int resets_so_far);
 
+/// Called with every Kinect frame once it has updated the cost-map (displays, benchmarks).
+using FrameObserver = std::function<void(const sensors::SensorFrame&)>;
+
 /// Runs steps of one policy in one world. The world, sensors and policy must outlive it.
 class EpisodeRunner {
  public:
@@ -59,8 +66,12 @@ class EpisodeRunner {
   /// Starts a new episode: fresh map, the robot at the world's start, a first observation.
   void reset_episode();
   /// One step at temperature tau; `step` numbers the record. A step whose physics diverges is a
-  /// warning and an episode reset (STYLE.md habit 10): see StepRecord::physics_reset.
-  StepRecord step(long step, double tau, const FrameCallback& on_frame = {});
+  /// warning and an episode reset: see StepRecord::physics_reset.
+  StepRecord step(long step, double tau);
+  /// What the policy makes of the current state at temperature tau, without choosing.
+  agents::Choice assess(double tau);
+  /// Every frame from now on, once mapped, also goes to observer (empty: none).
+  void observe_frames(FrameObserver observer) { observer_ = std::move(observer); }
   /// Steps whose physics diverged since construction.
   int physics_resets() const { return physics_resets_; }
 
@@ -71,10 +82,14 @@ class EpisodeRunner {
   bool all_victims_found() const { return victims() >= world_.valid_pair_count(); }
   const mapping::Costmap& costmap() const { return costmap_; }
   const mapping::GroundTruth& ground_truth() const { return ground_truth_; }
-  const Observation& observation() const { return obs_; }
+  const sensors::Observation& observation() const { return obs_; }
   const Eigen::VectorXd& state() const { return state_; }
   const mapping::ExplorationStep& exploration() const { return grid_; }
+  /// The frames of the last step (or of the episode's first observation).
+  std::span<const sensors::SensorFrame> frames() const { return sensing_.frames(); }
+  const agents::Policy& policy() const { return policy_; }
   sim::Robot& robot() { return robot_; }
+  const sim::Robot& robot() const { return robot_; }
   std::mt19937_64& rng() { return rng_; }
   /// Valid pairs discovered this episode, in order of discovery.
   const std::vector<int>& discovered() const { return discovered_; }
@@ -83,15 +98,21 @@ class EpisodeRunner {
   /// memory is not in it: the learners (rl, tabular) have none.
   EpisodeSnapshot snapshot() const;
   /// Continues a snapshot() instead of starting with reset_episode(); one sensed by another
-  /// backend is accepted (the caller may say so: the run then differs). Throws sar::Error naming
-  /// `where` when it does not fit this world and config (map size, pair indices, scan sectors, a
-  /// pose off the map, a non-finite robot state, noise on one side only); nothing changes then.
+  /// backend is accepted (the caller may say so: the run then differs). Throws sar::InputError
+  /// naming `where` when it does not fit this world and config (map size, pair indices, scan
+  /// sectors, a pose off the map, a non-finite robot state, noise on one side only); nothing
+  /// changes then.
   void restore(const EpisodeSnapshot& snapshot, const std::string& where);
 
  private:
-  void map_frame(const sensors::SensorFrame& frame);
-  void after_sensing();
-  StepRecord record(long step, double tau, const agents::Choice& choice, const Reward& reward) const;
+  /// Stage: the frames of the step update the cost-map in order, then the robot's footprint is
+  /// cleared and the coverage measured.
+  void map_frames();
+  /// Stage: the valid pairs in view not yet discovered, discovered if the policy confirms them in
+  /// next_state_; returns how many.
+  int discover_victims();
+  StepRecord record(long step, double tau, agents::Choice choice, const Reward& reward,
+                    double sim_seconds) const;
 
   const world::World& world_;
   const Config& config_;
@@ -105,8 +126,9 @@ class EpisodeRunner {
   StateEncoder encoder_;
   RewardModel rewards_;
   std::mt19937_64 rng_;
+  FrameObserver observer_;
 
-  Observation obs_, next_obs_;
+  sensors::Observation obs_, next_obs_;
   Eigen::VectorXd state_, next_state_;
   mapping::ExplorationStep grid_;
   std::vector<int> discovered_;

@@ -61,7 +61,7 @@ sensors::TagDetection read_tag(BinaryReader& in) {
 
 constexpr std::size_t kTagBytes = 4 * 3 + 8 * (2 + 8 + 2 + 3 + 1) + 4;
 
-void write_observation(BinaryWriter& out, const Observation& obs) {
+void write_observation(BinaryWriter& out, const sensors::Observation& obs) {
   out.f64(obs.pose.x);
   out.f64(obs.pose.y);
   out.f64(obs.pose.yaw);
@@ -78,8 +78,8 @@ void write_observation(BinaryWriter& out, const Observation& obs) {
   out.i32(obs.frames);
 }
 
-Observation read_observation(BinaryReader& in) {
-  Observation obs;
+sensors::Observation read_observation(BinaryReader& in) {
+  sensors::Observation obs;
   obs.pose.x = in.f64("pose");
   obs.pose.y = in.f64("pose");
   obs.pose.yaw = in.f64("pose");

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/experiment/step_sensing.h"
+#include "engine/sensors/observation.h"
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/sim/robot.h"
 
@@ -23,7 +23,7 @@ struct EpisodeSnapshot {
   std::string cells;                 ///< the cost-map's cells (Costmap::data())
   mapping::ExplorationStep grid;     ///< the exploration grid after the last step
   std::vector<int> discovered;       ///< valid pairs discovered this episode, in order
-  Observation observation;           ///< what the last step observed
+  sensors::Observation observation;           ///< what the last step observed
 };
 
 /// The snapshot's bytes. Field order: u32 episode; str sensors; robot q[3], u[3], time, drive command t0, t1,

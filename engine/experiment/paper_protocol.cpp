@@ -2,12 +2,12 @@
 
 #include <memory>
 
-#include "engine/agents/frontier_policy.h"
-#include "engine/agents/rl_policy.h"
 #include "engine/core/error.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
-#include "engine/learning/q_learner.h"
 
 namespace sar::experiment {
 
@@ -22,69 +22,61 @@ Arm arm_named(const std::string& name) {
     if (a.name == name) return a;
     names += (names.empty() ? "" : ", ") + a.name;
   }
-  throw Error("unknown arm '" + name + "' (known: " + names + ")");
+  throw InputError("unknown arm '" + name + "' (known: " + names + ")");
 }
 
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
                   const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress) {
   const long total = arm.train_steps + max_steps;
-  const bool learn = config.episode.learn_during_eval && arm.policy != "frontier";
-  std::unique_ptr<learning::QLearner> network;
-  std::unique_ptr<agents::Policy> policy;
-  if (arm.policy == "frontier") {
-    policy = std::make_unique<agents::FrontierPolicy>(config);
-  } else if (arm.policy == "rl" || arm.policy == "random") {
-    network = std::make_unique<learning::QLearner>(config.learning, seed);
-  } else {
-    throw Error("arm '" + arm.name + "': unknown policy '" + arm.policy + "'");
-  }
+  if (arm.train_steps > 0 && learner_of(arm.policy) != "rl")
+    throw InputError("arm '" + arm.name + "': only the RL agent trains");
+  Learners learners;
+  learners.add_for(arm.policy, config.learning, seed);
 
   int training_resets = 0;
   if (arm.train_steps > 0) {
-    if (!network) throw Error("arm '" + arm.name + "': only the RL agent trains");
-    agents::RlPolicy trainee(*network, world, config.learning, std::nullopt, true);
-    EpisodeRunner runner(world, config, sensors, trainee, seed);
-    const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, arm.train_steps);
-    runner.reset_episode();
-    for (long step = 1; step <= arm.train_steps; ++step) {
-      if (runner.step(step, tau.at(step - 1)).exploration_complete) runner.reset_episode();
+    const std::unique_ptr<agents::Policy> trainee = make_policy("rl", learners, world, config, true);
+    EpisodeRunner runner(world, config, sensors, *trainee, seed);
+    TrainingRun training(
+        runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, arm.train_steps));
+    training.start();
+    while (!training.finished()) {
+      training.step();
+      const long step = training.steps_done();
       if (progress && (step % 25 == 0 || step == arm.train_steps)) progress(step, total);
     }
     training_resets = runner.physics_resets();
   }
-  if (network) {
-    // The evaluation acts with the trained network; it keeps learning only if the config says so.
-    const std::optional<double> fixed_tau = arm.policy == "random" ? std::optional<double>(1.0) : std::nullopt;
-    policy = std::make_unique<agents::RlPolicy>(*network, world, config.learning, fixed_tau, learn,
-                                                arm.policy == "random" ? "random" : "rl");
-  }
 
-  // The evaluation's own seed, so that it does not replay the training's random stream.
+  // The evaluation acts with the trained network; it keeps learning only if the config says so,
+  // and with its own seed, so that it does not replay the training's random stream.
+  const std::unique_ptr<agents::Policy> policy =
+      make_policy(arm.policy, learners, world, config, config.episode.learn_during_eval);
   EpisodeRunner runner(world, config, sensors, *policy, seed ^ 0x5EEDE5A1ULL);
-  RunResult r{arm.name, seed, arm.train_steps, 0, -1, -1, 0.0, 0, world.valid_pair_count(), 0, 0, learn,
-              {}, {}, {}, mapping::Costmap(world, config.mapping)};
-  r.coverage_curve.reserve(static_cast<std::size_t>(max_steps));
-  r.victims_curve.reserve(static_cast<std::size_t>(max_steps));
-  runner.reset_episode();
-  r.trail.push_back(runner.observation().pose);
-  const double tau = config.learning.tau_min;
-  for (long step = 1; step <= max_steps; ++step) {
-    const StepRecord s = runner.step(step, tau);
-    r.steps = step;
-    r.coverage_curve.push_back(s.coverage);
-    r.victims_curve.push_back(s.victims);
-    r.trail.push_back(s.pose);
-    if (s.bumps.any()) ++r.bumped_steps;
-    if (r.steps_to_explore < 0 && s.exploration_complete) r.steps_to_explore = step;
-    if (r.steps_to_victims < 0 && runner.all_victims_found()) r.steps_to_victims = step;
+  EvaluationEpisode evaluation(runner, max_steps);
+  evaluation.start();
+  while (!evaluation.done()) {
+    evaluation.step(config.learning.tau_min);
+    const long step = evaluation.measures().steps;
     if (progress && (step % 25 == 0 || step == max_steps)) progress(arm.train_steps + step, total);
-    if (r.steps_to_explore > 0 && r.steps_to_victims > 0) break;
-    if (policy->done()) break;
   }
-  r.coverage = runner.coverage();
-  r.victims = runner.victims();
-  r.physics_resets = training_resets + runner.physics_resets();
-  r.costmap = runner.costmap();
+  const EvaluationMeasures& m = evaluation.measures();
+  RunResult r{arm.name,
+              seed,
+              arm.train_steps,
+              m.steps,
+              m.steps_to_explore,
+              m.steps_to_victims,
+              runner.coverage(),
+              runner.victims(),
+              world.valid_pair_count(),
+              m.bumped_steps,
+              training_resets + runner.physics_resets(),
+              policy->learns(),
+              m.coverage_curve,
+              m.victims_curve,
+              m.trail,
+              runner.costmap()};
   if (progress) progress(total, total);
   return r;
 }

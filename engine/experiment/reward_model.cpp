@@ -4,7 +4,8 @@
 
 namespace sar::experiment {
 
-Reward RewardModel::evaluate(sim::Action action, const Observation& before, const Observation& after,
+Reward RewardModel::evaluate(sim::Action action, const sensors::Observation& before,
+                             const sensors::Observation& after,
                              const mapping::ExplorationStep& grid, int new_victims) const {
   Reward r;
   if (after.bumps.any()) {
@@ -23,6 +24,15 @@ Reward RewardModel::evaluate(sim::Action action, const Observation& before, cons
                                          std::max(0.0, grid.sensing_increase));
   r.victim = config_.victim * new_victims;
   return r;
+}
+
+double RewardModel::collision_only(sim::Action action, const sensors::Observation& before,
+                                   const sensors::Observation& after, double proximity) const {
+  if (after.bumps.any()) return config_.bump;
+  if (action != sim::Action::Forward) return 0.0;
+  sensors::sector_means(before.scan, 3, thirds_);
+  const bool near = thirds_[0] < proximity || thirds_[1] < proximity || thirds_[2] < proximity;
+  return near ? config_.proximity_penalty : config_.forward;
 }
 
 }  // namespace sar::experiment

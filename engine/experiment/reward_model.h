@@ -10,12 +10,14 @@
 ///   (paper §III.IV: proportional to the decrease of unexplored cells in the exploring ring and
 ///   the increase in the sensing ring; losses are not punished).
 /// - victim: `victim` for each valid pair discovered for the first time in the episode.
+///
+/// The tabular learner learns from the paper's collision-only reward instead (collision_only()).
 
 #include <vector>
 
 #include "engine/config/config.h"
-#include "engine/experiment/step_sensing.h"
 #include "engine/mapping/exploration_tracker.h"
+#include "engine/sensors/observation.h"
 #include "engine/sim/action.h"
 
 namespace sar::experiment {
@@ -37,11 +39,18 @@ class RewardModel {
 
   /// before: the observation the action was chosen on; after: what the step observed;
   /// new_victims: valid pairs discovered for the first time this step.
-  Reward evaluate(sim::Action action, const Observation& before, const Observation& after,
-                  const mapping::ExplorationStep& grid, int new_victims) const;
+  Reward evaluate(sim::Action action, const sensors::Observation& before,
+                  const sensors::Observation& after, const mapping::ExplorationStep& grid,
+                  int new_victims) const;
+  /// The paper's reward of its first, tabular learner (§III.III): `bump` for a bump; for a
+  /// forward action `proximity_penalty` when a third of the scan before it (right, front, left
+  /// sector means) was nearer than `proximity`, else `forward`; 0 for a turn.
+  double collision_only(sim::Action action, const sensors::Observation& before,
+                        const sensors::Observation& after, double proximity) const;
 
  private:
   RewardConfig config_;
+  mutable std::vector<double> thirds_;  ///< scratch of collision_only()
 };
 
 }  // namespace sar::experiment

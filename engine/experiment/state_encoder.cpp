@@ -8,7 +8,7 @@ namespace sar::experiment {
 namespace {
 
 /// (pair + 1) / n_pairs for the nearest seen tag of the role, 0 when none.
-double tag_input(const Observation& obs, world::TagRole role, int pairs) {
+double tag_input(const sensors::Observation& obs, world::TagRole role, int pairs) {
   double best = std::numeric_limits<double>::infinity();
   int pair = -1;
   for (const auto& t : obs.tags)
@@ -28,7 +28,7 @@ StateEncoder::StateEncoder(const world::World& world, const Config& config)
       pairs_(static_cast<int>(world.pairs.size())),
       sectors_(config.scan.sectors) {}
 
-void StateEncoder::encode(const Observation& obs, const mapping::ExplorationStep& grid,
+void StateEncoder::encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
                           Eigen::VectorXd& s) const {
   assert(sectors_ == 11 && "the state layout has 11 sector inputs");
   if (s.size() != kStateSize) s.resize(kStateSize);

@@ -36,14 +36,14 @@ StepCsv::~StepCsv() {
 
 void StepCsv::write(const StepRecord& r) {
   std::FILE* f = file_->stream();
-  std::fprintf(f, "%ld,%d,%s", r.step, r.episode, sim::action_name(r.action));
+  std::fprintf(f, "%ld,%d,%s", r.step, r.episode, sim::action_name(r.choice.action));
   field(f, r.tau, "%.6f");
   field(f, r.reward.collision, "%.6f");
   field(f, r.reward.exploration, "%.6f");
   field(f, r.reward.victim, "%.6f");
   field(f, r.reward.total(), "%.6f");
-  field(f, r.q, "%.6f");
-  field(f, r.victim_output, "%.6f");
+  field(f, r.choice.q, "%.6f");
+  field(f, r.choice.victim_output, "%.6f");
   field(f, r.coverage, "%.6f");
   std::fprintf(f, ",%d", r.victims);
   field(f, r.pose.x, "%.4f");

@@ -9,68 +9,71 @@ namespace sar::experiment {
 StepSensing::StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config)
     : robot_(robot), sensors_(sensors), sectors_(config.scan.sectors) {}
 
-void StepSensing::begin(Observation& out) {
+void StepSensing::begin(sensors::Observation& out) {
   out.tags.clear();
   out.pairs.clear();
   out.frames = 0;
   out.bumps = {};
+  taken_ = 0;
 }
 
-void StepSensing::take_frame(const Pose2& pose, Observation& out, const FrameCallback& on_frame) {
+void StepSensing::take_frame(const Pose2& pose, sensors::Observation& out) {
   const StageScope not_physics(Stage::Other);  // a frame taken inside Robot::execute
   sensors_.submit(pose);
   ++pending_;
-  if (pending_ == sensors::Sensors::kMaxPending) collect(out, on_frame);
+  if (pending_ == sensors::Sensors::kMaxPending) collect(out);
 }
 
-void StepSensing::collect(Observation& out, const FrameCallback& on_frame) {
-  sensors_.collect(frame_);
+void StepSensing::collect(sensors::Observation& out) {
+  if (taken_ == static_cast<int>(frames_.size())) frames_.emplace_back();
+  sensors::SensorFrame& frame = frames_[static_cast<std::size_t>(taken_++)];
+  sensors_.collect(frame);
   --pending_;
   ++out.frames;
-  for (const auto& t : frame_.tags) {
-    auto it = std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& s) { return s.id == t.id; });
+  for (const auto& t : frame.tags) {
+    auto it = std::find_if(out.tags.begin(), out.tags.end(),
+                           [&](const auto& s) { return s.id == t.id; });
     if (it == out.tags.end()) out.tags.push_back(t);
     else *it = t;
   }
-  for (int p : frame_.pairs)
+  for (int p : frame.pairs)
     if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
-  if (on_frame) on_frame(frame_);
 }
 
-void StepSensing::finish(Observation& out, const FrameCallback& on_frame) {
+void StepSensing::finish(sensors::Observation& out) {
   {
     const StageScope not_physics(Stage::Other);
-    while (pending_ > 0) collect(out, on_frame);
+    while (pending_ > 0) collect(out);
   }
   out.pose = robot_.pose();
-  out.scan = frame_.scan;
+  out.scan = frames_[static_cast<std::size_t>(taken_ - 1)].scan;
   sensors::sector_means(out.scan, sectors_, out.sectors);
   std::sort(out.tags.begin(), out.tags.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   std::sort(out.pairs.begin(), out.pairs.end());
 }
 
-sim::ActionResult StepSensing::step(sim::Action action, Observation& out, const FrameCallback& on_frame) {
+sim::ActionResult StepSensing::step(sim::Action action, sensors::Observation& out) {
   begin(out);
   sim::ActionResult r;
   try {
     const StageScope physics(Stage::Physics);
-    r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, on_frame); });
+    r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out); });
   } catch (const sim::PhysicsDiverged&) {
     // The frames already submitted are collected (and dropped), so the backend is idle again.
     const StageScope not_physics(Stage::Other);
-    for (; pending_ > 0; --pending_) sensors_.collect(frame_);
+    for (; pending_ > 0; --pending_) sensors_.collect(dropped_);
     throw;
   }
   out.bumps = r.bumped;
-  finish(out, on_frame);
+  finish(out);
   return r;
 }
 
-void StepSensing::observe(Observation& out, const FrameCallback& on_frame) {
+void StepSensing::observe(sensors::Observation& out) {
   begin(out);
-  take_frame(robot_.pose(), out, on_frame);
+  take_frame(robot_.pose(), out);
   out.bumps = robot_.bumps();
-  finish(out, on_frame);
+  finish(out);
 }
 
 }  // namespace sar::experiment

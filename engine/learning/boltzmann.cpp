@@ -65,10 +65,13 @@ void boltzmann_probabilities(const double* q, const double* w, int n, double tau
   for (int a = 0; a < n; ++a) p[a] /= total;
 }
 
-int boltzmann_select(const double* q, const double* w, int n, double tau, std::mt19937_64& rng) {
+int boltzmann_select(const double* q, const double* w, int n, double tau, std::mt19937_64& rng,
+                     double* p) {
   const Shape shape(q, w, n, tau);
   double total = 0.0;
   for (int a = 0; a < n; ++a) total += shape.unnormalised(a);
+  if (p != nullptr)
+    for (int a = 0; a < n; ++a) p[a] = shape.unnormalised(a) / total;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const double threshold = uniform(rng) * total;
   double cumulative = 0.0;

@@ -13,7 +13,9 @@ void boltzmann_probabilities(const double* q, const double* w, int n, double tau
 
 /// Samples an action from boltzmann_probabilities() with one draw of
 /// std::uniform_real_distribution<double>(0, 1) from rng.
-int boltzmann_select(const double* q, const double* w, int n, double tau, std::mt19937_64& rng);
+/// When p is given, it receives the probabilities sampled from (boltzmann_probabilities' values).
+int boltzmann_select(const double* q, const double* w, int n, double tau, std::mt19937_64& rng,
+                     double* p = nullptr);
 
 /// τ falls linearly from tau_max at step 0 to tau_min at the last training step
 /// (total_steps − 1), and stays at tau_min after; with total_steps <= 1 it is tau_min throughout.

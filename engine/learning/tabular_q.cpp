@@ -33,9 +33,16 @@ double TabularQ::update(int s, int a, double reward, int s_next) {
   return value;
 }
 
-int TabularQ::select(int s, double tau, std::mt19937_64& rng) const {
-  static constexpr double kWeights[kActions] = {1.0, 1.0, 1.0};
-  return boltzmann_select(table_.data() + index(s, 0), kWeights, kActions, tau, rng);
+namespace {
+constexpr double kWeights[TabularQ::kActions] = {1.0, 1.0, 1.0};
+}  // namespace
+
+int TabularQ::select(int s, double tau, std::mt19937_64& rng, double* p) const {
+  return boltzmann_select(table_.data() + index(s, 0), kWeights, kActions, tau, rng, p);
+}
+
+void TabularQ::probabilities(const double* row, double tau, double* p) {
+  boltzmann_probabilities(row, kWeights, kActions, tau, p);
 }
 
 int TabularQ::greedy(int s) const {

@@ -34,8 +34,11 @@ class TabularQ {
   double q(int s, int a) const { return table_[index(s, a)]; }
   /// Q(s, a) ← (1 − α_RL)·Q(s, a) + α_RL·[r + γ·max_a' Q(s', a')]; returns the new value.
   double update(int s, int a, double reward, int s_next);
-  /// Samples an action for state s at temperature tau (Boltzmann, min–max normalised, weights 1).
-  int select(int s, double tau, std::mt19937_64& rng) const;
+  /// Samples an action for state s at temperature tau (Boltzmann, min–max normalised, weights 1);
+  /// p, when given, receives the kActions probabilities it sampled from.
+  int select(int s, double tau, std::mt19937_64& rng, double* p = nullptr) const;
+  /// The probabilities select() samples from, for a row of kActions values.
+  static void probabilities(const double* row, double tau, double* p);
   /// The action of highest Q in state s (lowest index on ties).
   int greedy(int s) const;
 

@@ -11,6 +11,9 @@ namespace sar::sim {
 /// (turns -pi/3 ... +pi/3, DESIGN.md §6); the tabular learner uses L90, Forward, R90.
 enum class Action { Forward, R60, R30, R15, L15, L30, L60, L90, R90 };
 
+/// The motions the Q-network chooses among (its outputs 0 .. kMotions - 1), Forward .. L60.
+inline constexpr int kMotions = 7;
+
 /// What an action asks of the base: drive `distance` metres straight, or turn by `angle` radians
 /// (left positive) on the spot.
 struct ActionTarget {
@@ -24,7 +27,7 @@ const char* action_name(Action a);
 std::optional<Action> parse_action(const std::string& name);
 /// The target of an action; forward_distance is the forward action's length.
 ActionTarget action_target(Action a, double forward_distance);
-/// Action for Q-network motion output index 0..6.
+/// Action for Q-network motion output index 0 .. kMotions - 1.
 Action network_action(int index);
 
 }  // namespace sar::sim

@@ -6,6 +6,7 @@
 
 #include "engine/agents/rl_policy.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/q_learner.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/sensors/rendered_sensors.h"
@@ -23,9 +24,7 @@ void run_steps(benchmark::State& state, sensors::Sensors& sensors) {
   runner.reset_episode();
   long step = 0, frames = 0;
   for (auto _ : state) {
-    const experiment::StepRecord r = runner.step(++step, g.config.learning.tau_max);
-    frames += r.frames;
-    if (r.exploration_complete) runner.reset_episode();
+    frames += experiment::training_step(runner, ++step, g.config.learning.tau_max).frames;
   }
   state.counters["frames_per_step"] = benchmark::Counter(static_cast<double>(frames) / static_cast<double>(step));
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(step), benchmark::Counter::kIsRate);

@@ -18,6 +18,7 @@
 
 #include "engine/agents/rl_policy.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/learning/q_learner.h"
 #include "engine/sensors/geometric_sensors.h"
@@ -68,17 +69,14 @@ std::pair<Sample, Sample> soak(sensors::Sensors& sensors, const Config& config, 
   learning::QLearner q(config.learning, 7);
   agents::RlPolicy policy(q, g.world, config.learning, std::nullopt, true);
   experiment::EpisodeRunner runner(g.world, config, sensors, policy, 7);
-  const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, steps);
-  runner.reset_episode();
+  experiment::TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, steps));
+  run.start();
   Sample at_warm_up{};
-  int episodes = 0;
-  for (long step = 1; step <= steps; ++step) {
-    if (runner.step(step, tau.at(step - 1)).exploration_complete) {
-      runner.reset_episode();
-      ++episodes;
-    }
-    if (step == warm_up) at_warm_up = {rss_kb(), open_files(), gl_objects()};
+  while (!run.finished()) {
+    run.step();
+    if (run.steps_done() == warm_up) at_warm_up = {rss_kb(), open_files(), gl_objects()};
   }
+  const int episodes = run.completed_episodes();
   const Sample end{rss_kb(), open_files(), gl_objects()};
   std::cout << "[ soak ] " << sensors.name() << ": " << steps << " steps, " << episodes
             << " episodes; after " << warm_up << " steps RSS " << at_warm_up.rss_kb << " kB, "

@@ -1,8 +1,9 @@
 #pragma once
-/// error_message_of: the message of the sar::Error a call throws, for bad-input tests.
+/// error_message_of: the message of the error a call throws, checked to be of the kind expected.
 
 #include <exception>
 #include <string>
+#include <typeinfo>
 
 #include <gtest/gtest.h>
 
@@ -10,16 +11,18 @@
 
 namespace sar::test {
 
-/// Runs f and returns what() of the sar::Error it throws; records a test failure (and returns "")
-/// when it throws something else or nothing. `input` is shown in the failure message.
-template <typename F>
+/// Runs f and returns what() of the E it throws (by default sar::InputError: bad input); records
+/// a test failure (and returns "") when it throws something else or nothing. `input` is shown in
+/// the failure message.
+template <typename E = InputError, typename F>
 std::string error_message_of(F&& f, const std::string& input) {
   try {
     f();
-  } catch (const Error& e) {
+  } catch (const E& e) {
     return e.what();
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a sar::Error: " << e.what();
+    ADD_FAILURE() << "not a " << typeid(E).name() << " but a " << typeid(e).name() << ": "
+                  << e.what();
     return "";
   }
   ADD_FAILURE() << "no error for:\n" << input;

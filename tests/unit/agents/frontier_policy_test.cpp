@@ -9,6 +9,7 @@
 
 #include "engine/config/config.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
 #include "tests/support/error_message.h"
@@ -30,7 +31,6 @@ world::World load(const std::string& name) {
   return world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/" + name);
 }
 
-/// One episode in geometric mode, stopped like `sar eval` (done, or the step budget).
 /// The frontier agent at the start of an episode in geometric mode (w must outlive it; the
 /// config is copied, since the runner keeps a reference).
 struct FrontierEpisode {
@@ -47,23 +47,20 @@ struct FrontierEpisode {
   experiment::EpisodeRunner runner;
 };
 
+/// One evaluation episode of the frontier agent, as `sar eval` runs it.
 Episode explore(const world::World& w, const Config& config, std::uint64_t seed) {
   FrontierEpisode e(w, config, seed);
-  FrontierPolicy& policy = e.policy;
-  experiment::EpisodeRunner& runner = e.runner;
+  experiment::EvaluationEpisode evaluation(e.runner, config.episode.eval_max_steps);
+  evaluation.start();
+  while (!evaluation.done()) evaluation.step(config.learning.tau_min);
+  const experiment::EvaluationMeasures& m = evaluation.measures();
   Episode run;
-  for (long step = 1; step <= config.episode.eval_max_steps; ++step) {
-    const experiment::StepRecord r = runner.step(step, config.learning.tau_min);
-    run.steps = step;
-    if (r.bumps.any()) ++run.bumped_steps;
-    if (run.explored_at < 0 && r.exploration_complete) run.explored_at = step;
-    if (policy.done()) {
-      run.done = true;
-      break;
-    }
-  }
-  run.coverage = runner.coverage();
-  run.blacklisted = static_cast<int>(policy.blacklist().size());
+  run.explored_at = m.steps_to_explore;
+  run.steps = m.steps;
+  run.done = m.policy_done;
+  run.bumped_steps = m.bumped_steps;
+  run.coverage = e.runner.coverage();
+  run.blacklisted = static_cast<int>(e.policy.blacklist().size());
   return run;
 }
 
@@ -132,7 +129,7 @@ mapping::Costmap half_known_map(double free_to) {
 
 /// The policy's choice at pose on map.
 Choice choose_on(FrontierPolicy& policy, const mapping::Costmap& map, const Pose2& pose) {
-  experiment::Observation obs;
+  sensors::Observation obs;
   obs.pose = pose;
   const Eigen::VectorXd state = Eigen::VectorXd::Zero(44);
   std::mt19937_64 rng(1);
@@ -179,7 +176,7 @@ TEST(FrontierPolicy, NeedsTheCostmap) {
   FrontierEpisode e(w, Config{}, 1);
   std::mt19937_64 rng(1);
   const PolicyInput input{e.runner.state(), e.runner.observation(), 0.01};
-  EXPECT_EQ(test::error_message_of([&] { e.policy.choose(input, rng); }, "no costmap"),
+  EXPECT_EQ(test::error_message_of<LogicError>([&] { e.policy.choose(input, rng); }, "no costmap"),
             "frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
 }
 
@@ -188,7 +185,7 @@ TEST(FrontierPolicy, UsesOnlyTheRlAgentsMotionActions) {
   FrontierEpisode e(w, Config{}, 1);
   int forwards = 0, turns = 0;
   for (long step = 1; step <= 60; ++step) {
-    const sim::Action a = e.runner.step(step, 0.01).action;
+    const sim::Action a = e.runner.step(step, 0.01).choice.action;
     EXPECT_NE(a, sim::Action::L90);
     EXPECT_NE(a, sim::Action::R90);
     (a == sim::Action::Forward ? forwards : turns)++;

@@ -15,6 +15,7 @@
 #include "engine/core/error.h"
 #include "engine/experiment/agent_checkpoint.h"
 #include "engine/experiment/episode_runner.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
@@ -39,8 +40,8 @@ Config noisy_config() {
 std::string describe(const StepRecord& r) {
   char s[512];
   std::snprintf(s, sizeof s, "%ld %d %d %a %a %a %a %a %a %a %d %a %a %a %d%d%d %d %d", r.step, r.episode,
-                static_cast<int>(r.action), r.tau, r.reward.collision, r.reward.exploration, r.reward.victim,
-                r.q, r.victim_output, r.coverage, r.victims, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left,
+                static_cast<int>(r.choice.action), r.tau, r.reward.collision, r.reward.exploration, r.reward.victim,
+                r.choice.q, r.choice.victim_output, r.coverage, r.victims, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left,
                 r.bumps.front, r.bumps.right, r.frames, r.exploration_complete ? 1 : 0);
   return s;
 }
@@ -65,12 +66,9 @@ class TrainingRun {
     const learning::TauSchedule tau(config_.learning.tau_max, config_.learning.tau_min, total);
     std::vector<std::string> out;
     for (long step = first; step <= last; ++step) {
-      const StepRecord r = runner_->step(step, tau.at(step - 1));
+      const StepRecord r = training_step(*runner_, step, tau.at(step - 1));
       out.push_back(describe(r));
-      if (r.exploration_complete) {
-        runner_->reset_episode();
-        if (completions != nullptr) completions->push_back(step);
-      }
+      if (r.exploration_complete && completions != nullptr) completions->push_back(step);
     }
     return out;
   }

@@ -5,15 +5,15 @@
 namespace sar::experiment {
 namespace {
 
-Observation open_space() {
-  Observation o;
+sensors::Observation open_space() {
+  sensors::Observation o;
   o.sectors.assign(11, 3.0);
   return o;
 }
 
 TEST(RewardModel, ABumpIsTheCollisionPenaltyWhateverTheAction) {
   const RewardConfig c;
-  Observation o = open_space();
+  sensors::Observation o = open_space();
   o.bumps.front = true;
   EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, c.bump);
   EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::L30, o, o, {}, 0).collision, c.bump);
@@ -21,7 +21,7 @@ TEST(RewardModel, ABumpIsTheCollisionPenaltyWhateverTheAction) {
 
 TEST(RewardModel, ForwardIsRewardedInTheOpenAndPenalisedLinearlyNearAWall) {
   const RewardConfig c;  // proximity 1 m, penalty -0.5 at 0 m
-  Observation o = open_space();
+  sensors::Observation o = open_space();
   EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, c.forward);
   o.sectors[5] = 0.4;
   EXPECT_NEAR(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, -0.5 * 0.6, 1e-12);

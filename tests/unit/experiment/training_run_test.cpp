@@ -14,6 +14,7 @@
 #include "engine/config/config.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
+#include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
@@ -37,15 +38,14 @@ std::pair<int, int> tabular_bumps(std::uint64_t seed) {
   agents::TabularPolicy policy(table, config, true);
   sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
   EpisodeRunner runner(w, config, sensors, policy, seed);
-  const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 1000);
-  runner.reset_episode();
+  TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
+  run.start();
   int first = 0, last = 0;
-  for (long step = 1; step <= 1000; ++step) {
-    const StepRecord r = runner.step(step, tau.at(step - 1));
-    if (r.exploration_complete) runner.reset_episode();
+  while (!run.finished()) {
+    const StepRecord r = run.step();
     if (!r.bumps.any()) continue;
-    if (step <= 200) ++first;
-    if (step > 800) ++last;
+    if (r.step <= 200) ++first;
+    if (r.step > 800) ++last;
   }
   return {first, last};
 }
@@ -111,10 +111,9 @@ TEST(TrainingRun, RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWal
     {
       sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
       EpisodeRunner runner(w, config, sensors, rl, seed);
-      const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 1000);
-      runner.reset_episode();
-      for (long step = 1; step <= 1000; ++step)
-        if (runner.step(step, tau.at(step - 1)).exploration_complete) runner.reset_episode();
+      TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
+      run.start();
+      while (!run.finished()) run.step();
     }
     const double rl_coverage = coverage_after(w, config, rl, seed + 100, 300, config.learning.tau_min);
 

@@ -1,0 +1,50 @@
+#pragma once
+/// EvaluationEpisode: the evaluation protocol — one episode from the world's start pose with a
+/// fresh map, stepped until exploration is complete and every valid pair is discovered, the
+/// policy has nothing left to do (the frontier agent: no frontier), or the step limit; with the
+/// measures every result reports (steps to explore, steps to all victims, bumped steps, curves).
+
+#include <vector>
+
+#include "engine/core/pose2.h"
+#include "engine/experiment/episode_runner.h"
+
+namespace sar::experiment {
+
+/// What an evaluation episode measured.
+struct EvaluationMeasures {
+  long steps = 0;              ///< steps taken
+  long steps_to_explore = -1;  ///< first step with exploration complete, -1 never
+  long steps_to_victims = -1;  ///< first step with every valid pair discovered, -1 never
+  int bumped_steps = 0;        ///< steps during which a bumper was pressed
+  bool policy_done = false;    ///< it ended because the policy had nothing left to do
+  std::vector<double> coverage_curve;  ///< coverage after each step
+  std::vector<int> victims_curve;      ///< valid pairs discovered after each step
+  std::vector<Pose2> trail;            ///< the start pose, then the pose after each step
+};
+
+/// One evaluation episode of at most max_steps steps. The runner must outlive it.
+class EvaluationEpisode {
+ public:
+  EvaluationEpisode(EpisodeRunner& runner, long max_steps);
+
+  /// A new episode at the start pose; the measures start from nothing.
+  void start();
+  /// The next step at temperature tau; its record is numbered `number` (by default the
+  /// episode's step count). A physics reset restarts the runner's episode, not the measures.
+  StepRecord step(double tau);
+  StepRecord step(double tau, long number);
+  /// True once exploration is complete and every valid pair is discovered, the policy is done,
+  /// or max_steps steps are taken.
+  bool done() const;
+
+  const EvaluationMeasures& measures() const { return m_; }
+  long max_steps() const { return max_steps_; }
+
+ private:
+  EpisodeRunner& runner_;
+  long max_steps_;
+  EvaluationMeasures m_;
+};
+
+}  // namespace sar::experiment
