@@ -14,7 +14,7 @@ sar_warnings(sar_report)
 
 add_executable(sar ${SAR_APP_SOURCES})
 # Debian's libimgui-dev ships the core and its GLFW / OpenGL3 backends in one static library;
-# the OpenGL3 backend loads libGL.so.1 itself at run time (DESIGN.md §5b).
+# the OpenGL3 backend loads libGL.so.1 itself at run time (docs/architecture.md §14).
 target_link_libraries(sar PRIVATE sar::report sar::render sar::engine CLI11::CLI11 nlohmann_json::nlohmann_json
                                   PkgConfig::IMGUI glfw OpenGL::OpenGL Threads::Threads ${CMAKE_DL_LIBS})
 sar_warnings(sar)

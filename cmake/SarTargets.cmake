@@ -8,8 +8,9 @@ function(sar_warnings target)
 endfunction()
 
 # Debian 12's Simbody 3.7 is built without -DNDEBUG; its headers change layout under NDEBUG and a
-# client compiled with it crashes in realizeTopology() (DESIGN.md §10). Every target whose sources
-# include Simbody headers calls this; engine/sim/simbody.h also refuses to compile under NDEBUG.
+# client compiled with it crashes in realizeTopology() (docs/architecture.md §14). Every target
+# whose sources include Simbody headers calls this; engine/sim/simbody.h also refuses to compile
+# under NDEBUG.
 function(sar_no_ndebug target)
   target_compile_options(${target} PRIVATE -UNDEBUG)
 endfunction()

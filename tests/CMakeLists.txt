@@ -55,7 +55,8 @@ add_test(NAME Build.EngineRefusesGraphicsHeaders
                  "${CMAKE_CURRENT_SOURCE_DIR}/build/includes_gl.cpp")
 set_tests_properties(Build.EngineRefusesGraphicsHeaders PROPERTIES
                      PASS_REGULAR_EXPRESSION "engine/ must not include <GL/gl.h>")
-# Simbody code refuses NDEBUG at compile time (DESIGN.md §10), rather than crashing at run time.
+# Simbody code refuses NDEBUG at compile time (docs/architecture.md §14), rather than crashing at
+# run time.
 add_test(NAME Build.SimbodyRefusesNdebug
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -DNDEBUG -fsyntax-only -I "${PROJECT_SOURCE_DIR}"
                  -I "${Simbody_INCLUDE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/build/includes_simbody_ndebug.cpp")
@@ -65,7 +66,8 @@ set_tests_properties(Build.SimbodyRefusesNdebug PROPERTIES
 add_test(NAME Build.EngineSourcesNameNoGraphicsHeaders
          COMMAND sh -c "! grep -rnE '#include *[<\"](GL|EGL|GLES[0-9]*|GLFW|KHR|epoxy)/|#include *[<\"](imgui|backends/imgui)' '${PROJECT_SOURCE_DIR}/engine'")
 
-# The CLI's contract (DESIGN.md §8): bad input is one "error: ..." line and exit status 2.
+# The CLI's contract (docs/architecture.md §12): bad input is one "error: ..." line and exit
+# status 2.
 set(SAR_EXPECT "${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh")
 set(SAR_CLI_OUT "${PROJECT_BINARY_DIR}/test-output/cli")
 function(sar_cli_test name rc pattern)
@@ -108,7 +110,7 @@ sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rend
 sar_cli_test(BenchStepsOutOfRangeIsAnError 2 "^error: --steps: " bench --steps 0)
 sar_cli_test(BenchUnknownFlagIsAnError 2 "^error: .*--bogus" bench --bogus)
 
-# sar gui (issue 6): flag errors and the missing display are one "error: ..." line and exit 2.
+# sar gui: flag errors and the missing display are one "error: ..." line and exit 2.
 function(sar_gui_cli_test name rc pattern)
   add_test(NAME Cli.${name} COMMAND ${SAR_EXPECT} ${rc} "${pattern}" env -u DISPLAY $<TARGET_FILE:sar> gui ${ARGN})
 endfunction()

@@ -60,7 +60,7 @@ struct LearningConfig {
   double tabular_proximity = 2.5;  ///< m, sector mean closer than this sets a proximity flag
 };
 
-/// Episode protocol (DESIGN.md §7).
+/// Episode protocol (docs/architecture.md §9).
 struct EpisodeConfig {
   double coverage_complete = 0.98;  ///< coverage at which exploration counts as complete
   int eval_max_steps = 1000;
@@ -74,8 +74,8 @@ struct MappingConfig {
   double grid_cell_size = 2.0;  ///< m
 };
 
-/// The three reward terms (DESIGN.md §6). The paper gives their shape, not their sizes; these
-/// sizes are ours and keep a step's total reward within about [-1.5, 1.5].
+/// The three reward terms (docs/architecture.md §7). The paper gives their shape, not their
+/// sizes; these sizes are ours and keep a step's total reward within about [-1.5, 1.5].
 struct RewardConfig {
   double bump = -1.0;               ///< collision: a bumper pressed during the step
   double proximity_distance = 1.0;  ///< m: forward with the nearest sector mean below this is penalised
@@ -85,10 +85,10 @@ struct RewardConfig {
   double victim = 1.0;              ///< a valid pair discovered for the first time in the episode
 };
 
-/// Simbody integration, the action controller and contact (DESIGN.md §5, §10).
+/// Simbody integration, the action controller and contact (docs/architecture.md §5, §14).
 struct SimConfig {
   double accuracy = 1e-3;             ///< error-controlled integrator accuracy (RK3)
-  double max_step = 0.02;             ///< s, largest integrator step (no tunnelling, §10)
+  double max_step = 0.02;             ///< s, largest step: no tunnelling (docs/architecture.md §14)
   double control_period = 0.02;       ///< s of sim time between action-controller updates
   double sensor_period = 0.6;         ///< s of sim time between Kinect frames during an action
   double forward_distance = 0.5;      ///< m, the forward action (paper §III.III)
@@ -100,7 +100,8 @@ struct SimConfig {
   double traction = 0.6;              ///< wheel-floor friction: drive force <= traction m g
 };
 
-/// The frontier exploration baseline (Yamauchi 1997, DESIGN.md §7; engine/agents/frontier_policy.h).
+/// The frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9;
+/// engine/agents/frontier_policy.h).
 /// Target rule: among the 8-connected frontier clusters of at least min_cluster_size cells that
 /// are reachable and not blacklisted, the one whose goal has the least
 /// A* path cost − size_weight × cluster length (size_weight 0: the nearest by path, as

@@ -13,7 +13,7 @@
 
 namespace sar {
 
-/// The stages of one step that `sar bench` breaks down (DESIGN.md §1).
+/// The stages of one step that `sar bench` breaks down (docs/architecture.md §4).
 enum class Stage : int {
   Other = 0,  ///< everything not below: encoding, rewards, exploration grid, bookkeeping
   Physics,    ///< Simbody: Robot::execute minus the frames taken inside it

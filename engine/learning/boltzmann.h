@@ -1,6 +1,6 @@
 #pragma once
-/// Boltzmann (soft-max) action selection, paper eq. 1 as DESIGN.md §6 fixes it, and the linear
-/// temperature schedule.
+/// Boltzmann (soft-max) action selection, paper eq. 1 as docs/architecture.md §8 gives it, and the
+/// linear temperature schedule.
 
 #include <random>
 

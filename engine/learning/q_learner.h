@@ -26,7 +26,7 @@ struct QUpdate {
 /// victim output ("victim here" when > 0.5). Plain copyable state (a copy is a checkpoint).
 class QLearner {
  public:
-  /// The state vector's length (DESIGN.md §6).
+  /// The state vector's length (docs/architecture.md §6).
   static constexpr int kDefaultInputs = 44;
   /// Motion actions plus the victim output.
   static constexpr int kDefaultOutputs = 8;

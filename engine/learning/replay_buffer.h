@@ -2,7 +2,7 @@
 /// ReplayBuffer: the transitions a Q-learner has seen, replayed to it in random order (Lin 1992,
 /// the experience replay of DQN). Not in the paper: its agent learns from each transition once, in
 /// the order it happens, and we measured that this cannot learn "forward is safe in open space"
-/// from 1000 steps (DESIGN.md §6; learning.replay: 0 gives the paper's update).
+/// from 1000 steps (docs/architecture.md §11; learning.replay: 0 gives the paper's update).
 
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,6 @@
 #pragma once
-/// ExplorationGrid: the paper's 5 × 5 grid of 2 × 2 m cells around the robot (§III.IV, DESIGN §6).
+/// ExplorationGrid: the paper's 5 × 5 grid of 2 × 2 m cells around the robot (§III.IV;
+/// docs/architecture.md §6).
 ///
 /// The grid is axis-aligned with the world and centred on the robot: its centre cell spans
 /// robot ± cell_size / 2. Grid cells are named (row, col), row 0 the northern row (largest y),
@@ -37,11 +38,11 @@ struct GridCellRef {
   int col = 0;
 };
 
-/// The exploring ring's cells in input order (DESIGN §6 indices 14–21).
+/// The exploring ring's cells in input order (state indices 14–21).
 inline constexpr std::array<GridCellRef, 8> kExploringRing{{
     {1, 1}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {3, 1}, {3, 2}, {3, 3}}};
 
-/// The sensing ring's cells in input order (DESIGN §6 indices 22–37).
+/// The sensing ring's cells in input order (state indices 22–37).
 inline constexpr std::array<GridCellRef, 16> kSensingRing{{
     {0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 0}, {1, 4}, {2, 0},
     {2, 4}, {3, 0}, {3, 4}, {4, 0}, {4, 1}, {4, 2}, {4, 3}, {4, 4}}};
@@ -57,7 +58,7 @@ struct ExplorationGridState {
 /// Reads the exploration grid's inputs off a costmap.
 class ExplorationGrid {
  public:
-  /// Cell size from config; config.grid_cells must be 5 (the state layout of DESIGN §6).
+  /// Cell size from config; grid_cells must be 5 (the state layout, docs/architecture.md §6).
   explicit ExplorationGrid(const MappingConfig& config);
 
   /// The grid's rings for a robot at robot, counting only map cells whose centres are in bounds.
@@ -70,7 +71,7 @@ class ExplorationGrid {
   Eigen::AlignedBox2d cell_box(const Eigen::Vector2d& robot, GridCellRef cell) const;
   /// Side of one grid cell, m.
   double cell_size() const { return cell_size_; }
-  /// Area of one grid cell, m² (the unit of the deltas, DESIGN §6 indices 40–41).
+  /// Area of one grid cell, m² (the unit of the deltas, state indices 40–41).
   double cell_area() const { return cell_size_ * cell_size_; }
 
   /// Cells per side of the grid.

@@ -1,6 +1,6 @@
 #pragma once
 /// ExplorationTracker: the exploration grid between consecutive steps, and the paper's two deltas
-/// (§III.IV; DESIGN §6 indices 40–41, the exploration reward).
+/// (§III.IV; state indices 40–41 and the exploration reward, docs/architecture.md §6, §7).
 ///
 /// The paper rewards "the decrease in unexplored cells in the exploring grid" (the robot cleared
 /// what is within laser range) and "the increase in unexplored cells in the sensing grid" (the

@@ -1,5 +1,6 @@
 #pragma once
-/// GroundTruth: the world's free space rasterised on the costmap's grid, and coverage (DESIGN §7).
+/// GroundTruth: the world's free space rasterised on the costmap's grid, and coverage
+/// (docs/architecture.md §9).
 ///
 /// A cell is free space when its centre lies inside the world's bounds and inside no obstacle, and
 /// it is reachable from the cell of the world's start by a 4-connected flood fill through such

@@ -1,6 +1,6 @@
 #pragma once
 /// PathPlanner: A* (and its goal-less Dijkstra sweep) over a Costmap inflated by the robot's
-/// radius, for the frontier agent (DESIGN.md §7).
+/// radius, for the frontier agent (docs/architecture.md §9).
 ///
 /// - Obstacles are the map's Lethal cells, remembered: each search first adds every cell that is
 ///   Lethal now, and a remembered cell stays an obstacle until reset() even when a later scan

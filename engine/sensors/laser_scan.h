@@ -58,7 +58,7 @@ class ScanGeometry {
 /// return (+inf, NaN) not at all; a sector with no beam that counts reads range_max.
 ///
 /// Counting blind-zone beams as range_min is what lets the learner tell a wall in front of the
-/// bumper from open space: with them dropped, both read range_max (DESIGN.md §6).
+/// bumper from open space: with them dropped, both read range_max (docs/architecture.md §11).
 void sector_means(const LaserScan& scan, int sectors, std::vector<double>& out);
 
 }  // namespace sar::sensors

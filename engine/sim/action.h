@@ -8,7 +8,7 @@
 namespace sar::sim {
 
 /// The motions. The Q-network's outputs 0-6 are Forward, R60, R30, R15, L15, L30, L60
-/// (turns -pi/3 ... +pi/3, DESIGN.md §6); the tabular learner uses L90, Forward, R90.
+/// (turns -pi/3 ... +pi/3, docs/architecture.md §6); the tabular learner uses L90, Forward, R90.
 enum class Action { Forward, R60, R30, R15, L15, L30, L60, L90, R90 };
 
 /// What an action asks of the base: drive `distance` metres straight, or turn by `angle` radians

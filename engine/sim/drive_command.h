@@ -8,7 +8,8 @@ namespace sar::sim {
 /// (v1, omega1) at t1 and stays there, so the wheel forces stay continuous in time (like the
 /// Kobuki's velocity smoother). A command that jumps every control period costs RK3 about one
 /// rejected step per jump; ramped, almost none. The force reads it, the State does not hold it:
-/// whoever changes it calls integrator.reinitialize(Stage::Dynamics, false) (DESIGN.md §10).
+/// whoever changes it calls integrator.reinitialize(Stage::Dynamics, false)
+/// (docs/architecture.md §14).
 struct DriveCommand {
   double t0 = 0.0, t1 = 0.0;          ///< s, the ramp
   double v0 = 0.0, v1 = 0.0;          ///< m/s forward, at t0 and from t1 on

@@ -22,7 +22,8 @@ struct DriveParams {
 /// Forward force and yaw torque of two wheel servos, each wheel's floor force saturated at its
 /// share of traction m g (both scaled together, so a wheel slips against a wall rather than
 /// pushing without limit), plus a stiff lateral damping that stands in for rolling without side
-/// slip (Simbody's NoSlip1D fails when the base is wedged, DESIGN.md §10), capped at traction too.
+/// slip (Simbody's NoSlip1D fails when the base is wedged, docs/architecture.md §14), capped at
+/// traction too.
 class DriveForce : public SimTK::Force::Custom::Implementation {
  public:
   /// base: the planar mobilized body; command: read at every force evaluation.

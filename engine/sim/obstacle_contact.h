@@ -1,7 +1,8 @@
 #pragma once
 /// ObstacleContact: compliant contact of the base (a disc in the floor plane) with every obstacle
 /// of the world, as a Simbody Force::Custom. Simbody's own Sphere-Brick and Cylinder contact
-/// are silently ignored (DESIGN.md §10), so this computes the penalty force itself, exact in 2D.
+/// are silently ignored (docs/architecture.md §14), so this computes the penalty force itself,
+/// exact in 2D.
 /// Includes Simbody: only engine/sim translation units may include it.
 
 #include <array>

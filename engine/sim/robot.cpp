@@ -14,7 +14,7 @@
 #include "engine/sim/simbody.h"
 
 // Simbody names stay qualified: `using namespace SimTK` next to Eigen does not compile
-// (DESIGN.md §10). Eigen types only appear at the public interface.
+// (operator hijacking, docs/architecture.md §14). Eigen types only appear at the public interface.
 
 namespace sar::sim {
 namespace {

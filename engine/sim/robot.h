@@ -41,8 +41,8 @@ struct RobotState {
 /// The physics diverged during an action: Simbody's integrator could not advance (its
 /// Integrator::StepFailed), the state became non-finite or implausibly fast (over 10 m/s or
 /// 50 rad/s), or the base centre ended up inside an obstacle or outside the world (tunnelling).
-/// The robot's state means nothing afterwards: reset() it. STYLE.md habit 10 makes this a
-/// warning and an episode reset, not an abort (EpisodeRunner::step).
+/// The robot's state means nothing afterwards: reset() it. It is a warning and an episode reset,
+/// not an abort (EpisodeRunner::step; docs/architecture.md §12).
 class PhysicsDiverged : public RuntimeFailure {
  public:
   using RuntimeFailure::RuntimeFailure;

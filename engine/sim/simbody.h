@@ -1,5 +1,6 @@
 #pragma once
-/// The one way engine code includes Simbody: refuses to compile under NDEBUG (DESIGN.md §10).
+/// The one way engine code includes Simbody: refuses to compile under NDEBUG
+/// (docs/architecture.md §14).
 ///
 /// Debian 12's Simbody 3.7 is built without -DNDEBUG, and its headers lay classes out differently
 /// with it: a client compiled with NDEBUG crashes in realizeTopology(). CMake's Release flags add

@@ -31,7 +31,7 @@ TagBitmap tag36h11_bitmap(int id) {
   TagBitmap bmp;
   bmp.size = img->width;
   bmp.cells.resize(static_cast<std::size_t>(img->width) * img->height);
-  // Rows are padded to the image's stride: copy them one by one (DESIGN.md §5).
+  // Rows are padded to the image's stride: copy them one by one (docs/architecture.md §14).
   for (int y = 0; y < img->height; ++y)
     for (int x = 0; x < img->width; ++x)
       bmp.cells[static_cast<std::size_t>(y) * img->width + x] = img->buf[y * img->stride + x];

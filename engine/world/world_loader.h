@@ -15,7 +15,7 @@
 
 namespace sar::world {
 
-/// The Kobuki base radius the start pose must keep clear of obstacles by (DESIGN.md §5).
+/// Kobuki base radius the start pose must keep clear of obstacles by (docs/architecture.md §5).
 inline constexpr double kDefaultRobotRadius = 0.176;
 
 /// Loads the world file at path; a missing, unreadable, empty or binary file throws sar::Error.

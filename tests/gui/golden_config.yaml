@@ -5,14 +5,14 @@
 # with its built-in default; `sar` reads this file unless --config names another. Every key is
 # optional: a file that leaves one out gets the default below. SI units, angles as noted.
 
-robot:                        # TurtleBot 2 / Kobuki base (DESIGN.md §5)
+robot:                        # TurtleBot 2 / Kobuki base (docs/architecture.md §5)
   radius: 0.176               # m, base cylinder (Kobuki datasheet)
   base_height: 0.11           # m, base cylinder height
   mass: 6.0                   # kg, base with the Kinect and plates
-  forward_speed: 0.3          # m/s while executing an action (DESIGN.md §5)
-  turn_rate: 1.0              # rad/s while executing an action (DESIGN.md §5)
+  forward_speed: 0.3          # m/s while executing an action (docs/architecture.md §5)
+  turn_rate: 1.0              # rad/s while executing an action (docs/architecture.md §5)
 
-kinect:                       # Kinect v1 RGB-D camera (DESIGN.md §5, Kinect datasheet)
+kinect:                       # Kinect v1 RGB-D camera (docs/architecture.md §5, Kinect datasheet)
   width: 640                  # px, image width
   height: 480                 # px, image height
   horizontal_fov_deg: 57.0    # deg; fx = (width / 2) / tan(hfov / 2) = 589.4 (datasheet)
@@ -23,13 +23,13 @@ kinect:                       # Kinect v1 RGB-D camera (DESIGN.md §5, Kinect da
   depth_max: 5.0              # m, farther depth is invalid (the paper's 5 m range)
   noise: false                # axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Nguyen et al. 2012)
 
-scan:                         # depthimage_to_laserscan and the learner's sectors (DESIGN.md §5)
+scan:                         # depthimage_to_laserscan and the learner's sectors (docs/architecture.md §5)
   scan_height: 10             # px, image rows centred on cy that make one scan
   range_min: 0.45             # m, shorter returns are dropped
-  range_max: 5.0              # m, longer returns are dropped; also the sector scaling (DESIGN.md §6)
+  range_max: 5.0              # m, longer returns are dropped; also the sector scaling (docs/architecture.md §6)
   sectors: 11                 # equal angular sectors of the FOV, state inputs 3-13 (paper §III.III)
 
-detector:                     # AprilTag detector (DESIGN.md §5)
+detector:                     # AprilTag detector (docs/architecture.md §5)
   family: tag36h11            # the only family the tags are printed in
   decimate: 2.0               # quad_decimate, image downsampling before quad detection
   sigma: 0.0                  # quad_sigma, Gaussian blur in px (0 = none)
@@ -44,24 +44,24 @@ learning:                     # Q-learning with a neural network (paper §II, §
   gamma: 0.15                 # discount factor gamma_RL (paper §IV.II)
   tau_max: 0.8                # Boltzmann temperature at the start of training (paper §IV.II)
   tau_min: 0.01               # ... at the end of training and in evaluation (paper §IV.II)
-  forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (DESIGN.md §6)
+  forward_weight: 3.0         # Boltzmann weight of the forward action, turns weigh 1 (docs/architecture.md §8)
   replay: 8                   # NOT the paper's: after each online update, 8 more on transitions drawn from a
                               #   replay buffer (Lin 1992); 0 = the paper's update, which learns to spin in place
   replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
 
-episode:                      # episode protocol (DESIGN.md §7)
+episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
   eval_max_steps: 1000        # steps per evaluation episode (paper §IV.III)
   learn_during_eval: true     # the paper's agent keeps learning online during evaluation
 
-mapping:                      # cost map and exploration grid (paper §III.IV, DESIGN.md §6)
+mapping:                      # cost map and exploration grid (paper §III.IV, docs/architecture.md §6)
   resolution: 0.05            # m per cost-map cell
   grid_cells: 5               # exploration grid is 5 x 5 cells centred on the robot
   grid_cell_size: 2.0         # m, side of one exploration grid cell (5 x 2 m = 10 m)
 
-sim:                          # Simbody and the action controller (DESIGN.md §5, §10)
-  accuracy: 0.001             # integrator accuracy (RK3; 1e-3 was robust and cheap, DESIGN.md §10)
+sim:                          # Simbody and the action controller (docs/architecture.md §5, §14)
+  accuracy: 0.001             # integrator accuracy (RK3; 1e-3 was robust and cheap, docs/architecture.md §14)
   max_step: 0.02              # s, largest integrator step (one per control period; error control shortens it in contact)
   control_period: 0.02        # s of sim time between updates of the action controller
   sensor_period: 0.6          # s of sim time between Kinect frames during an action (and one at its end)
@@ -82,7 +82,7 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
 
-frontier:                     # frontier exploration baseline (Yamauchi 1997, DESIGN.md §7; ours, not the paper's)
+frontier:                     # frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9; ours, not the paper's)
   # Target rule: the reachable, non-blacklisted cluster with the least
   # A* path cost - size_weight x (cells x resolution); size_weight 0 = the nearest by path cost.
   min_cluster_size: 4         # cells: 8-connected frontier clusters (free cells 4-adjacent to unknown) smaller than this are ignored

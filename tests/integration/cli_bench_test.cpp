@@ -1,4 +1,4 @@
-// `sar bench --json` prints the object of issue 8: both backends' rates and breakdowns and the
+// `sar bench --json` prints one object: both backends' rates and breakdowns and the
 // machine. Only the shape and the bookkeeping are checked, never a speed.
 #include <array>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// `sar sense --json` and `sar drive --json` print the objects of DESIGN.md §8.
+// `sar sense --json` and `sar drive --json` print the objects of docs/architecture.md §12.
 #include <array>
 #include <cstdio>
 #include <memory>

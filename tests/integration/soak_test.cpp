@@ -1,5 +1,6 @@
 // Soak: long training runs must not leak — resident memory levels off, and the open files and
-// the GL objects stay flat (issue 7). Both backends, through the same EpisodeRunner as `sar train`.
+// the GL objects stay flat (README "What is guaranteed"). Both backends, through the same
+// EpisodeRunner as `sar train`.
 #include <dirent.h>
 
 #include <cstdio>

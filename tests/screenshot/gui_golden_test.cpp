@@ -1,7 +1,8 @@
 // The headless GUI panel (`sar gui --headless`) against tests/golden/gui_headless.png: the whole
 // ImGui layout after a fixed run, drawn with EGL and llvmpipe. The run uses geometric sensors so
-// that it is bit-identical everywhere (DESIGN.md §3); the Kinect panel still shows a rendered image,
-// a preview the UI renders at the robot's pose with the same scene renderer as the Kinect.
+// that it is bit-identical everywhere (docs/architecture.md §12); the Kinect panel still shows a
+// rendered image, a preview the UI renders at the robot's pose with the same scene renderer as the
+// Kinect.
 // SAR_UPDATE_GOLDEN=1 rewrites the golden.
 #include <cstdlib>
 #include <string>

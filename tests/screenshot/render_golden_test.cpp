@@ -1,5 +1,6 @@
-// Screenshot-diff tests (DESIGN.md §9): the Kinect's RGB and depth and the overview from two poses
-// against tests/golden/*.png. SAR_UPDATE_GOLDEN=1 rewrites the goldens (from Mesa llvmpipe).
+// Screenshot-diff tests (docs/architecture.md §13): the Kinect's RGB and depth and the overview
+// from two poses against tests/golden/*.png. SAR_UPDATE_GOLDEN=1 rewrites the goldens (from Mesa
+// llvmpipe).
 #include <numbers>
 #include <string>
 

@@ -24,7 +24,8 @@ ImageDiff compare_images(const render::Image& a, const render::Image& b, int tol
 /// A red-on-grey image marking the differing pixels of a against b.
 render::Image diff_image(const render::Image& a, const render::Image& b, int tolerance);
 
-/// Golden thresholds (DESIGN.md §9): fail when more than 0.5 % of pixels differ by more than 16.
+/// Golden thresholds (docs/architecture.md §13): fail when more than 0.5 % of pixels differ by
+/// more than 16.
 struct GoldenTolerance {
   int channel = 16;
   double max_fraction = 0.005;

@@ -1,1 +1,1 @@
-#error "engine/ must not include <GL/glu.h>: graphics live in render/ and app/ (DESIGN.md section 2)"
+#error "engine/ must not include <GL/glu.h>: graphics live in render/ and app/ (docs/architecture.md §2)"

@@ -1,4 +1,4 @@
-// Boltzmann selection (eq. 1 as DESIGN.md §6 fixes it) and the temperature schedule.
+// Boltzmann selection (eq. 1 as docs/architecture.md §8 gives it) and the temperature schedule.
 #include "engine/learning/boltzmann.h"
 
 #include <array>

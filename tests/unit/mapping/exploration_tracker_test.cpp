@@ -1,4 +1,5 @@
-// The exploration deltas between steps (DESIGN §6 indices 40-41) on a hand-worked example.
+// The exploration deltas between steps (state indices 40-41, docs/architecture.md §6) on a
+// hand-worked example.
 #include "engine/mapping/exploration_tracker.h"
 
 #include <gtest/gtest.h>
