@@ -9,7 +9,7 @@ namespace sar::render {
 
 ColorTarget::ColorTarget(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw Error("render target size " + std::to_string(width) + "x" + std::to_string(height) +
+    throw LogicError("render target size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
   glGenRenderbuffers(1, &color_);
   glBindRenderbuffer(GL_RENDERBUFFER, color_);

@@ -63,7 +63,7 @@ std::unique_ptr<EglContext> EglContext::create_headless() {
   const char* forced = std::getenv("SAR_EGL_PLATFORM");
   const std::string want = forced != nullptr ? forced : "";
   if (!want.empty() && want != "device" && want != "surfaceless")
-    throw Error("SAR_EGL_PLATFORM must be 'device' or 'surfaceless', not '" + want + "'");
+    throw InputError("SAR_EGL_PLATFORM must be 'device' or 'surfaceless', not '" + want + "'");
 
   std::unique_ptr<EglContext> ctx(new EglContext());
   EGLDisplay dpy = EGL_NO_DISPLAY;

@@ -25,7 +25,7 @@ GLuint make_texture(GLint internal, GLenum format, GLenum type, int w, int h) {
 
 Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw Error("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
+    throw LogicError("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1..16384)");
   color_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
   depth_linear_ = make_texture(GL_R32F, GL_RED, GL_FLOAT, width, height);

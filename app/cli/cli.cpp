@@ -34,6 +34,21 @@ int run(int argc, char** argv) {
     std::cerr << "error: unknown subcommand '" << argv[1] << "' (expected one of: " << names << ")\n";
     return 2;
   }
+  // A subcommand with subcommands of its own (`sar experiment paper`) names them the same way.
+  if (known && argc > 2 && argv[2][0] != '-') {
+    const CLI::App* parent = app.get_subcommand(argv[1]);
+    std::string listed;
+    bool found = false;
+    for (const CLI::App* sub : parent->get_subcommands({})) {
+      if (!sub->get_group().empty()) listed += (listed.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[2];
+    }
+    if (!parent->get_subcommands({}).empty() && !found) {
+      std::cerr << "error: unknown " << argv[1] << " '" << argv[2] << "' (expected one of: " << listed
+                << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -51,12 +66,15 @@ int run(int argc, char** argv) {
     // A subcommand's --help is raised as CallForHelp too, caught above; what is left is misuse.
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch (const RuntimeFailure& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
-  } catch (const Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+  } catch (const LogicError& e) {
+    std::cerr << "error: internal error (a bug in sar, please report it): " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: internal failure: " << e.what() << "\n";
     return 1;

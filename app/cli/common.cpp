@@ -1,6 +1,11 @@
 #include "app/cli/common.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -45,11 +50,11 @@ Pose2 parse_pose(const std::string& text, const std::string& flag) {
     }
     while (used < part.size() && part[used] == ' ') ++used;
     if (part.empty() || used != part.size() || !std::isfinite(x))
-      throw Error(flag + ": '" + text + "' is not X,Y,YAW (three finite numbers: m, m, rad)");
+      throw InputError(flag + ": '" + text + "' is not X,Y,YAW (three finite numbers: m, m, rad)");
     v.push_back(x);
   }
   if (v.size() != 3)
-    throw Error(flag + ": '" + text + "' is not X,Y,YAW (three finite numbers: m, m, rad)");
+    throw InputError(flag + ": '" + text + "' is not X,Y,YAW (three finite numbers: m, m, rad)");
   return Pose2{v[0], v[1], wrap_angle(v[2])};
 }
 
@@ -58,20 +63,42 @@ void check_pose_free(const Scene& scene, const Pose2& pose, const std::string& f
   std::ostringstream where;
   where << flag << ": (" << pose.x << ", " << pose.y << ")";
   if (!scene.world.bounds.contains(p))
-    throw Error(where.str() + " is outside the world " + scene.world.name);
+    throw InputError(where.str() + " is outside the world " + scene.world.name);
   if (scene.world.blocked(p, scene.config.robot.radius))
-    throw Error(where.str() + " puts the robot inside an obstacle of " + scene.world.name);
+    throw InputError(where.str() + " puts the robot inside an obstacle of " + scene.world.name);
 }
 
-void ensure_dir(const std::string& dir) {
-  if (dir.empty()) return;
+namespace {
+
+/// Why no file can be created in dir ("" when one can), after creating dir when it is missing.
+/// Outputs are written under temporary names and renamed, so creating a file is what must work.
+std::string unwritable_because(const std::string& dir) {
+  const std::string where = dir.empty() ? "." : dir;
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error("cannot create directory " + dir + ": " + ec.message());
+  std::filesystem::create_directories(where, ec);
+  if (ec) return "cannot create directory " + where + ": " + ec.message();
+  const std::string probe = where + "/.sar-write-check." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return "";
 }
 
-void ensure_parent_dir(const std::string& path) {
-  ensure_dir(std::filesystem::path(path).parent_path().string());
+}  // namespace
+
+void ensure_writable_dir(const std::string& dir, const std::string& flag) {
+  if (const std::string why = unwritable_because(dir); !why.empty())
+    throw InputError(flag + ": cannot write in " + dir + ": " + why);
+}
+
+void ensure_writable_file(const std::string& path, const std::string& flag) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(flag + ": " + path + " is a directory, not a file");
+  if (const std::string why = unwritable_because(std::filesystem::path(path).parent_path().string());
+      !why.empty())
+    throw InputError(flag + ": cannot write " + path + ": " + why);
 }
 
 }  // namespace sar::cli

@@ -37,9 +37,11 @@ void check_pose_free(const Scene& scene, const Pose2& pose, const std::string& f
 /// The repository's assets directory: $SAR_ASSET_DIR, else the source tree's assets/.
 std::string asset_dir();
 
-/// Creates a directory (and its parents) when it is missing; throws sar::Error when it cannot.
-void ensure_dir(const std::string& dir);
-/// Creates the parent directory of an output file when it is missing.
-void ensure_parent_dir(const std::string& path);
+/// Creates a directory (and its parents) when it is missing and checks that files can be created
+/// in it; throws sar::InputError naming `flag` when it cannot. Subcommands call it for every output
+/// before their first step, so that a long run cannot fail only at its end.
+void ensure_writable_dir(const std::string& dir, const std::string& flag);
+/// The same for the directory an output file goes to; also refuses a path that is a directory.
+void ensure_writable_file(const std::string& path, const std::string& flag);
 
 }  // namespace sar::cli

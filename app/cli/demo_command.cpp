@@ -23,7 +23,7 @@ struct DemoOptions {
 void run_demo(const DemoOptions& o) {
   const Scene scene = load_scene(o.scene);
   const std::string dir = o.out + "/frames";
-  ensure_dir(dir);
+  ensure_writable_dir(dir, "--out");
   RenderSession session(scene);
   const auto& cam = session.camera();
   // A loop around the middle of the world, looking a little outward to see walls and tags.

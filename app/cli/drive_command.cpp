@@ -31,10 +31,10 @@ std::vector<sim::Action> parse_actions(const std::string& text) {
   while (std::getline(ss, name, ',')) {
     const auto a = sim::parse_action(name);
     if (!a)
-      throw Error("--actions: '" + name + "' is not an action (F, L15, L30, L60, R15, R30, R60, L90, R90)");
+      throw InputError("--actions: '" + name + "' is not an action (F, L15, L30, L60, R15, R30, R60, L90, R90)");
     out.push_back(*a);
   }
-  if (out.empty()) throw Error("--actions: give at least one action, e.g. F,L30,F");
+  if (out.empty()) throw InputError("--actions: give at least one action, e.g. F,L30,F");
   return out;
 }
 

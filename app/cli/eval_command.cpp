@@ -30,7 +30,7 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   const Scene scene = load_scene(o.scene);
-  if (!o.out.empty()) ensure_parent_dir(o.out);
+  if (!o.out.empty()) ensure_writable_file(o.out, "--out");
   const bool trained = !experiment::learner_of(o.policy).empty() && o.policy != "random";
   if (!o.load.empty() && !trained)
     throw InputError(o.policy == "random" ? "--load: the random walk takes no checkpoint"

@@ -70,6 +70,8 @@ struct RunOptions {
 
 void run_one(const RunOptions& o) {
   const Scene scene = load_scene(o.scene);
+  ensure_writable_file(o.out, "--out");
+  if (!o.costmap.empty()) ensure_writable_file(o.costmap, "--costmap");
   const experiment::Arm arm = experiment::arm_named(o.arm);
   SensorStack stack(scene, o.sim);
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
@@ -369,8 +371,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
 void run_paper(const PaperOptions& o) {
   const Scene scene = load_scene(o.scene);  // bad files fail here, before any worker starts
   if (o.sensors == "rendered") SensorStack probe(scene, {o.sensors, 1});  // and a missing GL, too
-  ensure_dir(o.out);
-  for (const char* sub : {"/runs", "/costmaps", "/logs"}) ensure_dir(o.out + sub);
+  for (const char* sub : {"", "/runs", "/costmaps", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
   const int parallel = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<experiment::Arm> arms = experiment::paper_arms();

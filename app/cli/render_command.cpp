@@ -25,8 +25,8 @@ void run_render(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   const Pose2 pose = o.pose.empty() ? scene.world.start : parse_pose(o.pose, "--pose");
   check_pose_free(scene, pose, "--pose");
-  if (o.raw && o.view != "depth") throw Error("--raw: only applies to --view depth");
-  ensure_parent_dir(o.out);
+  if (o.raw && o.view != "depth") throw InputError("--raw: only applies to --view depth");
+  ensure_writable_file(o.out, "--out");
 
   const bool kinect_view = o.view != "overview";
   RenderSession session(scene, kinect_view ? o.width : 0, kinect_view ? o.height : 0);

@@ -103,8 +103,9 @@ void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
 
 int run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
-  for (const std::string* p : {&o.save, &o.log}) if (!p->empty()) ensure_parent_dir(*p);
-  if (!o.frames.empty()) ensure_dir(o.frames);
+  if (!o.save.empty()) ensure_writable_file(o.save, "--save");
+  if (!o.log.empty()) ensure_writable_file(o.log, "--log");
+  if (!o.frames.empty()) ensure_writable_dir(o.frames, "--frames");
   experiment::Agent agent = experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed, true);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
@@ -167,9 +168,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "Save the Kinect RGB and depth of every --every-th step here");
   cmd->add_option("--every", o->every, "Step interval for --frames")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   cmd->callback([o] {
-    if (o->checkpoint_every > 0 && o->save.empty()) throw Error("--checkpoint-every: needs --save CKPT");
+    if (o->checkpoint_every > 0 && o->save.empty()) throw InputError("--checkpoint-every: needs --save CKPT");
     if (!o->frames.empty() && o->sim.sensors != "rendered")
-      throw Error("--frames: needs --sensors rendered (the geometric backend draws no images)");
+      throw InputError("--frames: needs --sensors rendered (the geometric backend draws no images)");
     if (const int status = run_train(*o); status != 0) throw ExitStatus{status};
   });
 }

@@ -83,10 +83,10 @@ void GuiApp::frame(float width, float height, double ui_fps) {
   ImGui::NewFrame();
   const Snapshot& s = snapshot_;
   const Layout l = layout_for(width, height);
-  if (!s.fatal.empty() || s.version == 0) {
+  if (s.fatal || s.version == 0) {
     begin_panel("sar gui", Rect{0, 0, width, height});
-    if (s.fatal.empty()) ImGui::TextUnformatted("starting the simulation...");
-    else ImGui::TextWrapped("error: %s", s.fatal.c_str());
+    if (!s.fatal) ImGui::TextUnformatted("starting the simulation...");
+    else ImGui::TextWrapped("error: %s", s.fatal_message.c_str());
     ImGui::End();
   } else {
     controls_->draw(l.controls, s, ui_);

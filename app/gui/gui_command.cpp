@@ -13,17 +13,17 @@ namespace {
 
 void check(const gui::GuiOptions& o, bool steps_given, bool play_given) {
   const auto mode = gui::parse_mode(o.mode);
-  if (!mode) throw Error("--mode: " + o.mode + " not in {" + gui::mode_ids() + "}");
-  if (!gui::mode_info(*mode).available) throw Error(std::string("--mode: ") + gui::mode_info(*mode).unavailable);
+  if (!mode) throw InputError("--mode: " + o.mode + " not in {" + gui::mode_ids() + "}");
+  if (!gui::mode_info(*mode).available) throw InputError(std::string("--mode: ") + gui::mode_info(*mode).unavailable);
   if (o.headless) {
-    if (o.screenshot.empty()) throw Error("--headless: needs --screenshot F.png");
-    if (play_given) throw Error("--play: only applies to the window (not --headless)");
+    if (o.screenshot.empty()) throw InputError("--headless: needs --screenshot F.png");
+    if (play_given) throw InputError("--play: only applies to the window (not --headless)");
     return;
   }
-  if (steps_given) throw Error("--steps: only applies with --headless");
+  if (steps_given) throw InputError("--steps: only applies with --headless");
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0')
-    throw Error("no display: DISPLAY is not set; use --headless --steps N --screenshot F.png");
+    throw InputError("no display: DISPLAY is not set; use --headless --steps N --screenshot F.png");
 }
 
 }  // namespace
@@ -50,7 +50,7 @@ void add_gui_command(CLI::App& app) {
   cmd->callback([o, steps, play] {
     check(*o, steps->count() > 0, play->count() > 0);
     const Scene scene = load_scene(o->scene);
-    if (!o->screenshot.empty()) ensure_parent_dir(o->screenshot);
+    if (!o->screenshot.empty()) ensure_writable_file(o->screenshot, "--screenshot");
     if (o->headless) gui::run_headless(scene, *o);
     else gui::run_window(scene, *o);
   });

@@ -56,14 +56,12 @@ void run_headless(const cli::Scene& scene, const GuiOptions& o) {
   for (;;) {
     app.refresh();
     const Snapshot& s = app.snapshot();
-    if (!s.fatal.empty()) {
-      if (s.fatal_is_runtime) throw RuntimeFailure(s.fatal);
-      throw Error(s.fatal);
-    }
+    if (s.fatal) std::rethrow_exception(s.fatal);
     if (s.version > 0 && s.applied_commands >= pushed && !s.busy) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (app.snapshot().message.rfind("error: ", 0) == 0) throw Error(app.snapshot().message.substr(7));
+  // A command that failed (a checkpoint that does not load) fails the run, with its own type.
+  if (app.snapshot().error) std::rethrow_exception(app.snapshot().error);
 
   UiTarget target;
   for (int frame = 0; frame < 3; ++frame) {  // ImGui settles its layout over the first frames

@@ -183,7 +183,7 @@ std::string SimRun::save(const std::string& path) {
   const std::string learner = AgentSet::uses_table(mode_) ? "tabular" : "rl";
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
-  cli::ensure_parent_dir(path);
+  cli::ensure_writable_file(path, "save");
   learning::save_checkpoint(path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
                                                               schedule, training_steps_, episode(), *runner_));
   return "saved the " + learner + " learner to " + path + " (" + std::to_string(training_steps_) +

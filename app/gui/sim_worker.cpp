@@ -127,6 +127,7 @@ bool SimWorker::apply(const Command& c) {
         c);
   } catch (const std::exception& e) {
     message_ = std::string("error: ") + e.what();
+    error_ = std::current_exception();
     deferred = false;
   }
   ++applied_;
@@ -136,7 +137,10 @@ bool SimWorker::apply(const Command& c) {
   } else if (keep_going) {
     log(name + (message_.empty() ? "" : " (" + message_ + ")"));
   }
-  if (!message_.empty()) notice_ = message_;
+  if (!message_.empty()) {
+    if (message_.rfind("error: ", 0) != 0) error_ = nullptr;  // a notice replaces the error
+    notice_ = message_;
+  }
   return keep_going;
 }
 
@@ -161,6 +165,7 @@ void SimWorker::step_once() {
     const experiment::StepRecord r = run_->step();
     if (r.physics_reset) {  // a warning and an episode reset, the run goes on (STYLE.md habit 10)
       notice_ = "warning: " + experiment::physics_reset_message(r, run_->physics_resets());
+      error_ = nullptr;
       log(notice_);
     }
   } catch (const std::exception& e) {
@@ -168,6 +173,7 @@ void SimWorker::step_once() {
     single_steps_ = run_remaining_ = 0;
     teleop_.clear();
     notice_ = std::string("error: ") + e.what();
+    error_ = std::current_exception();
     log(notice_);
     dirty_ = true;
     return;
@@ -189,6 +195,7 @@ void SimWorker::step_once() {
       log_after = true;
     }
     notice_ = run_->evaluation_summary();
+    error_ = nullptr;
     log(notice_);
   }
   if (!teleop_log.empty()) log(teleop_log);
@@ -207,7 +214,8 @@ void SimWorker::publish() {
   back_.applied_commands = applied_;
   back_.steps_per_frame = steps_per_frame_;
   back_.message = notice_;
-  back_.fatal.clear();
+  back_.error = error_;
+  back_.fatal = nullptr;
   back_.steps_per_second = steps_per_second_;
   back_.realtime_factor = realtime_factor_;
   out_.publish(back_);
@@ -221,8 +229,8 @@ void SimWorker::run() {
   } catch (const std::exception& e) {
     // Nothing to simulate: report it and wait for the UI to quit.
     Snapshot s;
-    s.fatal = e.what();
-    s.fatal_is_runtime = dynamic_cast<const RuntimeFailure*>(&e) != nullptr;
+    s.fatal = std::current_exception();
+    s.fatal_message = e.what();
     if (verbose_) std::fprintf(stderr, "gui: error: %s\n", e.what());
     s.version = ++version_;
     out_.publish(s);

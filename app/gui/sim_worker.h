@@ -66,6 +66,7 @@ class SimWorker {
   long applied_ = 0;
   std::string message_;       // what the command being applied has to say
   std::string notice_;        // the last such message, shown in the controls
+  std::exception_ptr error_;  // the error behind notice_, when it is one
   std::string pending_log_;  // printed once the step(s) a command asked for are done
   std::uint64_t version_ = 0;
   bool dirty_ = true;

@@ -3,6 +3,7 @@
 /// The UI never touches the simulation; it reads the latest Snapshot (see SnapshotBuffer).
 
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,8 +57,11 @@ struct Snapshot {
   std::string sensors;        ///< "rendered" or "geometric"
   std::uint64_t seed = 1;
   std::string message;        ///< the worker's last notice ("saved ...", "error: ...")
-  std::string fatal;          ///< set when the simulation could not be built at all
-  bool fatal_is_runtime = false;  ///< ... because of the machine (no GL context), not the input
+  /// The error behind message when it is one (InputError, RuntimeFailure, ...), to rethrow.
+  std::exception_ptr error;
+  /// Set when the simulation could not be built at all; fatal_message is its what().
+  std::exception_ptr fatal;
+  std::string fatal_message;
 
   // Counters and rates.
   long step = 0;              ///< steps taken since the start (all modes)

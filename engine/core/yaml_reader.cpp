@@ -132,7 +132,7 @@ YamlValue YamlValue::named(std::string label) const {
   return YamlValue(node_, source_, line_, std::move(label), true);
 }
 
-Error YamlValue::error(const std::string& message) const {
+InputError YamlValue::error(const std::string& message) const {
   return input_error(source_, line_, label_.empty() ? message : label_ + ": " + message);
 }
 
@@ -326,7 +326,7 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-Error yaml_error(const std::string& source_name, const YAML::Exception& e) {
+InputError yaml_error(const std::string& source_name, const YAML::Exception& e) {
   const std::string message = e.msg.empty() ? std::string(e.what()) : e.msg;
   return input_error(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML error: " + message);
 }

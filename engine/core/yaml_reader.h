@@ -58,7 +58,7 @@ class YamlValue {
   /// A copy that calls itself `label` (e.g. "tag 7"); its children read "tag 7: size".
   YamlValue named(std::string label) const;
   /// The located error "<source>:<line>: <label>: <message>".
-  Error error(const std::string& message) const;
+  InputError error(const std::string& message) const;
   /// Throws error(message).
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -120,6 +120,6 @@ YamlValue parse_yaml(const std::string& text, const std::string& source_name);
 /// Reads a whole file; a missing, unreadable or non-regular file throws an Error naming it.
 std::string read_text_file(const std::string& path);
 /// Turns a yaml-cpp exception into a located sar::Error.
-Error yaml_error(const std::string& source_name, const YAML::Exception& e);
+InputError yaml_error(const std::string& source_name, const YAML::Exception& e);
 
 }  // namespace sar

@@ -30,9 +30,9 @@ learning::Checkpoint make_checkpoint(const Config& config, const AgentState& age
 void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& path,
                         const Config& config, AgentState& agent, bool require_same_config) {
   if (ckpt.policy != agent.policy)
-    throw Error(path + ": a checkpoint of a '" + ckpt.policy + "' learner, not '" + agent.policy + "'");
+    throw InputError(path + ": a checkpoint of a '" + ckpt.policy + "' learner, not '" + agent.policy + "'");
   if (require_same_config && ckpt.config_hash != config_hash(config))
-    throw Error(path + ": written with a different config; resume with the config it was trained with");
+    throw InputError(path + ": written with a different config; resume with the config it was trained with");
   if (agent.policy == "tabular") {
     learning::unpack_tabular(ckpt, *agent.table);
   } else {
@@ -41,7 +41,7 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
     try {
       agent.network->replay().restore(ckpt.replay);
     } catch (const Error& e) {
-      throw Error(path + ": " + e.what());
+      throw InputError(path + ": " + e.what());
     }
   }
   if (agent.rng != nullptr && !ckpt.rng_state.empty()) learning::restore_rng(ckpt.rng_state, *agent.rng);

@@ -60,7 +60,7 @@ std::string inconsistency(const Checkpoint& c) {
 
 std::string encode_checkpoint(const Checkpoint& c) {
   if (const std::string why = inconsistency(c); !why.empty())
-    throw Error("cannot save an inconsistent checkpoint: " + why);
+    throw LogicError("cannot save an inconsistent checkpoint: " + why);
   BinaryWriter w;
   w.bytes() += kMagic;
   w.u(kCheckpointVersion, 4);
@@ -222,7 +222,7 @@ void restore_rng(const std::string& state, std::mt19937_64& rng) {
   std::istringstream in(state);
   std::mt19937_64 restored;
   in >> restored;
-  if (in.fail()) throw Error("checkpoint: the rng state is not a std::mt19937_64 state");
+  if (in.fail()) throw InputError("checkpoint: the rng state is not a std::mt19937_64 state");
   rng = restored;
 }
 

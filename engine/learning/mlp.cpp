@@ -36,7 +36,7 @@ std::int64_t Mlp::parameter_count_for(const std::vector<int>& layers) {
 Mlp::Mlp(std::vector<int> layers, std::uint64_t seed) : layers_(std::move(layers)) {
   const std::int64_t count = parameter_count_for(layers_);
   if (count < 0)
-    throw Error("network layer sizes " + describe_layers(layers_) +
+    throw LogicError("network layer sizes " + describe_layers(layers_) +
                 ": need at least an input and an output layer, all sizes positive");
   parameters_.resize(count);
   momentum_ = Eigen::VectorXd::Zero(count);
@@ -118,14 +118,14 @@ double Mlp::error(const Eigen::VectorXd& x, const Eigen::VectorXd& target) {
 
 void Mlp::set_parameters(const Eigen::VectorXd& values) {
   if (values.size() != parameters_.size())
-    throw Error("network " + describe_layers(layers_) + " has " + std::to_string(parameters_.size()) +
+    throw LogicError("network " + describe_layers(layers_) + " has " + std::to_string(parameters_.size()) +
                 " parameters, got " + std::to_string(values.size()));
   parameters_ = values;
 }
 
 void Mlp::set_momentum(const Eigen::VectorXd& values) {
   if (values.size() != momentum_.size())
-    throw Error("network " + describe_layers(layers_) + " has " + std::to_string(momentum_.size()) +
+    throw LogicError("network " + describe_layers(layers_) + " has " + std::to_string(momentum_.size()) +
                 " momentum entries, got " + std::to_string(values.size()));
   momentum_ = values;
 }

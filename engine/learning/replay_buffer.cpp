@@ -57,13 +57,13 @@ void ReplayBuffer::restore(const ReplayState& s) {
   const std::size_t n = s.actions.size();
   const auto width = static_cast<std::size_t>(inputs_);
   if (n > static_cast<std::size_t>(capacity_))
-    throw Error("checkpoint: " + std::to_string(n) + " replay transitions, more than learning.replay_capacity (" +
+    throw InputError("checkpoint: " + std::to_string(n) + " replay transitions, more than learning.replay_capacity (" +
                 std::to_string(capacity_) + ")");
   if (s.states.size() != n * width || s.next_states.size() != n * width || s.rewards.size() != n ||
       s.victims.size() != n)
-    throw Error("checkpoint: the replay buffer's arrays do not hold " + std::to_string(n) +
+    throw InputError("checkpoint: the replay buffer's arrays do not hold " + std::to_string(n) +
                 " transitions of " + std::to_string(inputs_) + " inputs");
-  if (n > 0 && s.cursor >= n) throw Error("checkpoint: replay cursor past the stored transitions");
+  if (n > 0 && s.cursor >= n) throw InputError("checkpoint: replay cursor past the stored transitions");
   std::mt19937_64 rng;
   if (!s.rng_state.empty()) restore_rng(s.rng_state, rng);
   states_ = s.states;

@@ -146,13 +146,13 @@ void Costmap::reset() {
 
 void Costmap::assign(std::string_view cells) {
   if (cells.size() != cells_.size())
-    throw Error("costmap: " + std::to_string(cells.size()) + " cells, this map has " +
+    throw InputError("costmap: " + std::to_string(cells.size()) + " cells, this map has " +
                 std::to_string(cells_.size()) + " (" + std::to_string(width()) + " x " +
                 std::to_string(height()) + ")");
   for (char c : cells) {  // all checked before any changes
     const auto v = static_cast<std::uint8_t>(c);
     if (v != kFree && v != kLethal && v != kUnknown)
-      throw Error("costmap: cell value " + std::to_string(v) + " is not free (0), lethal (254) or unknown (255)");
+      throw InputError("costmap: cell value " + std::to_string(v) + " is not free (0), lethal (254) or unknown (255)");
   }
   std::copy(cells.begin(), cells.end(), reinterpret_cast<char*>(cells_.data()));
 }

@@ -30,9 +30,9 @@ struct GridGeometry {
   /// covers the box (an extent within 1e-9 cells of a whole number is taken as that number).
   static GridGeometry spanning(const Eigen::AlignedBox2d& box, double resolution) {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-      throw Error("grid: resolution must be a positive number, got " + std::to_string(resolution));
+      throw LogicError("grid: resolution must be a positive number, got " + std::to_string(resolution));
     if (box.isEmpty() || !box.min().allFinite() || !box.max().allFinite())
-      throw Error("grid: the box to span is empty or not finite");
+      throw LogicError("grid: the box to span is empty or not finite");
     const Eigen::Vector2d cells = box.sizes() / resolution;
     GridGeometry g;
     g.origin = box.min();

@@ -28,7 +28,7 @@ PathPlanner::PathPlanner(const GridGeometry& geometry, const PlannerParams& para
     : geometry_(geometry), params_(params) {
   if (!(params.robot_radius >= 0.0) || !(params.inflation_margin >= 0.0) ||
       !(params.clearance_distance >= 0.0) || !(params.clearance_cost >= 0.0))
-    throw Error("path planner: radius, margin, clearance distance and cost must be >= 0");
+    throw LogicError("path planner: radius, margin, clearance distance and cost must be >= 0");
   inflated_ = params.robot_radius + params.inflation_margin;
   cap_ = inflated_ + params.clearance_distance;
   const double res = geometry.resolution;
@@ -59,7 +59,7 @@ void PathPlanner::add_obstacle(int x, int y) {
 }
 
 void PathPlanner::remember_obstacles(const Costmap& map) {
-  if (!(map.geometry() == geometry_)) throw Error("path planner: the map is on another grid");
+  if (!(map.geometry() == geometry_)) throw LogicError("path planner: the map is on another grid");
   const std::uint8_t* cells = map.data();
   for (int y = 0; y < geometry_.height; ++y)
     for (int x = 0; x < geometry_.width; ++x)

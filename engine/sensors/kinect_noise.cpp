@@ -28,7 +28,7 @@ void KinectNoise::restore(const std::string& state) {
   std::mt19937_64 rng;
   std::normal_distribution<double> unit;
   in >> rng >> unit;
-  if (in.fail()) throw Error("Kinect noise: not a noise state");
+  if (in.fail()) throw InputError("Kinect noise: not a noise state");
   rng_ = rng;
   unit_ = unit;
 }
@@ -39,7 +39,7 @@ std::string noise_state(const std::optional<KinectNoise>& noise) {
 
 void restore_noise_state(std::optional<KinectNoise>& noise, const std::string& state) {
   if (noise.has_value() != !state.empty())
-    throw Error(noise ? "Kinect noise: kinect.noise is on here, but no noise state was saved"
+    throw InputError(noise ? "Kinect noise: kinect.noise is on here, but no noise state was saved"
                       : "Kinect noise: a noise state was saved, but kinect.noise is off here");
   if (noise) noise->restore(state);
 }

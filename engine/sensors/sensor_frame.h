@@ -44,7 +44,7 @@ class Sensors {
   virtual std::string random_state() const { return {}; }
   /// Continues from random_state(); throws sar::Error when it does not fit this backend.
   virtual void restore_random_state(const std::string& state) {
-    if (!state.empty()) throw Error("sensors: a random state was saved, but this backend has none");
+    if (!state.empty()) throw InputError("sensors: a random state was saved, but this backend has none");
   }
 
   /// Starts a frame from a base at pose. By default it only remembers the pose.

@@ -78,9 +78,9 @@ struct TagDetector::Impl {
 
   Impl(const DetectorConfig& config, const TagDetectorLimits& l) : limits(l) {
     if (config.family != "tag36h11")
-      throw Error("detector: family '" + config.family + "' is not supported (only tag36h11)");
-    if (config.decimate < 1.0) throw Error("detector: decimate must be >= 1");
-    if (config.threads < 1) throw Error("detector: threads must be >= 1");
+      throw LogicError("detector: family '" + config.family + "' is not supported (only tag36h11)");
+    if (config.decimate < 1.0) throw LogicError("detector: decimate must be >= 1");
+    if (config.threads < 1) throw LogicError("detector: threads must be >= 1");
     family = tag36h11_create();
     detector = apriltag_detector_create();
     // The decode table only needs the bits we accept; apriltag supports up to 3.

@@ -259,9 +259,9 @@ void Robot::restore(const RobotState& r) {
   const DriveCommand& c = r.command;
   for (double v : {r.q[0], r.q[1], r.q[2], r.u[0], r.u[1], r.u[2], r.time, c.t0, c.t1, c.v0, c.v1,
                    c.omega0, c.omega1, r.step_size})
-    if (!std::isfinite(v)) throw Error("robot state: a non-finite number");
-  if (!(r.step_size > 0.0)) throw Error("robot state: the integrator step size must be positive");
-  if (r.time < 0.0) throw Error("robot state: negative time");
+    if (!std::isfinite(v)) throw InputError("robot state: a non-finite number");
+  if (!(r.step_size > 0.0)) throw InputError("robot state: the integrator step size must be positive");
+  if (r.time < 0.0) throw InputError("robot state: negative time");
   Impl& m = *impl_;
   SimTK::State s = m.initial;
   s.setTime(r.time);

@@ -250,7 +250,7 @@ World parse(const std::string& text, const std::string& source, double robot_rad
 
 World parse_world(const std::string& yaml_text, const std::string& source_name, double robot_radius) {
   if (!std::isfinite(robot_radius) || robot_radius < 0.0)
-    throw Error("parse_world: robot radius must be finite and >= 0, got " + format_number(robot_radius));
+    throw LogicError("parse_world: robot radius must be finite and >= 0, got " + format_number(robot_radius));
   try {
     return parse(yaml_text, source_name, robot_radius);
   } catch (const YAML::Exception& e) {

@@ -30,7 +30,7 @@ EpisodeSnapshot sample() {
   e.grid.exploring_decrease = 0.5;
   e.grid.sensing_increase = -0.75;
   e.discovered = {4, 0};
-  Observation& o = e.observation;
+  sensors::Observation& o = e.observation;
   o.pose = Pose2{-4.0, -4.0, 0.785};
   o.bumps.left = o.bumps.right = true;
   o.scan.angle_min = -0.5;

@@ -13,7 +13,7 @@ TEST(StateEncoder, PutsEveryInputAtItsDesignIndex) {
   const world::World w = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   const Config config;
   const StateEncoder enc(w, config);
-  Observation o;
+  sensors::Observation o;
   o.pose = Pose2{0.0, 3.0, 0.0};
   o.bumps.right = true;
   o.sectors.assign(11, 2.5);

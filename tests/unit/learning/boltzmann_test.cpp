@@ -119,8 +119,8 @@ TEST(TauSchedule, IsConstantWithoutTrainingStepsOrForARandomWalk) {
 }
 
 TEST(TauSchedule, RejectsANonPositiveOrInvertedRange) {
-  EXPECT_THROW(TauSchedule(0.8, 0.0, 10), Error);
-  EXPECT_THROW(TauSchedule(0.01, 0.8, 10), Error);
+  EXPECT_THROW(TauSchedule(0.8, 0.0, 10), LogicError);
+  EXPECT_THROW(TauSchedule(0.01, 0.8, 10), LogicError);
 }
 
 }  // namespace

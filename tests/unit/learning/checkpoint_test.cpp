@@ -250,16 +250,16 @@ TEST(Checkpoint, LayerSizesThatDoNotMatchTheParameterCountAreRejected) {
 TEST(Checkpoint, AnInconsistentCheckpointIsNotSaved) {
   Checkpoint c = sample();
   c.momentum.pop_back();
-  EXPECT_THROW(encode_checkpoint(c), Error);
+  EXPECT_THROW(encode_checkpoint(c), LogicError);
 }
 
 TEST(Checkpoint, ReplayArraysThatDoNotFitTheNetworkAreRejected) {
   Checkpoint c = sample();
   c.replay.states.pop_back();
-  EXPECT_THROW(encode_checkpoint(c), Error);
+  EXPECT_THROW(encode_checkpoint(c), LogicError);
   c = sample();
   c.replay.cursor = 2;
-  EXPECT_THROW(encode_checkpoint(c), Error);
+  EXPECT_THROW(encode_checkpoint(c), LogicError);
 }
 
 TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {

@@ -156,11 +156,11 @@ TEST(Mlp, ACopyTrainsIndependently) {
 }
 
 TEST(Mlp, RejectsBadLayerSizesAndParameterLengths) {
-  EXPECT_THROW(Mlp({44}, 0), Error);
-  EXPECT_THROW(Mlp({44, 0, 8}, 0), Error);
+  EXPECT_THROW(Mlp({44}, 0), LogicError);
+  EXPECT_THROW(Mlp({44, 0, 8}, 0), LogicError);
   Mlp net({3, 2, 1}, 0);
-  EXPECT_THROW(net.set_parameters(Eigen::VectorXd::Zero(5)), Error);
-  EXPECT_THROW(net.set_momentum(Eigen::VectorXd::Zero(12)), Error);
+  EXPECT_THROW(net.set_parameters(Eigen::VectorXd::Zero(5)), LogicError);
+  EXPECT_THROW(net.set_momentum(Eigen::VectorXd::Zero(12)), LogicError);
 }
 
 }  // namespace

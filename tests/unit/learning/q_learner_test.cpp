@@ -47,7 +47,7 @@ TEST(QLearner, BuildsInputsHiddenOutputsFromTheConfig) {
   EXPECT_EQ(learner.network().layers(), (std::vector<int>{20, 30, 10, 5}));
   EXPECT_EQ(learner.motion_actions(), 4);
   EXPECT_EQ(learner.victim_index(), 4);
-  EXPECT_THROW(QLearner(LearningConfig{}, 1, 44, 1), Error);
+  EXPECT_THROW(QLearner(LearningConfig{}, 1, 44, 1), LogicError);
 }
 
 TEST(QLearner, ChosenOutputTargetIsEquationTwoOnAHandWorkedExample) {

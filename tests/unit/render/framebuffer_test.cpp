@@ -48,8 +48,8 @@ TEST(Framebuffer, ClearedDepthReadsAsNoReturn) {
 
 TEST(Framebuffer, RejectsAbsurdSizes) {
   test::gl_scene();
-  EXPECT_THROW(Framebuffer(0, 10), Error);
-  EXPECT_THROW(Framebuffer(10, 100000), Error);
+  EXPECT_THROW(Framebuffer(0, 10), LogicError);
+  EXPECT_THROW(Framebuffer(10, 100000), LogicError);
 }
 
 }  // namespace

@@ -200,15 +200,15 @@ TEST(LinePlot, MalformedInputIsAnErrorNamingTheSeries) {
   try {
     render_line_plot(unit_spec(), {bad});
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const LogicError& e) {  // the figures are built by sar itself: a bad spec is a bug
     EXPECT_NE(std::string(e.what()).find("RL after 500 steps"), std::string::npos) << e.what();
   }
   PlotSpec tiny = unit_spec();
   tiny.width = 10;
-  EXPECT_THROW(render_line_plot(tiny, {}), Error);
+  EXPECT_THROW(render_line_plot(tiny, {}), LogicError);
   PlotSpec inverted = unit_spec();
   inverted.y_min = 2;
-  EXPECT_THROW(render_line_plot(inverted, {}), Error);
+  EXPECT_THROW(render_line_plot(inverted, {}), LogicError);
 }
 
 TEST(LinePlot, ASmallFigureWithAWideLegendStillRenders) {

@@ -208,7 +208,7 @@ TEST(TagDetector, DecimationOneFindsTheSameTag) {
 TEST(TagDetector, OtherFamiliesAreRejected) {
   DetectorConfig config;
   config.family = "tag25h9";
-  EXPECT_THROW(TagDetector{config}, Error);
+  EXPECT_THROW(TagDetector{config}, LogicError);
 }
 
 TEST(TagDetector, PairsInViewNeedBothTagsOfAPair) {
