@@ -39,6 +39,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 set(SAR_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(engine)
+add_subdirectory(image)
 add_subdirectory(render)
 add_subdirectory(app)
 

@@ -20,9 +20,9 @@ void turbo(double t, std::uint8_t rgb[3]) {
     rgb[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c[i], 0.0, 1.0)));
 }
 
-Image colorize_depth(const std::vector<float>& depth, int width, int height, double near,
-                     double far) {
-  Image img{width, height, 3, std::vector<std::uint8_t>(depth.size() * 3, 0)};
+image::Image colorize_depth(const std::vector<float>& depth, int width, int height,
+                            double near, double far) {
+  image::Image img{width, height, 3, std::vector<std::uint8_t>(depth.size() * 3, 0)};
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (!std::isfinite(depth[i])) continue;  // invalid or too near stays black
     turbo((static_cast<double>(depth[i]) - near) / (far - near), &img.pixels[3 * i]);

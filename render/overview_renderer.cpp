@@ -5,12 +5,12 @@
 
 namespace sar::render {
 
-Image render_overview(const SceneRenderer& scene, const std::optional<Pose2>& robot, int width,
-                      int height) {
+image::Image render_overview(const SceneRenderer& scene, const std::optional<Pose2>& robot,
+                             int width, int height) {
   Framebuffer target(width, height);
   target.begin(kBackground[0], kBackground[1], kBackground[2]);
   scene.draw(overview_camera(scene.world(), width, height), robot);
-  Image img{width, height, 3, {}};
+  image::Image img{width, height, 3, {}};
   target.read_rgb(img.pixels);
   return img;
 }

@@ -4,13 +4,13 @@
 #include <optional>
 
 #include "engine/core/pose2.h"
-#include "render/png_io.h"
+#include "image/image.h"
 #include "render/scene_renderer.h"
 
 namespace sar::render {
 
 /// Renders the overview camera of scene's world into a fresh width x height RGB image.
-Image render_overview(const SceneRenderer& scene, const std::optional<Pose2>& robot, int width,
-                      int height);
+image::Image render_overview(const SceneRenderer& scene, const std::optional<Pose2>& robot,
+                             int width, int height);
 
 }  // namespace sar::render

@@ -3,7 +3,7 @@
 include(GoogleTest)
 
 file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
-list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report)/")
+list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report|image)/")
 file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/unit/render/*_test.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/screenshot/*_test.cpp"
@@ -47,6 +47,27 @@ target_compile_definitions(sar_report_tests PRIVATE SAR_TEST_OUTPUT_DIR="${PROJE
 sar_warnings(sar_report_tests)
 sar_no_ndebug(sar_report_tests)
 gtest_discover_tests(sar_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS report)
+
+# PNG I/O (image/) needs no GL either.
+file(GLOB SAR_IMAGE_TEST_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/unit/image/*_test.cpp")
+add_executable(sar_image_tests ${SAR_IMAGE_TEST_SOURCES})
+target_link_libraries(sar_image_tests PRIVATE sar::image sar::engine GTest::gtest_main)
+target_compile_definitions(sar_image_tests PRIVATE
+                           SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
+sar_warnings(sar_image_tests)
+sar_forbid_graphics_headers(sar_image_tests)
+gtest_discover_tests(sar_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS image)
+
+# "No GL" holds for the linked binaries too, not only for their headers: a GL library that comes in
+# through a link dependency (as sar_render once brought it into sar_report) fails these.
+set(SAR_LINKS_NO_GL "${CMAKE_CURRENT_SOURCE_DIR}/build/links_no_gl.sh")
+add_test(NAME Build.ReportTestsLinkNoGl COMMAND ${SAR_LINKS_NO_GL} $<TARGET_FILE:sar_report_tests>)
+add_test(NAME Build.ImageTestsLinkNoGl COMMAND ${SAR_LINKS_NO_GL} $<TARGET_FILE:sar_image_tests>)
+# The check itself: on `sar`, which does link GL, it must fail and name the library.
+add_test(NAME Build.LinksNoGlCheckFires COMMAND ${SAR_LINKS_NO_GL} $<TARGET_FILE:sar>)
+set_tests_properties(Build.LinksNoGlCheckFires PROPERTIES
+                     PASS_REGULAR_EXPRESSION "error: .* links GL")
 
 # The layering guard itself: a file that includes a GL header must not compile with engine's flags.
 add_test(NAME Build.EngineRefusesGraphicsHeaders

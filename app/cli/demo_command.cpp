@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/render_session.h"
+#include "image/png_io.h"
 #include "render/depth_colormap.h"
 
 namespace sar::cli {
@@ -38,10 +39,10 @@ void run_demo(const DemoOptions& o) {
     char stem[64];
     std::snprintf(stem, sizeof stem, "%s/%03d", dir.c_str(), i);
     const sensors::RgbdFrame& f = session.kinect(pose);
-    render::write_png(std::string(stem) + "_rgb.png", render::Image{f.width, f.height, 3, f.rgb});
-    render::write_png(std::string(stem) + "_depth.png",
+    image::write_png(std::string(stem) + "_rgb.png", image::Image{f.width, f.height, 3, f.rgb});
+    image::write_png(std::string(stem) + "_depth.png",
                       render::colorize_depth(f.depth, f.width, f.height, cam.depth_min, cam.depth_max));
-    render::write_png(std::string(stem) + "_overview.png", session.overview(pose, 800, 600));
+    image::write_png(std::string(stem) + "_overview.png", session.overview(pose, 800, 600));
     ++written;
   }
   std::cerr << "wrote " << 3 * written << " PNG frames under " << dir << "/\n";

@@ -37,7 +37,7 @@
 #include "engine/core/error.h"
 #include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/run_statistics.h"
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 extern char** environ;
 
@@ -97,7 +97,7 @@ void run_one(const RunOptions& o) {
                             {"coverage_curve", r.coverage_curve},
                             {"victims_curve", r.victims_curve},
                             {"trail", trail}};
-  if (!o.costmap.empty()) render::write_png(o.costmap, report::costmap_image(r.costmap, r.trail, 2));
+  if (!o.costmap.empty()) image::write_png(o.costmap, report::costmap_image(r.costmap, r.trail, 2));
   write_file_atomic(o.out, j.dump() + "\n");
 }
 
@@ -340,7 +340,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
       return l->j.at("coverage").get<double>() < r->j.at("coverage").get<double>();
     });
     const Loaded* typical = order[(order.size() - 1) / 2];
-    render::write_png(o.out + "/costmap_" + arm.name + ".png", render::read_png_rgba(typical->job->costmap));
+    image::write_png(o.out + "/costmap_" + arm.name + ".png", image::read_png_rgba(typical->job->costmap));
   }
   write_text(o.out + "/summary.csv", summary.str());
 

@@ -6,6 +6,7 @@
 #include "app/cli/common.h"
 #include "app/cli/render_session.h"
 #include "engine/core/error.h"
+#include "image/png_io.h"
 #include "render/depth_colormap.h"
 
 namespace sar::cli {
@@ -32,16 +33,16 @@ void run_render(const RenderOptions& o) {
   RenderSession session(scene, kinect_view ? o.width : 0, kinect_view ? o.height : 0);
   if (o.view == "overview") {
     const int w = o.width > 0 ? o.width : 1024, h = o.height > 0 ? o.height : 768;
-    render::write_png(o.out, session.overview(pose, w, h));
+    image::write_png(o.out, session.overview(pose, w, h));
   } else {
     const sensors::RgbdFrame& f = session.kinect(pose);
     if (o.view == "rgb") {
-      render::write_png(o.out, render::Image{f.width, f.height, 3, f.rgb});
+      image::write_png(o.out, image::Image{f.width, f.height, 3, f.rgb});
     } else if (o.raw) {
-      render::write_png16(o.out, f.width, f.height, render::depth_to_millimetres(f.depth));
+      image::write_png16(o.out, f.width, f.height, render::depth_to_millimetres(f.depth));
     } else {
       const auto& c = session.camera();
-      render::write_png(o.out,
+      image::write_png(o.out,
                         render::colorize_depth(f.depth, f.width, f.height, c.depth_min, c.depth_max));
     }
   }

@@ -15,7 +15,7 @@ const sensors::RgbdFrame& RenderSession::kinect(const Pose2& pose) {
   return frame_;
 }
 
-render::Image RenderSession::overview(const std::optional<Pose2>& robot, int width, int height) {
+image::Image RenderSession::overview(const std::optional<Pose2>& robot, int width, int height) {
   return render::render_overview(scene_, robot, width, height);
 }
 

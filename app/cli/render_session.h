@@ -7,9 +7,9 @@
 #include "app/cli/common.h"
 #include "engine/sensors/camera_model.h"
 #include "engine/sensors/rgbd_source.h"
+#include "image/image.h"
 #include "render/egl_context.h"
 #include "render/kinect_renderer.h"
-#include "render/png_io.h"
 #include "render/scene_renderer.h"
 
 namespace sar::cli {
@@ -23,7 +23,7 @@ class RenderSession {
   /// The Kinect frame of a robot at pose.
   const sensors::RgbdFrame& kinect(const Pose2& pose);
   /// A third-person view of the world, with the robot drawn at `robot` when given.
-  render::Image overview(const std::optional<Pose2>& robot, int width, int height);
+  image::Image overview(const std::optional<Pose2>& robot, int width, int height);
   /// The Kinect renderer, as the rendered sensor backend's frame source.
   render::KinectRenderer& kinect_source() { return kinect_; }
   /// The Kinect model in use.

@@ -16,8 +16,8 @@
 #include "engine/core/error.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
+#include "image/png_io.h"
 #include "render/depth_colormap.h"
-#include "render/png_io.h"
 
 namespace sar::cli {
 namespace {
@@ -41,8 +41,8 @@ void save_frames(const std::string& dir, long step, const SensorStack& stack) {
   const sensors::CameraModel* cam = stack.camera();
   char stem[64];
   std::snprintf(stem, sizeof stem, "/step_%06ld", step);
-  render::write_png(dir + stem + "_rgb.png", render::Image{f->width, f->height, 3, f->rgb});
-  render::write_png(dir + stem + "_depth.png",
+  image::write_png(dir + stem + "_rgb.png", image::Image{f->width, f->height, 3, f->rgb});
+  image::write_png(dir + stem + "_depth.png",
                     render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
 }
 

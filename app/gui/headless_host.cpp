@@ -14,6 +14,7 @@
 #include "app/gui/sim_worker.h"
 #include "app/gui/ui_target.h"
 #include "engine/core/error.h"
+#include "image/png_io.h"
 #include "engine/learning/checkpoint.h"
 #include "render/egl_context.h"
 
@@ -75,7 +76,7 @@ void run_headless(const cli::Scene& scene, const GuiOptions& o) {
     app.frame(io.DisplaySize.x, io.DisplaySize.y, -1.0);
     target.render(o.width, o.height);
   }
-  render::write_png(o.screenshot, target.read_rgb());
+  image::write_png(o.screenshot, target.read_rgb());
   worker.stop();
   std::fprintf(stderr, "wrote %s (%dx%d) after %ld steps (%s sensors, seed %llu)\n", o.screenshot.c_str(), o.width,
                o.height, app.snapshot().step, app.snapshot().sensors.c_str(),

@@ -18,7 +18,7 @@ KinectPanel::KinectPanel(const render::SceneRenderer& scene, const UiContext& ui
 
 void KinectPanel::upload(const sensors::RgbdFrame& f, double depth_min, double depth_max) {
   rgb_.upload(f.width, f.height, 3, f.rgb.data());
-  const render::Image d = render::colorize_depth(f.depth, f.width, f.height, depth_min, depth_max);
+  const image::Image d = render::colorize_depth(f.depth, f.width, f.height, depth_min, depth_max);
   depth_.upload(d.width, d.height, 3, d.pixels.data());
   have_ = true;
 }

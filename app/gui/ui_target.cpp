@@ -17,8 +17,8 @@ void UiTarget::present(int window_width, int window_height) const {
   if (target_) target_->blit_to_default(window_width, window_height);
 }
 
-render::Image UiTarget::read_rgb() const {
-  render::Image img{target_->width(), target_->height(), 3, {}};
+image::Image UiTarget::read_rgb() const {
+  image::Image img{target_->width(), target_->height(), 3, {}};
   target_->read_rgb(img.pixels);
   return img;
 }

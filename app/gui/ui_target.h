@@ -4,8 +4,8 @@
 
 #include <memory>
 
+#include "image/image.h"
 #include "render/color_target.h"
-#include "render/png_io.h"
 
 namespace sar::gui {
 
@@ -17,7 +17,7 @@ class UiTarget {
   /// Shows the target in the current window's default framebuffer.
   void present(int window_width, int window_height) const;
   /// The target's pixels as RGB, top row first.
-  render::Image read_rgb() const;
+  image::Image read_rgb() const;
 
  private:
   std::unique_ptr<render::ColorTarget> target_;

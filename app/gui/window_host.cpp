@@ -20,6 +20,7 @@
 #include "app/gui/sim_worker.h"
 #include "app/gui/ui_target.h"
 #include "engine/core/error.h"
+#include "image/png_io.h"
 
 namespace sar::gui {
 namespace {
@@ -156,7 +157,7 @@ void run_window(const cli::Scene& scene, const GuiOptions& o) {
       if (app.take_screenshot_request()) {
         const std::string path = screenshot_path(o, app.snapshot().step);
         try {
-          render::write_png(path, target.read_rgb());
+          image::write_png(path, target.read_rgb());
           std::fprintf(stderr, "gui: screenshot %s (%dx%d) at step %ld\n", path.c_str(), fb_w, fb_h,
                        app.snapshot().step);
         } catch (const std::exception& e) {

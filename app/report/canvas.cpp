@@ -137,8 +137,8 @@ void Canvas::stroke_polyline(std::span<const Point> points, double width, Rgb co
   }
 }
 
-render::Image Canvas::resolve() const {
-  render::Image image{width_, height_, 3, {}};
+image::Image Canvas::resolve() const {
+  image::Image image{width_, height_, 3, {}};
   image.pixels.resize(static_cast<std::size_t>(width_) * height_ * 3);
   const int s = supersample_;
   const std::size_t row_stride = static_cast<std::size_t>(width_) * s * 3;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/report/rgb.h"
-#include "render/png_io.h"
+#include "image/image.h"
 
 namespace sar::report {
 
@@ -42,7 +42,7 @@ class Canvas {
   void blend_sample(int sx, int sy, Rgb color, double alpha);
 
   /// The output image (3 channels): each pixel the mean of its samples.
-  render::Image resolve() const;
+  image::Image resolve() const;
 
  private:
   void fill_disc(Point centre, double radius, Rgb color);

@@ -8,7 +8,7 @@ namespace sar::report {
 namespace {
 
 struct Canvas {
-  render::Image& img;
+  image::Image& img;
   void put(int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
     std::uint8_t* p = &img.pixels[(static_cast<std::size_t>(y) * img.width + x) * 3];
@@ -36,10 +36,10 @@ struct Canvas {
 
 }  // namespace
 
-render::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail, int scale) {
+image::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail, int scale) {
   scale = std::max(1, scale);
   const int w = map.width(), h = map.height();
-  render::Image img{w * scale, h * scale, 3, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * scale * scale * 3)};
+  image::Image img{w * scale, h * scale, 3, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * scale * scale * 3)};
   Canvas c{img};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {

@@ -6,12 +6,12 @@
 
 #include "engine/core/pose2.h"
 #include "engine/mapping/costmap.h"
-#include "render/png_io.h"
+#include "image/image.h"
 
 namespace sar::report {
 
 /// An RGB image of map, `scale` pixels per cell, with the trail (a polyline through the poses,
 /// start marked green, end red) drawn over it.
-render::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail, int scale = 2);
+image::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail, int scale = 2);
 
 }  // namespace sar::report

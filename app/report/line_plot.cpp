@@ -10,6 +10,7 @@
 
 #include "app/report/canvas.h"
 #include "engine/core/error.h"
+#include "image/png_io.h"
 
 namespace sar::report {
 namespace {
@@ -358,7 +359,7 @@ PlotLayout line_plot_layout(const PlotSpec& spec, const std::vector<Series>& ser
   return compute_layout(spec, series, Font(spec.font_path));
 }
 
-render::Image render_line_plot(const PlotSpec& spec, const std::vector<Series>& series) {
+image::Image render_line_plot(const PlotSpec& spec, const std::vector<Series>& series) {
   validate(spec, series);
   const Font font(spec.font_path);
   const PlotLayout layout = compute_layout(spec, series, font);
@@ -371,7 +372,7 @@ render::Image render_line_plot(const PlotSpec& spec, const std::vector<Series>& 
 
 void write_line_plot_png(const std::string& path, const PlotSpec& spec,
                          const std::vector<Series>& series) {
-  render::write_png(path, render_line_plot(spec, series));
+  image::write_png(path, render_line_plot(spec, series));
 }
 
 }  // namespace sar::report

@@ -9,7 +9,7 @@
 #include "app/report/axis_ticks.h"
 #include "app/report/font.h"
 #include "app/report/rgb.h"
-#include "render/png_io.h"
+#include "image/image.h"
 
 namespace sar::report {
 
@@ -66,7 +66,7 @@ struct PlotLayout {
 PlotLayout line_plot_layout(const PlotSpec& spec, const std::vector<Series>& series);
 /// Renders the figure as an RGB Image of spec.width x spec.height; throws sar::Error for
 /// malformed input (mismatched lengths, a size out of range) and RuntimeFailure without the font.
-render::Image render_line_plot(const PlotSpec& spec, const std::vector<Series>& series);
+image::Image render_line_plot(const PlotSpec& spec, const std::vector<Series>& series);
 /// Renders the figure and writes it as a PNG atomically (temp + rename); throws sar::Error.
 void write_line_plot_png(const std::string& path, const PlotSpec& spec,
                          const std::vector<Series>& series);

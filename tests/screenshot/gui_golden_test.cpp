@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/png_io.h"
+#include "image/png_io.h"
 #include "tests/support/golden.h"
 
 namespace sar::test {
@@ -24,19 +24,19 @@ const std::string kBase = "gui --headless --sensors geometric --seed 1 --tau-dec
 const std::string kRun = kBase + " --steps 150";
 
 /// Runs sar gui headless with extra arguments into test-output/<name>.png; returns the image.
-render::Image headless_panel(const std::string& args, const std::string& name, int* status) {
+image::Image headless_panel(const std::string& args, const std::string& name, int* status) {
   const std::string out = test_output_dir() + "/" + name + ".png";
   std::remove(out.c_str());
   const std::string cmd = std::string(SAR_BINARY) + " " + args + " --screenshot " + out + " 2>/dev/null";
   const int st = std::system(cmd.c_str());
   *status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   if (*status != 0) return {};
-  return render::read_png_rgba(out);
+  return image::read_png_rgba(out);
 }
 
 TEST(GuiHeadless, PanelMatchesGolden) {
   int status = -1;
-  const render::Image img = headless_panel(kRun, "gui_headless.run", &status);
+  const image::Image img = headless_panel(kRun, "gui_headless.run", &status);
   ASSERT_EQ(status, 0);
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 800);
@@ -45,8 +45,8 @@ TEST(GuiHeadless, PanelMatchesGolden) {
 
 TEST(GuiHeadless, SameRunGivesIdenticalPixels) {
   int a_status = -1, b_status = -1;
-  const render::Image a = headless_panel(kBase + " --steps 20", "gui_headless.a", &a_status);
-  const render::Image b = headless_panel(kBase + " --steps 20", "gui_headless.b", &b_status);
+  const image::Image a = headless_panel(kBase + " --steps 20", "gui_headless.a", &a_status);
+  const image::Image b = headless_panel(kBase + " --steps 20", "gui_headless.b", &b_status);
   ASSERT_EQ(a_status, 0);
   ASSERT_EQ(b_status, 0);
   const ImageDiff d = compare_images(a, b, 0);
@@ -58,9 +58,9 @@ TEST(GuiHeadless, OneStepLessFailsTheGolden) {
   // The golden is sensitive to the run: the state one step earlier is a different picture.
   if (std::getenv("SAR_UPDATE_GOLDEN") != nullptr) GTEST_SKIP() << "rewriting goldens";
   int status = -1;
-  const render::Image img = headless_panel(kBase + " --steps 149", "gui_headless.149", &status);
+  const image::Image img = headless_panel(kBase + " --steps 149", "gui_headless.149", &status);
   ASSERT_EQ(status, 0);
-  const render::Image golden = render::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/gui_headless.png");
+  const image::Image golden = image::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/gui_headless.png");
   const ImageDiff d = compare_images(img, golden, GoldenTolerance{}.channel);
   ASSERT_TRUE(d.same_size);
   EXPECT_GT(d.fraction, GoldenTolerance{}.max_fraction) << d.differing << " pixels differ";
@@ -70,7 +70,7 @@ TEST(GuiHeadless, RenderedSensorsShowTheSensorFrame) {
   // The default backend: the worker thread renders the Kinect in its own EGL context while the
   // UI draws in another; a smaller UI still lays out.
   int status = -1;
-  const render::Image img =
+  const image::Image img =
       headless_panel("gui --headless --sensors rendered --seed 1 --steps 3 --width 960 --height 600",
                      "gui_headless.rendered", &status);
   ASSERT_EQ(status, 0);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "image/png_io.h"
 #include "render/depth_colormap.h"
 #include "render/kinect_renderer.h"
 #include "render/scene_renderer.h"
@@ -45,7 +46,7 @@ TEST_P(RenderGolden, KinectDepthMatchesGolden) {
   GlScene& g = gl_scene();
   sensors::RgbdFrame f;
   g.kinect->capture(GetParam().pose, f);
-  const render::Image img = render::colorize_depth(f.depth, f.width, f.height, g.camera.depth_min,
+  const image::Image img = render::colorize_depth(f.depth, f.width, f.height, g.camera.depth_min,
                                                    g.camera.depth_max);
   EXPECT_TRUE(matches_golden(img, "depth_" + GetParam().name));
 }
@@ -65,9 +66,9 @@ ImageDiff diff_against_golden(const world::World& world, const sensors::CameraMo
   render::KinectRenderer kinect(scene, cam);
   sensors::RgbdFrame f;
   kinect.capture(at.pose, f);
-  const render::Image actual{f.width, f.height, 3, f.rgb};
-  const render::Image golden =
-      render::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/rgb_" + at.name + ".png");
+  const image::Image actual{f.width, f.height, 3, f.rgb};
+  const image::Image golden =
+      image::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/rgb_" + at.name + ".png");
   return compare_images(actual, golden, kKinectRgbTolerance.channel);
 }
 

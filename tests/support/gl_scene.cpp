@@ -24,13 +24,13 @@ GlScene& gl_scene() {
   return *s;
 }
 
-render::Image GlScene::rgb(const Pose2& pose) {
+image::Image GlScene::rgb(const Pose2& pose) {
   sensors::RgbdFrame f;
   kinect->capture(pose, f);
-  return render::Image{f.width, f.height, 3, f.rgb};
+  return image::Image{f.width, f.height, 3, f.rgb};
 }
 
-render::Image GlScene::overview(const Pose2& pose, int width, int height) {
+image::Image GlScene::overview(const Pose2& pose, int width, int height) {
   return render::render_overview(*scene, pose, width, height);
 }
 

@@ -6,9 +6,9 @@
 #include "engine/config/config.h"
 #include "engine/sensors/camera_model.h"
 #include "engine/world/world.h"
+#include "image/image.h"
 #include "render/egl_context.h"
 #include "render/kinect_renderer.h"
-#include "render/png_io.h"
 #include "render/scene_renderer.h"
 
 namespace sar::test {
@@ -23,9 +23,9 @@ struct GlScene {
   std::unique_ptr<render::KinectRenderer> kinect;
 
   /// RGB of the Kinect at pose, as an Image.
-  render::Image rgb(const Pose2& pose);
+  image::Image rgb(const Pose2& pose);
   /// Overview image with the robot at pose.
-  render::Image overview(const Pose2& pose, int width = 800, int height = 600);
+  image::Image overview(const Pose2& pose, int width = 800, int height = 600);
 };
 
 /// The process-wide scene (created on first use, on the calling thread).

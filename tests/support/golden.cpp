@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "image/png_io.h"
+
 namespace sar::test {
 namespace {
 
@@ -13,9 +15,9 @@ bool update_requested() {
   return v != nullptr && std::string(v) == "1";
 }
 
-render::Image to_rgba(const render::Image& img) {
+image::Image to_rgba(const image::Image& img) {
   if (img.channels == 4) return img;
-  render::Image out{img.width, img.height, 4,
+  image::Image out{img.width, img.height, 4,
                     std::vector<std::uint8_t>(static_cast<std::size_t>(img.width) * img.height * 4, 255)};
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
@@ -25,7 +27,7 @@ render::Image to_rgba(const render::Image& img) {
   return out;
 }
 
-int pixel_delta(const render::Image& a, const render::Image& b, int x, int y) {
+int pixel_delta(const image::Image& a, const image::Image& b, int x, int y) {
   int d = 0;
   for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int{a.at(x, y, c)} - int{b.at(x, y, c)}));
   return d;
@@ -39,10 +41,10 @@ std::string test_output_dir() {
   return dir;
 }
 
-ImageDiff compare_images(const render::Image& a0, const render::Image& b0, int tolerance) {
+ImageDiff compare_images(const image::Image& a0, const image::Image& b0, int tolerance) {
   ImageDiff d;
   if (a0.width != b0.width || a0.height != b0.height) return d;
-  const render::Image a = to_rgba(a0), b = to_rgba(b0);
+  const image::Image a = to_rgba(a0), b = to_rgba(b0);
   d.same_size = true;
   d.max_delta = 0;
   for (int y = 0; y < a.height; ++y)
@@ -55,9 +57,9 @@ ImageDiff compare_images(const render::Image& a0, const render::Image& b0, int t
   return d;
 }
 
-render::Image diff_image(const render::Image& a0, const render::Image& b0, int tolerance) {
-  const render::Image a = to_rgba(a0), b = to_rgba(b0);
-  render::Image out{a.width, a.height, 3,
+image::Image diff_image(const image::Image& a0, const image::Image& b0, int tolerance) {
+  const image::Image a = to_rgba(a0), b = to_rgba(b0);
+  image::Image out{a.width, a.height, 3,
                     std::vector<std::uint8_t>(static_cast<std::size_t>(a.width) * a.height * 3)};
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
@@ -73,30 +75,30 @@ render::Image diff_image(const render::Image& a0, const render::Image& b0, int t
   return out;
 }
 
-::testing::AssertionResult matches_golden(const render::Image& actual, const std::string& name,
+::testing::AssertionResult matches_golden(const image::Image& actual, const std::string& name,
                                           GoldenTolerance tol) {
   const std::string golden = std::string(SAR_GOLDEN_DIR) + "/" + name + ".png";
   if (update_requested()) {
-    render::write_png(golden, actual);
+    image::write_png(golden, actual);
     return ::testing::AssertionSuccess() << "rewrote " << golden;
   }
   if (!std::filesystem::exists(golden))
     return ::testing::AssertionFailure()
            << golden << " is missing; run the test with SAR_UPDATE_GOLDEN=1 to create it";
-  const render::Image expected = render::read_png_rgba(golden);
+  const image::Image expected = image::read_png_rgba(golden);
   const ImageDiff d = compare_images(actual, expected, tol.channel);
   if (d.same_size && d.fraction <= tol.max_fraction)
     return ::testing::AssertionSuccess() << d.differing << " pixels differ";
   const std::string dir = test_output_dir();
   const std::string actual_path = dir + "/" + name + ".actual.png";
   const std::string diff_path = dir + "/" + name + ".diff.png";
-  render::write_png(actual_path, actual);
+  image::write_png(actual_path, actual);
   std::ostringstream msg;
   if (!d.same_size) {
     msg << name << ": size " << actual.width << "x" << actual.height << " != golden "
         << expected.width << "x" << expected.height;
   } else {
-    render::write_png(diff_path, diff_image(actual, expected, tol.channel));
+    image::write_png(diff_path, diff_image(actual, expected, tol.channel));
     msg << name << ": " << d.differing << " pixels (" << 100.0 * d.fraction << " %) differ by more than "
         << tol.channel << " (max " << d.max_delta << "); allowed " << 100.0 * tol.max_fraction
         << " %; see " << diff_path;

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/png_io.h"
+#include "image/image.h"
 
 namespace sar::test {
 
@@ -19,10 +19,10 @@ struct ImageDiff {
 
 /// Compares RGB(A) images channel by channel (alpha ignored); a pixel differs when any channel
 /// differs by more than `tolerance`.
-ImageDiff compare_images(const render::Image& a, const render::Image& b, int tolerance);
+ImageDiff compare_images(const image::Image& a, const image::Image& b, int tolerance);
 
 /// A red-on-grey image marking the differing pixels of a against b.
-render::Image diff_image(const render::Image& a, const render::Image& b, int tolerance);
+image::Image diff_image(const image::Image& a, const image::Image& b, int tolerance);
 
 /// Golden thresholds (DESIGN.md §9): fail when more than 0.5 % of pixels differ by more than 16.
 struct GoldenTolerance {
@@ -33,7 +33,7 @@ struct GoldenTolerance {
 /// Checks `actual` against tests/golden/<name>.png. On failure writes <name>.actual.png and
 /// <name>.diff.png under the build's test-output/ directory. With SAR_UPDATE_GOLDEN=1 it rewrites
 /// the golden instead and passes.
-::testing::AssertionResult matches_golden(const render::Image& actual, const std::string& name,
+::testing::AssertionResult matches_golden(const image::Image& actual, const std::string& name,
                                           GoldenTolerance tolerance = {});
 
 /// Where failing tests leave their images (created on demand).

@@ -11,7 +11,7 @@ constexpr Rgb kBlack{0, 0, 0};
 TEST(Canvas, APixelAlignedRectangleIsExact) {
   Canvas canvas(10, 10, 3, kWhite);
   canvas.fill_rect(2, 3, 5, 4, kBlack);
-  const render::Image image = canvas.resolve();
+  const image::Image image = canvas.resolve();
   EXPECT_EQ(image.at(2, 3, 0), 0);
   EXPECT_EQ(image.at(4, 3, 1), 0);
   EXPECT_EQ(image.at(5, 3, 2), 255);
@@ -22,7 +22,7 @@ TEST(Canvas, APixelAlignedRectangleIsExact) {
 TEST(Canvas, EdgesThroughAPixelAreAntialiased) {
   Canvas canvas(4, 4, 3, kWhite);
   canvas.fill_rect(0, 0, 1 + 1.0 / 3, 4, kBlack);  // a third of column 1
-  const render::Image image = canvas.resolve();
+  const image::Image image = canvas.resolve();
   EXPECT_EQ(image.at(0, 0, 0), 0);
   EXPECT_EQ(image.at(1, 0, 0), 170);
   EXPECT_EQ(image.at(2, 0, 0), 255);
@@ -40,7 +40,7 @@ TEST(Canvas, DrawingStaysInsideTheClip) {
   Canvas canvas(10, 10, 2, kWhite);
   canvas.set_clip(2, 2, 8, 8);
   canvas.fill_rect(0, 0, 10, 10, kBlack);
-  const render::Image image = canvas.resolve();
+  const image::Image image = canvas.resolve();
   EXPECT_EQ(image.at(1, 5, 0), 255);
   EXPECT_EQ(image.at(2, 5, 0), 0);
   EXPECT_EQ(image.at(8, 5, 0), 255);

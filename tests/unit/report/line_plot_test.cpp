@@ -49,7 +49,7 @@ PlotSpec unit_spec() {
   return spec;
 }
 
-Rgb pixel(const render::Image& image, Point p) {
+Rgb pixel(const image::Image& image, Point p) {
   const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
   return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
 }
@@ -78,7 +78,7 @@ std::string output_dir() {
 TEST(LinePlot, RendersAnRgbImageOfTheRequestedSize) {
   const std::vector<Series> series{constant("a", 50, 0.3, 0.2, 0.4, kRed),
                                    constant("b", 50, 0.6, 0.5, 0.7, kBlue)};
-  const render::Image image = render_line_plot(unit_spec(), series);
+  const image::Image image = render_line_plot(unit_spec(), series);
   EXPECT_EQ(image.width, 800);
   EXPECT_EQ(image.height, 500);
   EXPECT_EQ(image.channels, 3);
@@ -91,7 +91,7 @@ TEST(LinePlot, TheMedianLineHasTheSeriesColourWhereTheDataMapsTo) {
   for (double x : rising.x) rising.median.push_back(0.1 + 0.006 * x);
   const std::vector<Series> series{rising};
   const PlotSpec spec = unit_spec();
-  const render::Image image = render_line_plot(spec, series);
+  const image::Image image = render_line_plot(spec, series);
   const PlotLayout layout = line_plot_layout(spec, series);
   for (const double x : {25.0, 50.0, 75.0})
     EXPECT_TRUE(near(pixel(image, layout.to_pixel(x, 0.1 + 0.006 * x)), kRed, 12)) << "x = " << x;
@@ -110,7 +110,7 @@ TEST(LinePlot, DataMapIntoTheAxesWithYUpAndXRight) {
   EXPECT_DOUBLE_EQ(layout.to_pixel(100, 1).x, layout.axes.x1);
   EXPECT_DOUBLE_EQ(layout.to_pixel(100, 1).y, layout.axes.y0);
   // Independently of to_pixel: the red line at 90 % of the range lies a tenth down the axes.
-  const render::Image image = render_line_plot(spec, {high});
+  const image::Image image = render_line_plot(spec, {high});
   const int column = static_cast<int>((layout.axes.x0 + layout.axes.x1) / 2);
   int first_red = -1;
   for (int y = 0; y < image.height && first_red < 0; ++y)
@@ -122,7 +122,7 @@ TEST(LinePlot, DataMapIntoTheAxesWithYUpAndXRight) {
 TEST(LinePlot, TheBandIsShadedBetweenLoAndHiAndNowhereElse) {
   const std::vector<Series> series{constant("arm", 100, 0.5, 0.3, 0.7, kBlue)};
   const PlotSpec spec = unit_spec();
-  const render::Image image = render_line_plot(spec, series);
+  const image::Image image = render_line_plot(spec, series);
   const PlotLayout layout = line_plot_layout(spec, series);
   for (const double x : {13.0, 47.0, 81.0}) {
     for (const double y : {0.35, 0.42, 0.6, 0.66}) {
@@ -139,7 +139,7 @@ TEST(LinePlot, TheLegendHoldsTheLabelsAndColourSwatches) {
   const std::vector<Series> series{constant("RL after 250 steps", 50, 0.6, 0.55, 0.65, kRed),
                                    constant("random walk", 50, 0.8, 0.75, 0.85, kBlue)};
   const PlotSpec spec = unit_spec();
-  const render::Image image = render_line_plot(spec, series);
+  const image::Image image = render_line_plot(spec, series);
   const PlotLayout layout = line_plot_layout(spec, series);
   ASSERT_TRUE(layout.legend.has_value());
   const Rect r = *layout.legend;
@@ -181,7 +181,7 @@ TEST(LinePlot, NonFiniteValuesLeaveGapsAndEmptySeriesAreSkipped) {
   Series all_nan{"nothing", steps(5), std::vector<double>(5, kNaN), {}, {}, kBlue};
   const std::vector<Series> series{gappy, Series{"empty", {}, {}, {}, {}, {}}, all_nan};
   const PlotSpec spec = unit_spec();
-  const render::Image image = render_line_plot(spec, series);
+  const image::Image image = render_line_plot(spec, series);
   const PlotLayout layout = line_plot_layout(spec, series);
   EXPECT_TRUE(near(pixel(image, layout.to_pixel(0.5, 0.5)), kRed, 12));
   EXPECT_TRUE(near(pixel(image, layout.to_pixel(3.5, 0.5)), kRed, 12));
@@ -190,7 +190,7 @@ TEST(LinePlot, NonFiniteValuesLeaveGapsAndEmptySeriesAreSkipped) {
   EXPECT_FALSE(untinted(pixel(image, layout.to_pixel(0.5, 0.45))));
 
   // Nothing finite at all still draws a frame.
-  const render::Image blank = render_line_plot(PlotSpec{}, {all_nan});
+  const image::Image blank = render_line_plot(PlotSpec{}, {all_nan});
   EXPECT_EQ(blank.width, 1000);
 }
 
@@ -216,7 +216,7 @@ TEST(LinePlot, ASmallFigureWithAWideLegendStillRenders) {
   spec.width = 200;
   spec.height = 150;
   spec.legend = LegendPlace::outside_right;
-  const render::Image image = render_line_plot(
+  const image::Image image = render_line_plot(
       spec, {constant("a label far wider than the figure itself", 5, 0.5, 0.4, 0.6, kRed)});
   EXPECT_EQ(image.width, 200);
   EXPECT_EQ(image.height, 150);

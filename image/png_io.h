@@ -5,20 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace sar::render {
+#include "image/image.h"
 
-/// An 8-bit image with 1, 3 or 4 interleaved channels, rows top-down.
-struct Image {
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  std::vector<std::uint8_t> pixels;
-
-  /// Channel c of pixel (x, y).
-  std::uint8_t at(int x, int y, int c) const {
-    return pixels[(static_cast<std::size_t>(y) * width + x) * channels + c];
-  }
-};
+namespace sar::image {
 
 /// Writes an 8-bit PNG (1, 3 or 4 channels) atomically; throws sar::Error on failure.
 void write_png(const std::string& path, const Image& image);
@@ -30,4 +19,4 @@ Image read_png_rgba(const std::string& path);
 /// Reads a 16-bit (or 8-bit) greyscale PNG as 16-bit values; throws sar::Error.
 std::vector<std::uint16_t> read_png16(const std::string& path, int& width, int& height);
 
-}  // namespace sar::render
+}  // namespace sar::image

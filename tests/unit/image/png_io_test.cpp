@@ -1,4 +1,4 @@
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <filesystem>
 #include <fstream>
@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
-#include "tests/support/golden.h"
 
-namespace sar::render {
+namespace sar::image {
 namespace {
 
 std::string temp_path(const std::string& name) {
-  const std::string dir = test::test_output_dir() + "/png_io";
+  const std::string dir = std::string(SAR_TEST_OUTPUT_DIR) + "/png_io";
   std::filesystem::create_directories(dir);
   return dir + "/" + name;
 }
@@ -63,4 +62,4 @@ TEST(PngIo, MismatchedBufferIsRejected) {
 }
 
 }  // namespace
-}  // namespace sar::render
+}  // namespace sar::image

@@ -1,4 +1,4 @@
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <csetjmp>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 
-namespace sar::render {
+namespace sar::image {
 namespace {
 
 /// Writes rows of `bytes_per_row` bytes with the given libpng colour type and bit depth.
@@ -134,4 +134,4 @@ std::vector<std::uint16_t> read_png16(const std::string& path, int& width, int& 
   return out;
 }
 
-}  // namespace sar::render
+}  // namespace sar::image
