@@ -86,6 +86,20 @@ set_tests_properties(Build.SimbodyRefusesNdebug PROPERTIES
 add_test(NAME Build.EngineSourcesNameNoGraphicsHeaders
          COMMAND sh -c "! grep -rnE '#include *[<\"](GL|EGL|GLES[0-9]*|GLFW|KHR|epoxy)/|#include *[<\"](imgui|backends/imgui)' '${PROJECT_SOURCE_DIR}/engine'")
 
+# The module graph (cmake/check_layering.cmake): no #include runs against the allowed dependencies.
+set(SAR_CHECK_LAYERING "${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake")
+add_test(NAME Build.LayeringHolds
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${SAR_CHECK_LAYERING})
+# The check itself, on a fixture tree with one bad include in engine/ and one in app/: it must fail
+# and name exactly those two lines (the allowed includes next to them are not reported).
+add_test(NAME Build.LayeringCheckFires
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/build/layering
+                 -P ${SAR_CHECK_LAYERING})
+set_tests_properties(Build.LayeringCheckFires PROPERTIES PASS_REGULAR_EXPRESSION
+  "^app/gui/panel.cpp:4: app/gui must not include app/cli/z.h \\(app/cli\\)
+engine/world/x.h:4: engine/world must not include engine/experiment/y.h \\(engine/experiment\\)
+CMake Error.*2 include\\(s\\) run")
+
 # The CLI's contract (DESIGN.md §8): bad input is one "error: ..." line and exit status 2.
 set(SAR_EXPECT "${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh")
 set(SAR_CLI_OUT "${PROJECT_BINARY_DIR}/test-output/cli")
