@@ -1,4 +1,4 @@
-#include "render/png_io.h"
+#include "image/png_io.h"
 
 #include <csetjmp>
 #include <cstdio>
@@ -9,13 +9,13 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 
-namespace sar::render {
+namespace sar::image {
 namespace {
 
 /// Writes rows of `bytes_per_row` bytes with the given libpng colour type and bit depth.
 void write_rows(const std::string& path, int width, int height, int color_type, int bit_depth,
                 const std::uint8_t* data, std::size_t bytes_per_row) {
-  if (width < 1 || height < 1) throw Error("cannot write " + path + ": empty image");
+  if (width < 1 || height < 1) throw LogicError("cannot write " + path + ": empty image");
   AtomicFile file(path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -51,7 +51,7 @@ ReadResult read_simple(const std::string& path, png_uint_32 format, int bytes_pe
   png_image img{};
   img.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&img, path.c_str()))
-    throw Error("cannot read " + path + ": " + img.message);
+    throw InputError("cannot read " + path + ": " + img.message);
   img.format = format;
   ReadResult r;
   r.width = static_cast<int>(img.width);
@@ -59,7 +59,7 @@ ReadResult read_simple(const std::string& path, png_uint_32 format, int bytes_pe
   r.bytes.resize(static_cast<std::size_t>(r.width) * r.height * bytes_per_pixel);
   if (!png_image_finish_read(&img, nullptr, r.bytes.data(), 0, nullptr)) {
     png_image_free(&img);
-    throw Error("cannot read " + path + ": " + img.message);
+    throw InputError("cannot read " + path + ": " + img.message);
   }
   return r;
 }
@@ -72,11 +72,11 @@ void write_png(const std::string& path, const Image& image) {
     case 1: type = PNG_COLOR_TYPE_GRAY; break;
     case 3: type = PNG_COLOR_TYPE_RGB; break;
     case 4: type = PNG_COLOR_TYPE_RGBA; break;
-    default: throw Error("cannot write " + path + ": unsupported channel count");
+    default: throw LogicError("cannot write " + path + ": unsupported channel count");
   }
   if (image.pixels.size() !=
       static_cast<std::size_t>(image.width) * image.height * image.channels)
-    throw Error("cannot write " + path + ": pixel buffer does not match the image size");
+    throw LogicError("cannot write " + path + ": pixel buffer does not match the image size");
   write_rows(path, image.width, image.height, type, 8, image.pixels.data(),
              static_cast<std::size_t>(image.width) * image.channels);
 }
@@ -84,7 +84,7 @@ void write_png(const std::string& path, const Image& image) {
 void write_png16(const std::string& path, int width, int height,
                  const std::vector<std::uint16_t>& pixels) {
   if (pixels.size() != static_cast<std::size_t>(width) * height)
-    throw Error("cannot write " + path + ": pixel buffer does not match the image size");
+    throw LogicError("cannot write " + path + ": pixel buffer does not match the image size");
   write_rows(path, width, height, PNG_COLOR_TYPE_GRAY, 16,
              reinterpret_cast<const std::uint8_t*>(pixels.data()),
              static_cast<std::size_t>(width) * 2);
@@ -98,7 +98,7 @@ Image read_png_rgba(const std::string& path) {
 std::vector<std::uint16_t> read_png16(const std::string& path, int& width, int& height) {
   // PNG_FORMAT_LINEAR_Y would apply a gamma conversion; read the raw samples with libpng instead.
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) throw Error("cannot read " + path);
+  if (f == nullptr) throw InputError("cannot read " + path);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(f, std::fclose);
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -110,14 +110,14 @@ std::vector<std::uint16_t> read_png16(const std::string& path, int& width, int& 
   std::vector<std::uint8_t> row;  // declared before setjmp: a longjmp must skip no destructor
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw Error("cannot read " + path + ": not a valid PNG");
+    throw InputError("cannot read " + path + ": not a valid PNG");
   }
   png_init_io(png, f);
   png_read_info(png, info);
   const int depth = png_get_bit_depth(png, info);
   if (png_get_color_type(png, info) != PNG_COLOR_TYPE_GRAY || (depth != 16 && depth != 8)) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw Error("cannot read " + path + ": expected an 8- or 16-bit greyscale PNG");
+    throw InputError("cannot read " + path + ": expected an 8- or 16-bit greyscale PNG");
   }
   width = static_cast<int>(png_get_image_width(png, info));
   height = static_cast<int>(png_get_image_height(png, info));
@@ -134,4 +134,4 @@ std::vector<std::uint16_t> read_png16(const std::string& path, int& width, int& 
   return out;
 }
 
-}  // namespace sar::render
+}  // namespace sar::image
