@@ -1,6 +1,6 @@
-# The `sar` executable: CLI subcommands (app/cli) and the Dear ImGui trainer (app/gui).
-file(GLOB_RECURSE SAR_APP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(FILTER SAR_APP_SOURCES EXCLUDE REGEX "/app/report/")
+# The application: app/report (figures), app/common (what the CLI and the GUI share), app/gui
+# (the Dear ImGui trainer) as libraries, and the `sar` executable (app/main.cpp and the CLI
+# subcommands of app/cli). cmake/check_layering.cmake holds who may include whom.
 
 # sar_report: CPU figures (line plots with quartile bands) written as PNG by sar_image; no GL
 # (its headers are refused and a test checks the binary links none), no window.
@@ -14,12 +14,29 @@ target_link_libraries(sar_report PUBLIC sar::engine sar::image)
 sar_warnings(sar_report)
 sar_forbid_graphics_headers(sar_report)
 
-add_executable(sar ${SAR_APP_SOURCES})
-# Debian's libimgui-dev ships the core and its GLFW / OpenGL3 backends in one static library;
-# the OpenGL3 backend loads libGL.so.1 itself at run time (docs/architecture.md §14).
-target_link_libraries(sar PRIVATE sar::report sar::render sar::image sar::engine
-                                  CLI11::CLI11 nlohmann_json::nlohmann_json
-                                  PkgConfig::IMGUI glfw OpenGL::OpenGL Threads::Threads ${CMAKE_DL_LIBS})
+# sar_app_common: the scene (world + config) a run loads, its sensor stack and the headless
+# render session, and the checks of a run's outputs.
+file(GLOB SAR_APP_COMMON_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp")
+add_library(sar_app_common STATIC ${SAR_APP_COMMON_SOURCES})
+add_library(sar::app_common ALIAS sar_app_common)
+target_link_libraries(sar_app_common PUBLIC sar::render sar::image sar::engine)
+sar_warnings(sar_app_common)
+
+# sar_gui: the trainer — its simulation worker, command queue, snapshots, panels and the two
+# hosts (a GLFW window, a headless EGL framebuffer). Debian's libimgui-dev ships the core and its
+# GLFW / OpenGL3 backends in one static library; the OpenGL3 backend loads libGL.so.1 itself at
+# run time (docs/architecture.md §14).
+file(GLOB SAR_GUI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp")
+add_library(sar_gui STATIC ${SAR_GUI_SOURCES})
+add_library(sar::gui ALIAS sar_gui)
+target_link_libraries(sar_gui PUBLIC sar::app_common PkgConfig::IMGUI glfw OpenGL::OpenGL
+                                     Threads::Threads ${CMAKE_DL_LIBS})
+sar_warnings(sar_gui)
+
+file(GLOB SAR_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+add_executable(sar "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp" ${SAR_CLI_SOURCES})
+target_link_libraries(sar PRIVATE sar::gui sar::report sar::app_common CLI11::CLI11
+                                  nlohmann_json::nlohmann_json)
 sar_warnings(sar)
 # `sar bench` reports the build it measured.
 target_compile_definitions(sar PRIVATE SAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

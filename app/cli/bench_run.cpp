@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/cli/render_session.h"
+#include "app/common/render_session.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/training_run.h"

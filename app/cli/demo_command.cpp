@@ -8,7 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
-#include "app/cli/render_session.h"
+#include "app/common/render_session.h"
 #include "image/png_io.h"
 #include "render/depth_colormap.h"
 

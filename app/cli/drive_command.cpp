@@ -8,7 +8,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/json_output.h"
-#include "app/cli/sensing.h"
+#include "app/cli/common.h"
 #include "engine/sim/robot.h"
 #include "engine/core/error.h"
 #include "engine/experiment/step_sensing.h"

@@ -8,7 +8,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
-#include "app/cli/sensing.h"
+#include "app/cli/common.h"
 #include "engine/core/error.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"

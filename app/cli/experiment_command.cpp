@@ -30,7 +30,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
-#include "app/cli/sensing.h"
+#include "app/cli/common.h"
 #include "app/report/costmap_image.h"
 #include "app/report/line_plot.h"
 #include "engine/core/atomic_file.h"

@@ -4,7 +4,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
-#include "app/cli/render_session.h"
+#include "app/common/render_session.h"
 #include "engine/core/error.h"
 #include "image/png_io.h"
 #include "render/depth_colormap.h"

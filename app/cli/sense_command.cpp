@@ -6,7 +6,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/json_output.h"
-#include "app/cli/sensing.h"
+#include "app/cli/common.h"
 #include "engine/sim/robot.h"
 
 namespace sar::cli {

@@ -31,7 +31,7 @@ void configure_imgui() {
   style.ScrollbarSize = 10.0f;
 }
 
-GuiApp::GuiApp(const cli::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots,
+GuiApp::GuiApp(const app::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots,
                const AppSettings& settings)
     : ui_{scene, sensors::CameraModel::from_config(scene.config.kinect), queue, settings.headless},
       snapshots_(snapshots),

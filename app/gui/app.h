@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/cli/common.h"
+#include "app/common/scene.h"
 #include "app/gui/command_queue.h"
 #include "app/gui/keys.h"
 #include "app/gui/snapshot.h"
@@ -35,7 +35,7 @@ struct AppSettings {
 /// The UI; construct and use on the thread whose GL context is current.
 class GuiApp {
  public:
-  GuiApp(const cli::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots, const AppSettings& settings);
+  GuiApp(const app::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots, const AppSettings& settings);
   ~GuiApp();
   GuiApp(const GuiApp&) = delete;
   GuiApp& operator=(const GuiApp&) = delete;

@@ -3,16 +3,16 @@
 
 #include <string>
 
-#include "app/cli/common.h"
-#include "app/cli/sensing.h"
+#include "app/common/scene.h"
+#include "app/common/sensor_stack.h"
 #include "app/gui/sim_run.h"
 
 namespace sar::gui {
 
 /// Everything `sar gui` was asked for.
 struct GuiOptions {
-  cli::SceneOptions scene;
-  cli::SimOptions sim;
+  app::SceneOptions scene;
+  app::SimOptions sim;
   std::string mode = "train";
   std::string load;
   bool headless = false;
@@ -31,8 +31,8 @@ RunSettings run_settings(const GuiOptions& options);
 int steps_per_frame(const GuiOptions& options);
 
 /// Runs the GUI in a GLFW window until it is closed; throws sar::Error / RuntimeFailure.
-void run_window(const cli::Scene& scene, const GuiOptions& options);
+void run_window(const app::Scene& scene, const GuiOptions& options);
 /// Runs --steps steps, renders the same UI into an EGL framebuffer, writes --screenshot.
-void run_headless(const cli::Scene& scene, const GuiOptions& options);
+void run_headless(const app::Scene& scene, const GuiOptions& options);
 
 }  // namespace sar::gui

@@ -38,7 +38,7 @@ struct ImGuiSession {
 
 }  // namespace
 
-void run_headless(const cli::Scene& scene, const GuiOptions& o) {
+void run_headless(const app::Scene& scene, const GuiOptions& o) {
   if (!o.load.empty()) learning::load_checkpoint(o.load);  // a bad file is an input error, up front
   auto context = render::EglContext::create_headless();
   ImGuiSession imgui;

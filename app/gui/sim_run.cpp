@@ -17,7 +17,7 @@ constexpr std::size_t kMaxTrail = 20000;
 
 }  // namespace
 
-SimRun::SimRun(const cli::Scene& scene, const RunSettings& settings)
+SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
     : scene_(scene), settings_(settings), mode_(settings.mode) {
   if (!mode_info(mode_).available) throw InputError(std::string("--mode: ") + mode_info(mode_).unavailable);
   agents_ = std::make_unique<AgentSet>(scene_.world, scene_.config, settings_.seed);
@@ -33,10 +33,10 @@ SimRun::~SimRun() {
 }
 
 void SimRun::build_runner() {
-  cli::SimOptions o;
+  app::SimOptions o;
   o.sensors = settings_.sensors;
   o.seed = settings_.seed;
-  stack_ = std::make_unique<cli::SensorStack>(scene_, o);
+  stack_ = std::make_unique<app::SensorStack>(scene_, o);
   runner_ = std::make_unique<experiment::EpisodeRunner>(scene_.world, scene_.config, stack_->sensors(),
                                                         policy_, settings_.seed);
   runner_->observe_frames([this](const sensors::SensorFrame& f) {
@@ -183,7 +183,7 @@ std::string SimRun::save(const std::string& path) {
   const std::string learner = AgentSet::uses_table(mode_) ? "tabular" : "rl";
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
-  cli::ensure_writable_file(path, "save");
+  app::ensure_writable_file(path, "save");
   learning::save_checkpoint(path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
                                                               schedule, training_steps_, episode(), *runner_));
   return "saved the " + learner + " learner to " + path + " (" + std::to_string(training_steps_) +

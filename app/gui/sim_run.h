@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/common.h"
-#include "app/cli/sensing.h"
+#include "app/common/scene.h"
+#include "app/common/sensor_stack.h"
 #include "app/gui/agent_set.h"
 #include "app/gui/modes.h"
 #include "app/gui/policy_switch.h"
@@ -33,7 +33,7 @@ struct RunSettings {
 class SimRun {
  public:
   /// Builds sensors (with their GL context when rendered), learners and the first episode.
-  SimRun(const cli::Scene& scene, const RunSettings& settings);
+  SimRun(const app::Scene& scene, const RunSettings& settings);
   ~SimRun();
 
   /// One step in the current mode; in train mode a completed exploration starts a new episode.
@@ -90,12 +90,12 @@ class SimRun {
   /// The run's side of a new episode the runner has started (trail, counters, decision).
   void episode_started();
 
-  const cli::Scene& scene_;
+  const app::Scene& scene_;
   RunSettings settings_;
   Mode mode_;
   std::unique_ptr<AgentSet> agents_;
   PolicySwitch policy_;
-  std::unique_ptr<cli::SensorStack> stack_;
+  std::unique_ptr<app::SensorStack> stack_;
   std::unique_ptr<experiment::EpisodeRunner> runner_;
   std::unique_ptr<experiment::EvaluationEpisode> evaluation_;  ///< in the modes that evaluate
   std::optional<double> tau_override_;

@@ -15,7 +15,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 }  // namespace
 
-SimWorker::SimWorker(const cli::Scene& scene, const RunSettings& settings, bool play, bool verbose,
+SimWorker::SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose,
                      CommandQueue& queue, SnapshotBuffer& out)
     : scene_(scene), settings_(settings), queue_(queue), out_(out), running_(play), verbose_(verbose) {
   thread_ = std::thread([this] { run(); });

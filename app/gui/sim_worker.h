@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "app/cli/common.h"
+#include "app/common/scene.h"
 #include "app/gui/command_queue.h"
 #include "app/gui/sim_run.h"
 #include "app/gui/snapshot_buffer.h"
@@ -28,7 +28,7 @@ class SimWorker {
  public:
   /// Starts the thread; the simulation is built there. `play` starts it running; `verbose`
   /// prints one "gui: <command> -> <state>" line on stderr per command applied.
-  SimWorker(const cli::Scene& scene, const RunSettings& settings, bool play, bool verbose, CommandQueue& queue,
+  SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose, CommandQueue& queue,
             SnapshotBuffer& out);
   /// Asks the thread to quit and joins it.
   ~SimWorker();
@@ -49,7 +49,7 @@ class SimWorker {
   void log(const std::string& what);
   std::string state_text() const;
 
-  const cli::Scene& scene_;
+  const app::Scene& scene_;
   RunSettings settings_;
   CommandQueue& queue_;
   SnapshotBuffer& out_;

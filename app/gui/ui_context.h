@@ -7,7 +7,7 @@
 
 #include <imgui.h>
 
-#include "app/cli/common.h"
+#include "app/common/scene.h"
 #include "app/gui/command_queue.h"
 #include "engine/sensors/camera_model.h"
 
@@ -15,7 +15,7 @@ namespace sar::gui {
 
 /// Shared by the panels of one GUI; lives on the UI thread.
 struct UiContext {
-  const cli::Scene& scene;
+  const app::Scene& scene;
   sensors::CameraModel camera;
   CommandQueue& queue;
   bool headless = false;        ///< no wall-clock numbers, no window

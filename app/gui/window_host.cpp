@@ -117,7 +117,7 @@ std::string screenshot_path(const GuiOptions& o, long step) {
 
 }  // namespace
 
-void run_window(const cli::Scene& scene, const GuiOptions& o) {
+void run_window(const app::Scene& scene, const GuiOptions& o) {
   Window win(o.width, o.height);
   CommandQueue queue;
   SnapshotBuffer snapshots;

@@ -1,8 +1,8 @@
-#include "app/cli/render_session.h"
+#include "app/common/render_session.h"
 
 #include "render/overview_renderer.h"
 
-namespace sar::cli {
+namespace sar::app {
 
 RenderSession::RenderSession(const Scene& scene, int kinect_width, int kinect_height)
     : context_(render::EglContext::create_headless()),
@@ -19,4 +19,4 @@ image::Image RenderSession::overview(const std::optional<Pose2>& robot, int widt
   return render::render_overview(scene_, robot, width, height);
 }
 
-}  // namespace sar::cli
+}  // namespace sar::app

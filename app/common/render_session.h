@@ -1,10 +1,10 @@
 #pragma once
-/// RenderSession: a headless EGL context with the scene uploaded, for CLI subcommands.
+/// RenderSession: a headless EGL context with the scene uploaded, for the CLI and the GUI.
 
 #include <memory>
 #include <optional>
 
-#include "app/cli/common.h"
+#include "app/common/scene.h"
 #include "engine/sensors/camera_model.h"
 #include "engine/sensors/rgbd_source.h"
 #include "image/image.h"
@@ -12,7 +12,7 @@
 #include "render/kinect_renderer.h"
 #include "render/scene_renderer.h"
 
-namespace sar::cli {
+namespace sar::app {
 
 /// Owns the GL context (created first, destroyed last) and the renderers that use it.
 class RenderSession {
@@ -37,4 +37,4 @@ class RenderSession {
   sensors::RgbdFrame frame_;
 };
 
-}  // namespace sar::cli
+}  // namespace sar::app

@@ -1,16 +1,9 @@
-#include "app/cli/sensing.h"
+#include "app/common/sensor_stack.h"
 
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/sensors/rendered_sensors.h"
 
-namespace sar::cli {
-
-void add_sim_options(CLI::App& app, SimOptions& options) {
-  app.add_option("--sensors", options.sensors, "Sensor backend")
-      ->check(CLI::IsMember({"rendered", "geometric"}))
-      ->capture_default_str();
-  app.add_option("--seed", options.seed, "Random seed (Kinect noise, policies)")->capture_default_str();
-}
+namespace sar::app {
 
 SensorStack::SensorStack(const Scene& scene, const SimOptions& options) {
   if (options.sensors == "rendered") {
@@ -29,4 +22,4 @@ const sensors::RgbdFrame* SensorStack::last_frame() const {
   return rendered_ != nullptr ? &rendered_->last_frame() : nullptr;
 }
 
-}  // namespace sar::cli
+}  // namespace sar::app

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/common.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/modes.h"
 #include "engine/core/error.h"

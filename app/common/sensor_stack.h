@@ -1,28 +1,24 @@
 #pragma once
-/// The sensor backend a CLI subcommand chose (--sensors), with the GL context it needs.
+/// SensorStack: the sensor backend a run chose (--sensors, or the GUI's switch), with the GL
+/// context it needs.
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
-#include "app/cli/common.h"
-#include "app/cli/render_session.h"
+#include "app/common/render_session.h"
+#include "app/common/scene.h"
 #include "engine/sensors/rendered_sensors.h"
 #include "engine/sensors/sensor_frame.h"
 
-namespace sar::cli {
+namespace sar::app {
 
-/// --sensors and --seed (DESIGN.md §8).
+/// The backend ("rendered" or "geometric") and the seed of its Kinect noise.
 struct SimOptions {
   std::string sensors = "rendered";
   std::uint64_t seed = 1;
 };
-
-/// Adds --sensors rendered|geometric and --seed to a subcommand.
-void add_sim_options(CLI::App& app, SimOptions& options);
 
 /// The sensors of a scene; the headless GL context exists only for the rendered backend.
 class SensorStack {
@@ -42,4 +38,4 @@ class SensorStack {
   const sensors::RenderedSensors* rendered_ = nullptr;
 };
 
-}  // namespace sar::cli
+}  // namespace sar::app

@@ -1,0 +1,66 @@
+#include "app/common/scene.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "engine/config/config_loader.h"
+#include "engine/core/error.h"
+#include "engine/world/world_loader.h"
+
+namespace sar::app {
+
+std::string asset_dir() {
+  if (const char* d = std::getenv("SAR_ASSET_DIR"); d != nullptr && *d != '\0') return d;
+  return std::string(SAR_SOURCE_DIR) + "/assets";
+}
+
+SceneOptions default_scene_options() {
+  return {asset_dir() + "/worlds/paper_room.yaml", asset_dir() + "/config/paper.yaml"};
+}
+
+Scene load_scene(const SceneOptions& options) {
+  Scene s;
+  s.config = load_config(options.config_path);
+  s.world = world::load_world(options.world_path, s.config.robot.radius);
+  return s;
+}
+
+namespace {
+
+/// Why no file can be created in dir ("" when one can), after creating dir when it is missing.
+/// Outputs are written under temporary names and renamed, so creating a file is what must work.
+std::string unwritable_because(const std::string& dir) {
+  const std::string where = dir.empty() ? "." : dir;
+  std::error_code ec;
+  std::filesystem::create_directories(where, ec);
+  if (ec) return "cannot create directory " + where + ": " + ec.message();
+  const std::string probe = where + "/.sar-write-check." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return "";
+}
+
+}  // namespace
+
+void ensure_writable_dir(const std::string& dir, const std::string& flag) {
+  if (const std::string why = unwritable_because(dir); !why.empty())
+    throw InputError(flag + ": cannot write in " + dir + ": " + why);
+}
+
+void ensure_writable_file(const std::string& path, const std::string& flag) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(flag + ": " + path + " is a directory, not a file");
+  if (const std::string why = unwritable_because(std::filesystem::path(path).parent_path().string());
+      !why.empty())
+    throw InputError(flag + ": cannot write " + path + ": " + why);
+}
+
+}  // namespace sar::app

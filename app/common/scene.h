@@ -1,0 +1,38 @@
+#pragma once
+/// Scene: the world and config a run works on, loaded from their files, and the checks of the
+/// outputs a run will write — what the CLI subcommands and the GUI share.
+
+#include <string>
+
+#include "engine/config/config.h"
+#include "engine/world/world.h"
+
+namespace sar::app {
+
+/// The files a scene is loaded from.
+struct SceneOptions {
+  std::string world_path;
+  std::string config_path;
+};
+
+/// The loaded scene a run works on.
+struct Scene {
+  Config config;
+  world::World world;
+};
+
+/// The repository's assets directory: $SAR_ASSET_DIR, else the source tree's assets/.
+std::string asset_dir();
+/// The paper's room and config in asset_dir(), the default scene.
+SceneOptions default_scene_options();
+/// Loads config then world (the world's start check uses the config's robot radius).
+Scene load_scene(const SceneOptions& options);
+
+/// Creates a directory (and its parents) when it is missing and checks that files can be created
+/// in it; throws sar::InputError naming `flag` when it cannot. Runs call it for every output
+/// before their first step, so that a long run cannot fail only at its end.
+void ensure_writable_dir(const std::string& dir, const std::string& flag);
+/// The same for the directory an output file goes to; also refuses a path that is a directory.
+void ensure_writable_file(const std::string& path, const std::string& flag);
+
+}  // namespace sar::app
