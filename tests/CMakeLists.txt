@@ -3,7 +3,7 @@
 include(GoogleTest)
 
 file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
-list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report|image)/")
+list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report|image|gui)/")
 file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/unit/render/*_test.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/screenshot/*_test.cpp"
@@ -38,6 +38,14 @@ add_dependencies(sar_gl_tests sar)
 sar_warnings(sar_gl_tests)
 sar_no_ndebug(sar_gl_tests)
 gtest_discover_tests(sar_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+# The GUI's worker, command queue and simulation run (app/gui, sar_gui), in process: geometric
+# sensors need no GL, rendered ones the same headless EGL context as the CLI.
+file(GLOB SAR_GUI_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/gui/*_test.cpp")
+add_executable(sar_gui_tests ${SAR_GUI_TEST_SOURCES})
+target_link_libraries(sar_gui_tests PRIVATE sar::gui GTest::gtest_main)
+sar_warnings(sar_gui_tests)
+gtest_discover_tests(sar_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The figure library (app/report) renders on the CPU; its tests need neither GL nor Simbody.
 file(GLOB_RECURSE SAR_REPORT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/report/*_test.cpp")
@@ -142,6 +150,27 @@ sar_cli_test(ExperimentRunRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" exp
 # the episode protocol got one owner (engine/experiment), byte for byte.
 add_test(NAME Cli.ProtocolOutputsEqualTheRecordedReference
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/protocol_reference.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/protocol)
+# Every output is checked before the first step: a run that could only fail at its end fails at
+# once (the step counts are far beyond the tests' timeout, so a late check shows as a timeout).
+sar_cli_test(TrainChecksItsCheckpointPathFirst 2 "^error: --save: cannot write /proc/x.ckpt"
+             train --steps 100000000 --sensors geometric --save /proc/x.ckpt)
+sar_cli_test(TrainChecksItsLogPathFirst 2 "^error: --log: cannot create directory /proc/x"
+             train --steps 100000000 --sensors geometric --log /proc/x/y.csv)
+sar_cli_test(TrainRefusesADirectoryAsItsCheckpoint 2 "^error: --save: .* is a directory, not a file"
+             train --steps 100000000 --sensors geometric --save ${CMAKE_CURRENT_SOURCE_DIR})
+sar_cli_test(EvalChecksItsCsvPathFirst 2 "^error: --out: cannot write /proc/x.csv"
+             eval --policy random --max-steps 100000000 --sensors geometric --out /proc/x.csv)
+sar_cli_test(ExperimentChecksItsDirectoryFirst 2 "^error: --out: cannot create directory /proc/xdir"
+             experiment paper --sensors geometric --seeds 10000 --out /proc/xdir)
+sar_cli_test(RenderChecksItsPngPathFirst 2 "^error: --out: cannot write /proc/x.png" render --out /proc/x.png)
+sar_cli_test(GuiChecksItsScreenshotPathFirst 2 "^error: --screenshot: cannot write /proc/x.png"
+             gui --headless --steps 100000000 --sensors geometric --screenshot /proc/x.png)
+sar_cli_test(UnknownExperimentNamesTheKnownOnes 2 "^error: unknown experiment 'bogus' \\(expected one of: paper\\)"
+             experiment bogus)
+set_tests_properties(Cli.TrainChecksItsCheckpointPathFirst Cli.TrainChecksItsLogPathFirst
+                     Cli.TrainRefusesADirectoryAsItsCheckpoint Cli.EvalChecksItsCsvPathFirst
+                     Cli.ExperimentChecksItsDirectoryFirst Cli.GuiChecksItsScreenshotPathFirst
+                     PROPERTIES TIMEOUT 60)
 add_test(NAME Cli.KilledOrInterruptedTrainingLosesNothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/interrupt)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)

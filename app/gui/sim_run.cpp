@@ -17,9 +17,19 @@ constexpr std::size_t kMaxTrail = 20000;
 
 }  // namespace
 
+namespace {
+
+void check_backend(const std::string& backend) {
+  if (backend != "rendered" && backend != "geometric")
+    throw InputError("sensors: '" + backend + "' is not rendered or geometric");
+}
+
+}  // namespace
+
 SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
     : scene_(scene), settings_(settings), mode_(settings.mode) {
   if (!mode_info(mode_).available) throw InputError(std::string("--mode: ") + mode_info(mode_).unavailable);
+  check_backend(settings_.sensors);
   agents_ = std::make_unique<AgentSet>(scene_.world, scene_.config, settings_.seed);
   policy_.set(agents_->policy(mode_));
   build_runner();
@@ -90,8 +100,7 @@ void SimRun::restart(std::uint64_t seed) {
 }
 
 void SimRun::set_sensors(const std::string& backend) {
-  if (backend != "rendered" && backend != "geometric")
-    throw InputError("sensors: '" + backend + "' is not rendered or geometric");
+  check_backend(backend);
   if (backend == settings_.sensors) return;
   // Tear the old backend down first: a rendered one owns a GL context, and its GL objects must
   // be deleted while that context (not the new one) is current. The episode count goes on.

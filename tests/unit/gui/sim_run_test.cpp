@@ -1,0 +1,164 @@
+// The GUI's simulation, in process with geometric sensors: its modes run the engine's protocol
+// (an evaluation ends where `sar eval` ends it), it shows the choice the policy made, and its
+// checkpoints load back.
+#include "app/gui/sim_run.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "engine/agents/frontier_policy.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
+#include "engine/sensors/geometric_sensors.h"
+#include "tests/unit/gui/gui_fixture.h"
+
+namespace sar::gui {
+namespace {
+
+RunSettings geometric(Mode mode, std::uint64_t seed) {
+  RunSettings s;
+  s.mode = mode;
+  s.sensors = "geometric";
+  s.seed = seed;
+  return s;
+}
+
+TEST(SimRun, AFrontierEvaluationEndsWhereSarEvalEndsIt) {
+  const app::Scene& scene = test::paper_scene();
+  SimRun run(scene, geometric(Mode::Frontier, 3));
+  long steps = 0;
+  while (!run.evaluation_done() && steps < 2000) {
+    run.step();
+    ++steps;
+  }
+  ASSERT_TRUE(run.evaluation_done());
+
+  // The same episode through the engine's protocol directly, as `sar eval --policy frontier`.
+  agents::FrontierPolicy policy(scene.config);
+  sensors::GeometricSensors sensors(scene.world, sensors::CameraModel::from_config(scene.config.kinect),
+                                    scene.config, 3);
+  experiment::EpisodeRunner runner(scene.world, scene.config, sensors, policy, 3);
+  experiment::EvaluationEpisode eval(runner, scene.config.episode.eval_max_steps);
+  eval.start();
+  while (!eval.done()) eval.step(scene.config.learning.tau_min);
+  EXPECT_EQ(steps, eval.measures().steps);
+  EXPECT_EQ(run.pose().x, runner.observation().pose.x);
+  EXPECT_EQ(run.pose().y, runner.observation().pose.y);
+  EXPECT_NE(run.evaluation_summary().find("done at step " + std::to_string(steps)), std::string::npos)
+      << run.evaluation_summary();
+}
+
+TEST(SimRun, TheSnapshotShowsTheChoiceThePolicyMade) {
+  SimRun run(test::paper_scene(), geometric(Mode::Train, 1));
+  Snapshot before;
+  run.fill(before);
+  // Before the first step: what the network makes of the start, nothing chosen.
+  EXPECT_EQ(before.decision.choice.output, -1);
+  ASSERT_EQ(before.decision.choice.values.size(), static_cast<std::size_t>(sim::kMotions + 1));
+  ASSERT_EQ(before.decision.choice.probabilities.size(), static_cast<std::size_t>(sim::kMotions));
+
+  const experiment::StepRecord r = run.step();
+  Snapshot after;
+  run.fill(after);
+  const agents::Choice& c = after.decision.choice;
+  EXPECT_EQ(c.output, r.choice.output);
+  EXPECT_EQ(c.action, r.choice.action);
+  EXPECT_EQ(c.values, r.choice.values);
+  EXPECT_EQ(c.probabilities, r.choice.probabilities);
+  EXPECT_EQ(after.decision.step, 1);
+  ASSERT_GE(c.output, 0);
+  EXPECT_EQ(c.q, c.values[static_cast<std::size_t>(c.output)]);
+  EXPECT_NEAR(std::accumulate(c.probabilities.begin(), c.probabilities.end(), 0.0), 1.0, 1e-12);
+  ASSERT_TRUE(after.last);
+  EXPECT_EQ(after.last->step, 1);
+}
+
+TEST(SimRun, TheTabularModeShowsTheTablesThreeActions) {
+  SimRun run(test::paper_scene(), geometric(Mode::Tabular, 2));
+  const experiment::StepRecord r = run.step();
+  Snapshot s;
+  run.fill(s);
+  EXPECT_TRUE(s.decision.tabular);
+  EXPECT_EQ(s.decision.choice.values.size(), 3U);
+  EXPECT_EQ(s.decision.choice.probabilities.size(), 3U);
+  EXPECT_TRUE(r.choice.action == sim::Action::L90 || r.choice.action == sim::Action::Forward ||
+              r.choice.action == sim::Action::R90);
+}
+
+TEST(SimRun, FrontierAndTeleopComputeNoValues) {
+  SimRun run(test::paper_scene(), geometric(Mode::Frontier, 1));
+  run.step();
+  Snapshot s;
+  run.fill(s);
+  EXPECT_TRUE(s.decision.choice.values.empty()) << "the planner has no Q-values to show";
+  EXPECT_FALSE(s.frontier_cells.empty());
+  run.set_mode(Mode::Teleop);
+  run.set_teleop(sim::Action::L30);
+  EXPECT_EQ(run.step().choice.action, sim::Action::L30);
+}
+
+TEST(SimRun, TrainingStartsANewEpisodeWhenExplorationCompletes) {
+  SimRun run(test::paper_scene(), geometric(Mode::Train, 2));
+  long completed_at = -1;
+  for (long i = 1; i <= 1500 && completed_at < 0; ++i)
+    if (run.step().exploration_complete) completed_at = i;
+  ASSERT_GT(completed_at, 0) << "no episode completed exploration in 1500 steps: the test shows nothing";
+  EXPECT_EQ(run.episode(), 2);
+  Snapshot s;
+  run.fill(s);
+  EXPECT_LT(s.coverage, 0.5) << "the new episode starts with a fresh map";
+  EXPECT_FALSE(s.last) << "the new episode has taken no step yet";
+  EXPECT_EQ(s.trail.size(), 1U);
+}
+
+TEST(SimRun, ASavedCheckpointLoadsBackIntoAnotherRun) {
+  const std::string path = (std::filesystem::path(testing::TempDir()) / "gui_run.ckpt").string();
+  SimRun a(test::paper_scene(), geometric(Mode::Train, 4));
+  for (int i = 0; i < 12; ++i) a.step();
+  EXPECT_NE(a.save(path).find("12 training steps"), std::string::npos);
+  SimRun b(test::paper_scene(), geometric(Mode::Train, 9));
+  EXPECT_NE(b.load(path).find("loaded the rl learner"), std::string::npos);
+  Snapshot sa, sb;
+  a.fill(sa);
+  b.fill(sb);
+  EXPECT_EQ(sb.training_steps, 12);
+  EXPECT_EQ(sa.tau_next, sb.tau_next) << "the schedule goes on where the checkpoint left it";
+  EXPECT_THROW(b.load(path + ".missing"), InputError);
+}
+
+TEST(SimRun, AnUnknownSensorBackendIsRefusedAndTheRunGoesOn) {
+  SimRun run(test::paper_scene(), geometric(Mode::Train, 1));
+  run.step();
+  EXPECT_THROW(run.set_sensors("sonar"), InputError);
+  EXPECT_EQ(run.sensors(), "geometric");
+  EXPECT_EQ(run.step().step, 2);
+}
+
+}  // namespace
+}  // namespace sar::gui
+
+namespace sar::gui {
+namespace {
+
+TEST(SimRun, RenderedSensorsRenderOnTheWorkersOwnHeadlessContext) {
+  RunSettings s;
+  s.sensors = "rendered";
+  s.seed = 1;
+  SimRun run(test::paper_scene(), s);
+  const experiment::StepRecord r = run.step();
+  EXPECT_GE(r.frames, 1);
+  Snapshot snap;
+  run.fill(snap);
+  ASSERT_TRUE(snap.has_frame);
+  EXPECT_EQ(snap.frame.width, test::paper_scene().config.kinect.width);
+  EXPECT_EQ(snap.frame.height, test::paper_scene().config.kinect.height);
+  EXPECT_EQ(snap.frame.rgb.size(), static_cast<std::size_t>(snap.frame.width * snap.frame.height * 3));
+  run.set_sensors("geometric");  // the rendered context goes, the run goes on
+  EXPECT_EQ(run.step().step, 2);
+}
+
+}  // namespace
+}  // namespace sar::gui
