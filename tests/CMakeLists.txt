@@ -109,6 +109,13 @@ set_tests_properties(Build.LayeringCheckFires PROPERTIES PASS_REGULAR_EXPRESSION
 engine/world/x.h:4: engine/world must not include engine/experiment/y.h \\(engine/experiment\\)
 CMake Error.*2 include\\(s\\) run")
 
+# Formatting: every C++ source as .clang-format says (Debian's clang-format 14), and the check
+# itself fails on a misformatted file.
+add_test(NAME Build.SourcesAreFormatted
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/check_format.sh engine image render app tests cmake
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME Build.FormatCheckFires COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/check_format_fires.sh)
+
 # The CLI's contract (docs/architecture.md §12): bad input is one "error: ..." line and exit
 # status 2.
 set(SAR_EXPECT "${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh")
