@@ -1,10 +1,7 @@
 // The costmap: exact ray tracing, marking and clearing policy, footprint, edges, coordinates.
 #include "engine/mapping/costmap.h"
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
-#include <iostream>
 #include <limits>
 #include <random>
 #include <set>
@@ -274,35 +271,6 @@ TEST(Costmap, KnownCountMatchesAFullCountAfterRealScans) {
     EXPECT_EQ(map.known_cells(), map.count(kFree) + map.count(kLethal));
   }
   EXPECT_GT(map.count(kLethal), 100);
-}
-
-TEST(Costmap, UpdateOf640BeamsIsTimed) {
-  const world::RayCaster caster(test::paper_room());
-  Costmap map(test::paper_room(), MappingConfig{});
-  const Pose2 poses[] = {{-4.0, -4.0, 0.785}, {3.0, 2.0, 1.6}, {0.0, 3.0, -2.9}, {-3.0, 0.5, 3.1}};
-  std::vector<test::ScanOrigin> origins;
-  std::vector<sensors::LaserScan> scans(std::size(poses));
-  for (std::size_t i = 0; i < std::size(poses); ++i) {
-    origins.push_back(test::kinect_origin(poses[i]));
-    test::kinect_scan(caster, origins.back(), scans[i]);
-  }
-  // Wall time and process CPU time: on a loaded machine the two differ.
-  constexpr int kRounds = 500;
-  const std::clock_t c0 = std::clock();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int r = 0; r < kRounds; ++r)
-    for (std::size_t i = 0; i < scans.size(); ++i)
-      map.update(origins[i].origin, origins[i].heading, scans[i]);
-  const auto t1 = std::chrono::steady_clock::now();
-  const std::clock_t c1 = std::clock();
-  const double updates = static_cast<double>(kRounds * scans.size());
-  const double wall_us = std::chrono::duration<double, std::micro>(t1 - t0).count() / updates;
-  const double cpu_us = 1e6 * static_cast<double>(c1 - c0) / CLOCKS_PER_SEC / updates;
-  std::cout << "[ timing   ] one 640-beam Costmap::update: " << wall_us << " us wall, " << cpu_us
-            << " us cpu\n";
-  RecordProperty("update_640_beams_wall_us", std::to_string(wall_us));
-  RecordProperty("update_640_beams_cpu_us", std::to_string(cpu_us));
-  EXPECT_GT(map.known_cells(), 0);
 }
 
 TEST(Costmap, AssignTakesBackItsOwnCellsAndRefusesOthersWithoutChangingAnything) {

@@ -1,9 +1,9 @@
 // sim::Robot in free space: actions land on target, the pose comes from Simbody, sensor frames
-// arrive on schedule, the base does not slip sideways, and what an action costs in wall time.
+// arrive on schedule and the base does not slip sideways. (What an action costs in wall time:
+// BM_RobotForward and BM_RobotTurn in tests/bench/sim_bench.cpp.)
 #include "engine/sim/robot.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -159,41 +159,6 @@ TEST(Robot, DoesNotSlipSidewaysAfterATurnThenForward) {
   EXPECT_LT(std::abs(robot.velocity().y()), 5e-3);
   EXPECT_NEAR(robot.velocity().x(), 0.3, 1e-2);
   EXPECT_NEAR(robot.velocity().z(), 0.5, 1e-2);
-}
-
-TEST(Robot, WallTimePerAction) {
-  // Best of several rounds of the same action sequence, so that other processes on the machine
-  // disturb the number less. Printed, not asserted.
-  Robot robot(paper_room(), Config{});
-  using Clock = std::chrono::steady_clock;
-  const Action sequence[] = {Action::Forward, Action::L30,     Action::Forward,
-                             Action::R60,     Action::Forward, Action::L15};
-  double best_forward = 1e9, best_turn = 1e9, forward_sim = 0.0, turn_sim = 0.0;
-  for (int round = 0; round < 7; ++round) {
-    double forward_ms = 0.0, turn_ms = 0.0;
-    int forwards = 0, turns = 0;
-    forward_sim = turn_sim = 0.0;
-    for (const Pose2& start : free_start_poses()) {
-      robot.reset(start);
-      for (Action a : sequence) {
-        const auto t0 = Clock::now();
-        const ActionResult r = robot.execute(a);
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-        const bool fwd = a == Action::Forward;
-        (fwd ? forward_ms : turn_ms) += ms;
-        (fwd ? forward_sim : turn_sim) += r.sim_time;
-        ++(fwd ? forwards : turns);
-      }
-    }
-    best_forward = std::min(best_forward, forward_ms / forwards);
-    best_turn = std::min(best_turn, turn_ms / turns);
-    forward_sim /= forwards;
-    turn_sim /= turns;
-  }
-  std::printf(
-      "[ timing ] Forward %.3f ms wall for %.3f s sim; turn %.3f ms wall for %.3f s sim"
-      " (%.2f ms per simulated s)\n",
-      best_forward, forward_sim, best_turn, turn_sim, best_forward / forward_sim);
 }
 
 }  // namespace
