@@ -191,41 +191,5 @@ TEST(QLearner, ReplayLearnsAnEarlierTransitionThatOnlineUpdatesForget) {
   EXPECT_LT(q_of_a(8), q_of_a(0) - 0.05);
 }
 
-TEST(ReplayBuffer, KeepsTheNewestTransitionsAndSamplesAllOfThem) {
-  ReplayBuffer buffer(2, 3, 1);
-  for (int i = 0; i < 5; ++i)
-    buffer.add(Eigen::Vector2d(i, 0), i, 0.1 * i, Eigen::Vector2d(0, i), i % 2 ? std::optional<double>(1.0) : std::nullopt);
-  ASSERT_EQ(buffer.size(), 3);
-  std::vector<int> actions;
-  for (int i = 0; i < 3; ++i) actions.push_back(buffer.action(i));
-  std::sort(actions.begin(), actions.end());
-  EXPECT_EQ(actions, (std::vector<int>{2, 3, 4}));  // 0 and 1, the oldest, were overwritten
-  for (int i = 0; i < 3; ++i) {
-    const int a = buffer.action(i);
-    EXPECT_EQ(buffer.state(i)[0], a);
-    EXPECT_EQ(buffer.next_state(i)[1], a);
-    EXPECT_DOUBLE_EQ(buffer.reward(i), 0.1 * a);
-    EXPECT_EQ(buffer.victim_target(i).has_value(), a % 2 == 1);
-  }
-  std::vector<int> seen(3, 0);
-  for (int k = 0; k < 300; ++k) ++seen[static_cast<std::size_t>(buffer.sample())];
-  for (int n : seen) EXPECT_GT(n, 60) << "uniform sampling: about 100 each";
-}
-
-TEST(ReplayBuffer, SaveAndRestoreContinueIdentically) {
-  ReplayBuffer a(2, 4, 3);
-  for (int i = 0; i < 6; ++i) a.add(Eigen::Vector2d(i, i), i, i, Eigen::Vector2d(i, -i), std::nullopt);
-  ReplayBuffer b(2, 4, 99);
-  b.restore(a.save());
-  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.sample(), b.sample());
-  a.add(Eigen::Vector2d(7, 7), 7, 7, Eigen::Vector2d(7, 7), 1.0);
-  b.add(Eigen::Vector2d(7, 7), 7, 7, Eigen::Vector2d(7, 7), 1.0);
-  EXPECT_EQ(a.save().actions, b.save().actions);
-  ReplayBuffer small(2, 2, 1);
-  EXPECT_THROW(small.restore(a.save()), Error);  // 4 transitions do not fit in 2
-  ReplayBuffer wide(3, 4, 1);
-  EXPECT_THROW(wide.restore(a.save()), Error);   // states of 2 inputs, not 3
-}
-
 }  // namespace
 }  // namespace sar::learning

@@ -5,15 +5,18 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
 #include "engine/experiment/run_statistics.h"
+#include "engine/world/world_loader.h"
 
 namespace sar::report {
 namespace {
@@ -251,6 +254,130 @@ TEST(LinePlot, TheSameInputGivesTheSameBytes) {
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
   EXPECT_EQ(a.substr(1, 3), "PNG");
+}
+
+/// The two figures of `sar experiment paper` (app/cli/experiment_command.cpp): one spec, its
+/// y range and labels changed for (b); series keep their position, so their tab10 colour.
+struct PaperFigures {
+  PlotSpec exploration, victims;
+};
+
+PaperFigures paper_figures(int valid_pairs) {
+  PaperFigures f;
+  f.exploration.title = "Exploration (geometric sensors, 20 seeds): median and quartiles";
+  f.exploration.x_label = "time-steps";
+  f.exploration.y_label = "coverage of the free space";
+  f.exploration.y_min = 0.0;
+  f.exploration.y_max = 1.0;
+  f.victims = f.exploration;
+  f.victims.title = "Victims found (geometric sensors, 20 seeds): median and quartiles";
+  f.victims.y_label = "valid pairs discovered";
+  f.victims.y_max = valid_pairs + 0.25;
+  return f;
+}
+
+int paper_valid_pairs() {
+  return world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml")
+      .valid_pair_count();
+}
+
+/// A victims-found curve over steps 1..n (x = t + 1, as the experiment has it): 0 until
+/// step at[0], 1 until at[1], ...: integer values only.
+std::vector<double> found_curve(int n, const std::vector<int>& at) {
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t)
+    v[static_cast<std::size_t>(t)] = static_cast<double>(
+        std::count_if(at.begin(), at.end(), [t](int s) { return t + 1 >= s; }));
+  return v;
+}
+
+Series victims_series(std::string label, int n, const std::vector<int>& median_at) {
+  Series s{std::move(label), steps(n), found_curve(n, median_at), {}, {}, std::nullopt};
+  for (std::size_t i = 0; i < s.x.size(); ++i) s.x[i] += 1;
+  s.lo = s.median;
+  s.hi = s.median;
+  for (double& v : s.lo) v = std::max(0.0, v - 1);
+  return s;
+}
+
+TEST(LinePlot, TheVictimsFigureRunsFromZeroToAQuarterAboveTheValidPairsWithIntegerTicks) {
+  const int pairs = paper_valid_pairs();
+  ASSERT_EQ(pairs, 5);  // the paper room's victims
+  const PaperFigures f = paper_figures(pairs);
+  const std::vector<Series> series{victims_series("rl", 300, {20, 60, 100, 130, 150}),
+                                   victims_series("random", 300, {80, 200})};
+  const PlotLayout layout = line_plot_layout(f.victims, series);
+  // The given range exactly: not padded like a fitted one, not rounded to a nice 6.
+  EXPECT_DOUBLE_EQ(layout.y_min, 0.0);
+  EXPECT_DOUBLE_EQ(layout.y_max, pairs + 0.25);
+  EXPECT_DOUBLE_EQ(layout.x_min, 1.0);
+  EXPECT_DOUBLE_EQ(layout.x_max, 300.0);
+  // A count of victims reads off whole-number ticks, one per victim.
+  EXPECT_EQ(layout.y_ticks.step, 1.0);
+  std::vector<std::string> expected;
+  for (int k = 0; k <= pairs; ++k) expected.push_back(std::to_string(k));
+  EXPECT_EQ(layout.y_ticks.labels, expected);
+}
+
+TEST(LinePlot, TheVictimsFigureDrawsEveryIntegerLevelAndAMedianAtTheMaximumStaysVisible) {
+  const int pairs = paper_valid_pairs();
+  const PaperFigures f = paper_figures(pairs);
+  // rl finds all five victims by step 150 and its median stays at the maximum to the end.
+  const std::vector<Series> series{victims_series("rl", 300, {20, 60, 100, 130, 150}),
+                                   victims_series("random", 300, {80, 200})};
+  const render::Image image = render_line_plot(f.victims, series);
+  const PlotLayout layout = line_plot_layout(f.victims, series);
+  const Rgb rl = tab10(0), random = tab10(1);
+
+  // The line at the maximum lies well inside the axes, below the top spine.
+  const Point top = layout.to_pixel(250, pairs);
+  EXPECT_GT(top.y - layout.axes.y0, 4 * f.victims.line_width);
+  int checked = 0;
+  for (const double x : {170.0, 210.0, 250.0, 290.0}) {
+    const Point p = layout.to_pixel(x, pairs);
+    if (layout.legend && layout.legend->contains(p)) continue;
+    ++checked;
+    EXPECT_TRUE(near(pixel(image, p), rl, 12)) << "rl at its maximum, x = " << x;
+    // Above the line, between it and the top of the axes, nothing is tinted.
+    EXPECT_TRUE(untinted(pixel(image, layout.to_pixel(x, pairs + 0.15)))) << "x = " << x;
+  }
+  EXPECT_GE(checked, 2) << "the legend hides the line at the maximum";
+
+  // Every plateau of the step curves sits at its integer level.
+  const std::vector<std::pair<double, int>> rl_plateaus{{40, 1}, {80, 2}, {115, 3}, {140, 4}};
+  for (const auto& [x, level] : rl_plateaus)
+    EXPECT_TRUE(near(pixel(image, layout.to_pixel(x, level)), rl, 12)) << "rl at " << x;
+  for (const auto& [x, level] : std::vector<std::pair<double, int>>{{140, 1}, {250, 2}})
+    EXPECT_TRUE(near(pixel(image, layout.to_pixel(x, level)), random, 12)) << "random at " << x;
+}
+
+TEST(LinePlot, AnArmHasTheSameColourInTheExplorationAndTheVictimsFigure) {
+  const PaperFigures f = paper_figures(paper_valid_pairs());
+  std::vector<Series> exploration, victims;
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "arm " + std::to_string(k);
+    exploration.push_back(constant(name, 300, 0.2 + 0.25 * k, 0, 0, kRed));
+    exploration.back().color.reset();
+    victims.push_back(
+        victims_series(name, 300, std::vector<int>(static_cast<std::size_t>(k + 1), 5)));
+    for (double& x : exploration.back().x) x += 1;
+  }
+  const render::Image a = render_line_plot(f.exploration, exploration);
+  const render::Image b = render_line_plot(f.victims, victims);
+  const PlotLayout la = line_plot_layout(f.exploration, exploration);
+  const PlotLayout lb = line_plot_layout(f.victims, victims);
+  for (int k = 0; k < 3; ++k) {
+    int checked = 0;
+    for (const double x : {40.0, 120.0, 200.0, 280.0}) {
+      const Point pa = la.to_pixel(x, 0.2 + 0.25 * k), pb = lb.to_pixel(x, k + 1);
+      if ((la.legend && la.legend->contains(pa)) || (lb.legend && lb.legend->contains(pb)))
+        continue;
+      ++checked;
+      EXPECT_TRUE(near(pixel(a, pa), tab10(static_cast<std::size_t>(k)), 12)) << "(a) arm " << k;
+      EXPECT_TRUE(near(pixel(b, pb), tab10(static_cast<std::size_t>(k)), 12)) << "(b) arm " << k;
+    }
+    EXPECT_GE(checked, 2) << "arm " << k;
+  }
 }
 
 /// Coverage-like curves for n runs: saturating growth with a per-run rate, held per step.

@@ -1,0 +1,151 @@
+// GeometricSensors in the paper room: a flat wall seen head-on gives one depth across the scan,
+// the Kinect's near and far limits, the tags the visibility model passes (sorted, projected),
+// the valid pairs in view, and Kinect noise that follows its seed and its saved state.
+#include "engine/sensors/geometric_sensors.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/world/world_loader.h"
+
+namespace sar::sensors {
+namespace {
+
+constexpr double kHalfPi = 1.5707963267948966;
+
+const world::World& paper_room() {
+  static const world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  return w;
+}
+
+CameraModel camera() { return CameraModel::from_config(KinectConfig{}); }
+
+SensorFrame capture(const Pose2& pose, const Config& config = Config{}, std::uint64_t seed = 1) {
+  GeometricSensors s(paper_room(), camera(), config, seed);
+  SensorFrame f;
+  s.capture(pose, f);
+  return f;
+}
+
+/// Distance from the optical centre at pose to the north wall's face (y = 5) along y.
+double to_north_wall(const Pose2& pose) {
+  return 5.0 - camera().world_from_optical(pose).translation().y();
+}
+
+TEST(GeometricSensors, AWallSeenHeadOnHasOneDepthAcrossTheWholeScan) {
+  const Pose2 pose{-3.0, 2.5, kHalfPi};  // facing the north wall, nothing in between
+  const SensorFrame f = capture(pose);
+  const double z = to_north_wall(pose);
+  ASSERT_GT(z, 0.45);
+  ASSERT_LT(z, 5.0);
+  EXPECT_EQ(f.scan.ranges.size(), static_cast<std::size_t>(camera().intrinsics.width));
+  EXPECT_EQ(f.pose.y, pose.y);
+  for (std::size_t i = 0; i < f.scan.ranges.size(); ++i) {
+    const double b = f.scan.bearings[i];
+    ASSERT_TRUE(std::isfinite(f.scan.ranges[i])) << "beam " << i;
+    // The range along the beam, times cos(bearing), is the perpendicular distance.
+    EXPECT_NEAR(static_cast<double>(f.scan.ranges[i]) * std::cos(b), z, 1e-5) << "beam " << i;
+  }
+  // Beam 0 is the rightmost column: negative bearing.
+  EXPECT_LT(f.scan.bearings.front(), 0.0);
+  EXPECT_GT(f.scan.bearings.back(), 0.0);
+}
+
+TEST(GeometricSensors, AWallNearerThanTheMinimumIsTooNearAndOneBeyondTheMaximumIsNoReturn) {
+  const SensorFrame near_wall = capture({-3.0, 4.55, kHalfPi});  // optical centre ~0.3 m away
+  ASSERT_LT(to_north_wall({-3.0, 4.55, kHalfPi}), 0.45);
+  for (const float r : near_wall.scan.ranges)
+    EXPECT_EQ(r, -std::numeric_limits<float>::infinity());
+
+  const SensorFrame far_wall = capture({-3.0, -4.4, kHalfPi});  // 9 m of open floor ahead
+  ASSERT_GT(to_north_wall({-3.0, -4.4, kHalfPi}), 5.0);
+  for (const float r : far_wall.scan.ranges)
+    EXPECT_EQ(r, std::numeric_limits<float>::infinity());
+}
+
+TEST(GeometricSensors, ReportsExactlyTheVisibleTagsInIdOrderWhereTheCameraProjectsThem) {
+  const Pose2 pose{-2.0, 3.3, kHalfPi};  // the north wall's tags, close up
+  GeometricSensors sensors(paper_room(), camera(), Config{}, 1);
+  SensorFrame f;
+  sensors.capture(pose, f);
+  ASSERT_FALSE(f.tags.empty());
+  std::set<int> visible;
+  for (const world::Tag& t : paper_room().tags)
+    if (classify_tag(paper_room(), camera(), pose, t, sensors.visibility()) == TagView::Visible)
+      visible.insert(t.id);
+  std::set<int> reported;
+  for (std::size_t i = 0; i < f.tags.size(); ++i) {
+    const TagDetection& d = f.tags[i];
+    if (i > 0) {
+      EXPECT_LT(f.tags[i - 1].id, d.id);
+    }
+    reported.insert(d.id);
+    const world::Tag* tag = nullptr;
+    for (const world::Tag& t : paper_room().tags)
+      if (t.id == d.id) tag = &t;
+    ASSERT_NE(tag, nullptr);
+    EXPECT_EQ(d.pair, tag->pair);
+    const Eigen::Vector2d c = *camera().project(pose, tag->center);
+    EXPECT_NEAR((d.center_px - c).norm(), 0.0, 1e-9) << "tag " << d.id;
+    EXPECT_NEAR(d.distance, d.position_optical.norm(), 1e-12);
+    EXPECT_NEAR(d.distance,
+                (camera().world_from_optical(pose).translation() - tag->center).norm(), 1e-9);
+    EXPECT_TRUE(std::isnan(d.decision_margin)) << "no detector behind a geometric tag";
+    // The four corners surround the centre.
+    double cx = 0, cy = 0;
+    for (const Eigen::Vector2d& p : d.corners_px) {
+      cx += p.x() / 4;
+      cy += p.y() / 4;
+    }
+    EXPECT_NEAR(cx, d.center_px.x(), 0.5);
+    EXPECT_NEAR(cy, d.center_px.y(), 0.5);
+  }
+  EXPECT_EQ(reported, visible);
+}
+
+TEST(GeometricSensors, APairIsInViewOnlyWithBothOfItsTags) {
+  const SensorFrame f = capture({-2.0, 3.3, kHalfPi});
+  ASSERT_FALSE(f.pairs.empty());
+  std::set<int> ids;
+  for (const TagDetection& d : f.tags) ids.insert(d.id);
+  for (const int p : f.pairs) {
+    const world::TagPair& pair = paper_room().pairs[static_cast<std::size_t>(p)];
+    EXPECT_TRUE(ids.count(pair.feature_id) == 1 && ids.count(pair.target_id) == 1) << "pair " << p;
+  }
+}
+
+TEST(GeometricSensors, NoiseFollowsTheSeedAndTheSavedRandomState) {
+  Config noisy;
+  noisy.kinect.noise = true;
+  const Pose2 pose{-3.0, 2.5, kHalfPi};
+  EXPECT_EQ(capture(pose, noisy, 5).scan.ranges, capture(pose, noisy, 5).scan.ranges);
+  EXPECT_NE(capture(pose, noisy, 5).scan.ranges, capture(pose, noisy, 6).scan.ranges);
+  EXPECT_NE(capture(pose, noisy, 5).scan.ranges, capture(pose).scan.ranges);
+  EXPECT_EQ(capture(pose, Config{}, 5).scan.ranges, capture(pose, Config{}, 6).scan.ranges)
+      << "without noise the seed does not matter";
+
+  GeometricSensors a(paper_room(), camera(), noisy, 9), b(paper_room(), camera(), noisy, 1);
+  SensorFrame fa, fb;
+  a.capture(pose, fa);
+  b.restore_random_state(a.random_state());
+  a.capture(pose, fa);
+  b.capture(pose, fb);
+  EXPECT_EQ(fa.scan.ranges, fb.scan.ranges);
+}
+
+TEST(GeometricSensors, IsNamedGeometricAndHasNoBorderlineBands) {
+  GeometricSensors s(paper_room(), camera(), Config{}, 1);
+  EXPECT_STREQ(s.name(), "geometric");
+  EXPECT_EQ(s.visibility().distance_band, 0.0);
+  EXPECT_EQ(s.visibility().size_band, 0.0);
+  EXPECT_EQ(s.visibility().facing_band, 0.0);
+  EXPECT_EQ(s.visibility().min_side_px, min_side_px_for(Config{}.detector));
+}
+
+}  // namespace
+}  // namespace sar::sensors
