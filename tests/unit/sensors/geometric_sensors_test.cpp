@@ -57,15 +57,21 @@ TEST(GeometricSensors, AWallSeenHeadOnHasOneDepthAcrossTheWholeScan) {
 }
 
 TEST(GeometricSensors, AWallNearerThanTheMinimumIsTooNearAndOneBeyondTheMaximumIsNoReturn) {
-  const SensorFrame near_wall = capture({-3.0, 4.55, kHalfPi});  // optical centre ~0.3 m away
-  ASSERT_LT(to_north_wall({-3.0, 4.55, kHalfPi}), 0.45);
+  const SensorFrame near_wall = capture({-3.0, 4.7, kHalfPi});  // optical centre 0.39 m away
+  ASSERT_LT(to_north_wall({-3.0, 4.7, kHalfPi}), 0.45);
   for (const float r : near_wall.scan.ranges)
     EXPECT_EQ(r, -std::numeric_limits<float>::infinity());
 
-  const SensorFrame far_wall = capture({-3.0, -4.4, kHalfPi});  // 9 m of open floor ahead
+  // 9.5 m of open floor straight ahead (the outer beams reach the side walls).
+  const SensorFrame far_wall = capture({-3.0, -4.4, kHalfPi});
   ASSERT_GT(to_north_wall({-3.0, -4.4, kHalfPi}), 5.0);
-  for (const float r : far_wall.scan.ranges)
-    EXPECT_EQ(r, std::numeric_limits<float>::infinity());
+  int ahead = 0;
+  for (std::size_t i = 0; i < far_wall.scan.ranges.size(); ++i) {
+    if (std::abs(far_wall.scan.bearings[i]) > 0.1) continue;
+    ++ahead;
+    EXPECT_EQ(far_wall.scan.ranges[i], std::numeric_limits<float>::infinity()) << "beam " << i;
+  }
+  EXPECT_GT(ahead, 10);
 }
 
 TEST(GeometricSensors, ReportsExactlyTheVisibleTagsInIdOrderWhereTheCameraProjectsThem) {

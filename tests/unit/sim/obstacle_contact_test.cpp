@@ -60,7 +60,7 @@ TEST(ObstacleContact, ApproachingStiffensAndSeparatingFastNeverPulls) {
   const double fn = b.params.stiffness * std::pow(0.01, 1.5);
   b.press(0.01, 0.2);  // moving into the wall at 0.2 m/s
   EXPECT_NEAR(b.force_on_base()[1][0], -fn * (1.0 + 1.5 * b.params.dissipation * 0.2), 1e-6);
-  b.press(0.01, -0.5);  // leaving at 0.5 m/s: 1 + 1.5 c v' < 0, clamped
+  b.press(0.01, -1.0);  // leaving at 1 m/s: 1 + 1.5 c d' = -0.5 < 0, clamped
   EXPECT_NEAR(b.force_on_base()[1][0], 0.0, 1e-12);
   EXPECT_EQ(b.contact->contacts(b.state).count, 1);
 }

@@ -42,6 +42,7 @@ struct PlanarBase {
     ts.initialize(state);
     ts.stepTo(state.getTime() + t);
     state = integ.getState();
+    system.realize(state, SimTK::Stage::Velocity);
   }
 };
 
