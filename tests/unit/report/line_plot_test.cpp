@@ -325,7 +325,7 @@ TEST(LinePlot, TheVictimsFigureDrawsEveryIntegerLevelAndAMedianAtTheMaximumStays
   // rl finds all five victims by step 150 and its median stays at the maximum to the end.
   const std::vector<Series> series{victims_series("rl", 300, {20, 60, 100, 130, 150}),
                                    victims_series("random", 300, {80, 200})};
-  const render::Image image = render_line_plot(f.victims, series);
+  const image::Image image = render_line_plot(f.victims, series);
   const PlotLayout layout = line_plot_layout(f.victims, series);
   const Rgb rl = tab10(0), random = tab10(1);
 
@@ -362,8 +362,8 @@ TEST(LinePlot, AnArmHasTheSameColourInTheExplorationAndTheVictimsFigure) {
         victims_series(name, 300, std::vector<int>(static_cast<std::size_t>(k + 1), 5)));
     for (double& x : exploration.back().x) x += 1;
   }
-  const render::Image a = render_line_plot(f.exploration, exploration);
-  const render::Image b = render_line_plot(f.victims, victims);
+  const image::Image a = render_line_plot(f.exploration, exploration);
+  const image::Image b = render_line_plot(f.victims, victims);
   const PlotLayout la = line_plot_layout(f.exploration, exploration);
   const PlotLayout lb = line_plot_layout(f.victims, victims);
   for (int k = 0; k < 3; ++k) {
