@@ -1,4 +1,4 @@
-// sar eval: one evaluation episode of a policy from the start pose (DESIGN.md §7).
+// sar eval: one evaluation episode of a policy from the start pose (docs/architecture.md §9, §10).
 #include <cstdio>
 #include <iostream>
 #include <memory>

@@ -1,5 +1,5 @@
 // sar experiment paper: the paper's evaluation (§IV) with the frontier comparison it lacked,
-// over many seeds, in parallel worker processes (DESIGN.md §7, §8).
+// over many seeds, in parallel worker processes (docs/architecture.md §10).
 //
 // The parent plans one run per (arm, seed), starts up to --jobs copies of itself as
 // `sar experiment run ...` (a hidden subcommand), shows one progress display from the lines the

@@ -1,5 +1,6 @@
 #pragma once
-/// JSON forms of the engine's data for `--json` output (DESIGN.md §8; non-finite numbers -> null).
+/// JSON forms of the engine's data for `--json` output; non-finite numbers become null
+/// (docs/architecture.md §12).
 
 #include <nlohmann/json.hpp>
 

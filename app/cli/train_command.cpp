@@ -55,7 +55,8 @@ void save(const std::string& path, const Scene& scene, experiment::Agent& agent,
                                         run.steps_done(), runner.episode(), runner));
 }
 
-/// Stops the run before a non-finite number reaches the network's checkpoint (STYLE.md habit 10).
+/// Stops the run before a non-finite number reaches the network's checkpoint (README "What is
+/// guaranteed").
 void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent,
                   const std::string& save) {
   const learning::QLearner* network = agent.learners.network.get();

@@ -1,5 +1,6 @@
 #pragma once
-/// Command: a request from the UI thread to the simulation worker (DESIGN STYLE habit 4).
+/// Command: a request from the UI thread to the simulation worker, applied between steps
+/// (docs/architecture.md §12, threads in the GUI).
 
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,7 @@
 // The headless host: an EGL context, ImGui's OpenGL3 renderer and no platform backend. It runs
 // the requested steps on the worker, then draws the UI with a fixed time step and the mouse
-// parked off-screen, and writes the framebuffer as a PNG (DESIGN.md §5b).
+// parked off-screen, and writes the framebuffer as a PNG (docs/architecture.md §14, identical
+// screenshots).
 #include <cfloat>
 #include <chrono>
 #include <cstdio>

@@ -163,7 +163,8 @@ void SimWorker::step_once() {
   const double sim_before = run_->sim_time();
   try {
     const experiment::StepRecord r = run_->step();
-    if (r.physics_reset) {  // a warning and an episode reset, the run goes on (STYLE.md habit 10)
+    // A diverged step is a warning and an episode reset; the run goes on (docs/architecture.md §4).
+    if (r.physics_reset) {
       notice_ = "warning: " + experiment::physics_reset_message(r, run_->physics_resets());
       error_ = nullptr;
       log(notice_);

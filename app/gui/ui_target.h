@@ -1,6 +1,6 @@
 #pragma once
 /// UiTarget: the RGBA8 framebuffer the whole UI is drawn into, in the window and headless alike,
-/// so a screenshot is the same pixels either way (DESIGN.md §5b).
+/// so a screenshot is the same pixels either way (docs/architecture.md §14).
 
 #include <memory>
 

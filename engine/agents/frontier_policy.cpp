@@ -20,7 +20,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kArrived = 0.25;   // m of path left: the robot stands on the goal
 constexpr double kProgress = 0.05;  // m: a path this much shorter than at the last step is progress
 
-/// The six turns of the RL agent's action set (DESIGN.md §6), by angle.
+/// The six turns of the RL agent's action set (docs/architecture.md §6), by angle.
 constexpr std::array<std::pair<double, sim::Action>, 6> kTurns = {{
     {-kPi / 3, sim::Action::R60},
     {-kPi / 6, sim::Action::R30},

@@ -1,6 +1,6 @@
 #pragma once
-/// FrontierPolicy: the frontier exploration baseline (Yamauchi 1997, DESIGN.md §7), driven with
-/// the RL agent's own discrete actions so that step counts compare.
+/// FrontierPolicy: the frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9),
+/// driven with the RL agent's own discrete actions so that step counts compare.
 ///
 /// Every step, on the episode's costmap (PolicyInput::costmap) and pose:
 /// 1. Frontiers: Free cells 4-adjacent to Unknown, in 8-connected clusters of at least

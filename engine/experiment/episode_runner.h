@@ -3,7 +3,7 @@
 /// executes the action while the Kinect senses, the frames update the cost-map, the exploration
 /// grid and the state are encoded, victims are discovered, the reward is computed and the policy
 /// learns — and the episode's bookkeeping (coverage, victims discovered).
-/// docs/architecture.md §3 walks through the stages.
+/// docs/architecture.md §4 walks through the stages.
 
 #include <cstdint>
 #include <functional>

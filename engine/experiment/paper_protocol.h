@@ -1,7 +1,7 @@
 #pragma once
-/// The paper's experiment protocol (§IV.III, DESIGN.md §7) for one run: an arm (an RL agent
-/// trained for N steps, the random walk, the frontier baseline) evaluated for one episode from
-/// the start pose, with the per-step curves the figures need.
+/// The paper's experiment protocol (§IV.III; docs/architecture.md §10) for one run: an arm (an
+/// RL agent trained for N steps, the random walk, the frontier baseline) evaluated for one
+/// episode from the start pose, with the per-step curves the figures need.
 
 #include <cstdint>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-/// StateEncoder: the 44 inputs of the Q-network, in the order of DESIGN.md §6.
+/// StateEncoder: the 44 inputs of the Q-network, in the order of docs/architecture.md §6.
 ///
 /// | index | meaning                                                            | scaling        |
 /// |-------|--------------------------------------------------------------------|----------------|

@@ -1,5 +1,5 @@
 // The RL agent's victim judgement: its victim output for the agent, the detection itself for the
-// random walk (a baseline, DESIGN.md §7).
+// random walk (a baseline, docs/architecture.md §9).
 #include "engine/agents/rl_policy.h"
 
 #include <string>

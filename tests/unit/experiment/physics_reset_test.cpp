@@ -1,5 +1,5 @@
-// EpisodeRunner when the physics diverges (STYLE.md habit 10): a counted warning and an episode
-// reset, nothing learned from the broken step, and the run goes on.
+// EpisodeRunner when the physics diverges (docs/architecture.md §4): a counted warning and an
+// episode reset, nothing learned from the broken step, and the run goes on.
 #include <cstdio>
 #include <optional>
 #include <string>
