@@ -41,3 +41,35 @@ TEST(RewardModel, ExplorationRewardsGainsOnlyAndVictimsCountEach) {
 
 }  // namespace
 }  // namespace sar::experiment
+
+namespace sar::experiment {
+namespace {
+
+/// An observation whose 30-beam scan reads `right`, `front` and `left` metres in its thirds.
+sensors::Observation scan_thirds(double right, double front, double left) {
+  sensors::Observation o;
+  o.scan.range_min = 0.45;
+  o.scan.range_max = 5.0;
+  for (int i = 0; i < 30; ++i) {
+    o.scan.ranges.push_back(static_cast<float>(i < 10 ? right : i < 20 ? front : left));
+    o.scan.bearings.push_back(-0.5 + i / 30.0);
+  }
+  return o;
+}
+
+TEST(RewardModel, TheTabularLearnersRewardIsCollisionAvoidanceOnly) {
+  const RewardConfig c;
+  const RewardModel m(c);
+  const sensors::Observation open = scan_thirds(4, 4, 4), near_left = scan_thirds(4, 4, 1);
+  sensors::Observation bumped = open;
+  bumped.bumps.left = true;
+  EXPECT_EQ(m.collision_only(sim::Action::L90, open, bumped, 2.5), c.bump);
+  EXPECT_EQ(m.collision_only(sim::Action::Forward, open, open, 2.5), c.forward);
+  EXPECT_EQ(m.collision_only(sim::Action::Forward, near_left, open, 2.5), c.proximity_penalty)
+      << "judged on the scan the action was chosen on";
+  EXPECT_EQ(m.collision_only(sim::Action::Forward, open, near_left, 2.5), c.forward);
+  EXPECT_EQ(m.collision_only(sim::Action::R90, near_left, open, 2.5), 0.0);
+}
+
+}  // namespace
+}  // namespace sar::experiment

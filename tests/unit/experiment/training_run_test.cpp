@@ -15,6 +15,7 @@
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
 #include "engine/experiment/training_run.h"
+#include "tests/unit/experiment/episode_fixture.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
@@ -129,6 +130,53 @@ TEST(TrainingRun, RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWal
   const double n = static_cast<double>(seeds.size());
   EXPECT_GT(rl_sum / n, random_sum / n + 0.02) << "mean coverage: rl " << rl_sum / n << ", random " << random_sum / n;
   EXPECT_GE(rl_wins, 4) << "the trained agent beat the random walk in " << rl_wins << " of 5 seeds";
+}
+
+}  // namespace
+}  // namespace sar::experiment
+
+namespace sar::experiment {
+namespace {
+
+TEST(TrainingRun, StepsAreNumberedFromOneAtTheSchedulesTemperature) {
+  test::Episode e("rl", 6);
+  const learning::TauSchedule schedule(e.config.learning.tau_max, e.config.learning.tau_min, 20);
+  TrainingRun run(e.runner, schedule, 5);
+  run.start();
+  std::vector<long> due;
+  while (!run.finished()) {
+    const StepRecord r = run.step();
+    EXPECT_EQ(r.step, run.steps_done());
+    EXPECT_EQ(r.tau, schedule.at(r.step - 1));
+    if (run.checkpoint_due()) due.push_back(r.step);
+  }
+  EXPECT_EQ(run.steps_done(), 20);
+  EXPECT_EQ(due, (std::vector<long>{5, 10, 15, 20}));
+}
+
+TEST(TrainingRun, AResumedRunGoesOnFromTheStepAfterItsCheckpoint) {
+  test::Episode e("rl", 6);
+  TrainingRun run(e.runner, learning::TauSchedule(0.8, 0.01, 10));
+  e.runner.reset_episode();
+  run.resume(7);
+  EXPECT_FALSE(run.finished());
+  EXPECT_EQ(run.step().step, 8);
+  run.step();
+  run.step();
+  EXPECT_TRUE(run.finished());
+}
+
+TEST(TrainingRun, ATrainingStepThatCompletesExplorationStartsANewEpisode) {
+  Config config;
+  config.episode.coverage_complete = 0.05;  // the first steps already see this much
+  test::Episode e("rl", 3, config);
+  e.runner.reset_episode();
+  const StepRecord r = training_step(e.runner, 1, 0.5);
+  ASSERT_TRUE(r.exploration_complete) << "coverage " << r.coverage;
+  EXPECT_EQ(r.episode, 1) << "the record is the step's, of the episode it completed";
+  EXPECT_EQ(e.runner.episode(), 2);
+  EXPECT_LT(e.runner.coverage(), r.coverage) << "the new episode starts with a fresh map";
+  EXPECT_EQ(e.runner.observation().pose.x, test::paper_room().start.x);
 }
 
 }  // namespace
