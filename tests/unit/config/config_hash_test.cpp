@@ -1,0 +1,50 @@
+// config_hash: checkpoints store it, so the canonical text behind it must not change by accident.
+#include "engine/config/config_hash.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/config/config_loader.h"
+
+namespace sar {
+namespace {
+
+const std::string kConfigDir = std::string(SAR_SOURCE_DIR) + "/assets/config";
+const std::string kEveryField =
+    std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
+
+// The values below were computed by canonical_text as it was before the field table
+// (engine/config/config_fields.h) replaced its hand-written list: existing checkpoints hold them.
+TEST(ConfigHash, OfTheDefaultsIsPinned) {
+  EXPECT_EQ(config_hash(Config{}), 0x9E6B5CEE89E3081DULL);
+}
+
+TEST(ConfigHash, OfPaperYamlIsPinned) {
+  EXPECT_EQ(config_hash(load_config(kConfigDir + "/paper.yaml")), 0x9E6B5CEE89E3081DULL);
+}
+
+TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x62519BE98080D9EEULL);
+}
+
+TEST(ConfigHash, IgnoresWhereTheConfigCameFrom) {
+  Config c;
+  c.source = "elsewhere.yaml";
+  EXPECT_EQ(config_hash(c), config_hash(Config{}));
+}
+
+TEST(ConfigHash, CanonicalTextFormatsEachKindOfValue) {
+  Config c;
+  c.learning.hidden = {64, 32};
+  const std::string text = canonical_text(c);
+  EXPECT_NE(text.find("\nrobot.base_height=0.11\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nkinect.width=640\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nkinect.noise=0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\ndetector.family=tag36h11\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nlearning.hidden=64,32,\n"), std::string::npos) << text;
+  EXPECT_EQ(text.rfind("robot.radius=0.17599999999999999\n", 0), 0U) << text;
+}
+
+}  // namespace
+}  // namespace sar
