@@ -1,5 +1,6 @@
 #pragma once
-/// config_hash: a fingerprint of every field of a Config, stored in checkpoints.
+/// config_hash: a fingerprint of every field of a Config that can change a result, stored in
+/// checkpoints (engine/config/config_fields.h marks the fields it leaves out, and why).
 
 #include <cstdint>
 #include <string>
@@ -8,7 +9,7 @@
 
 namespace sar {
 
-/// Every field as "section.key=value" lines (doubles exact, %.17g), in a fixed order.
+/// Every hashed field as "section.key=value" lines (doubles exact, %.17g), in table order.
 std::string canonical_text(const Config& config);
 /// 64-bit FNV-1a of canonical_text(config).
 std::uint64_t config_hash(const Config& config);

@@ -163,6 +163,10 @@ YamlValue YamlValue::child(const YAML::Node& key, const YAML::Node& value) const
 }
 
 void YamlValue::expect_keys(std::initializer_list<std::string_view> allowed) const {
+  expect_keys(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void YamlValue::expect_keys(std::span<const std::string_view> allowed) const {
   expect_map();
   std::vector<std::pair<std::string, int>> seen;
   for (const auto& kv : node_) {

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,13 +28,17 @@ struct Range {
   bool hi_open = false;                                  ///< excludes hi itself
 
   /// Any finite number.
-  static Range any() { return {}; }
+  static constexpr Range any() { return {}; }
   /// x > 0.
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static constexpr Range positive() {
+    return {0.0, std::numeric_limits<double>::infinity(), true, false};
+  }
   /// x >= lo.
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+  static constexpr Range at_least(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), false, false};
+  }
   /// lo <= x <= hi.
-  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   /// True when x lies in the range.
   bool contains(double x) const;
   /// The condition in words: "> 0", ">= 1", "in [0, 1)".
@@ -71,6 +76,8 @@ class YamlValue {
 
   /// Requires a mapping with unique plain keys, each one of `allowed`.
   void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  /// The same, for a list of keys built at run time.
+  void expect_keys(std::span<const std::string_view> allowed) const;
   /// The value of a key this mapping must have.
   YamlValue at(const std::string& key) const;
   /// The value of a key this mapping may have.

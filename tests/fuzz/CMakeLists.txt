@@ -40,7 +40,8 @@ endfunction()
 
 sar_fuzz_library(sar_fuzz_yaml engine/core/yaml_reader.cpp)
 target_link_libraries(sar_fuzz_yaml PUBLIC yaml-cpp)
-sar_fuzz_library(sar_fuzz_config engine/config/config_loader.cpp engine/config/config_hash.cpp)
+sar_fuzz_library(sar_fuzz_config engine/config/config_loader.cpp engine/config/config_hash.cpp
+                 engine/config/config_fields.cpp)
 target_link_libraries(sar_fuzz_config PUBLIC sar_fuzz_yaml)
 sar_fuzz_library(sar_fuzz_world engine/world/world_loader.cpp engine/world/world.cpp
                  engine/world/tag_bitmap.cpp)
