@@ -81,6 +81,11 @@ sar_cli_test(PoseOutsideTheWorldIsAnError 2 "^error: --pose: .* is outside the w
 sar_cli_test(UnknownViewIsAnError 2 "^error: --view: foo not in" render --view foo --out ${SAR_CLI_OUT}/x.png)
 sar_cli_test(RawRgbIsAnError 2 "^error: --raw: only applies to --view depth" render --raw --out ${SAR_CLI_OUT}/x.png)
 sar_cli_test(MissingWorldFileIsAnError 2 "^error: .*nonexistent.yaml" render --world ${SAR_CLI_OUT}/nonexistent.yaml --out ${SAR_CLI_OUT}/x.png)
+# An endless file (/dev/zero) is refused after the readers' cap instead of filling memory.
+sar_cli_test(EndlessWorldFileIsAnError 2 "^error: .*/dev/zero"
+             render --world /dev/zero --out ${SAR_CLI_OUT}/x.png)
+sar_cli_test(EndlessConfigFileIsAnError 2 "^error: .*/dev/zero"
+             render --config /dev/zero --out ${SAR_CLI_OUT}/x.png)
 sar_cli_test(RenderRgbWritesAPng 0 "wrote .*rgb.png" render --pose -4,-4,0.785 --view rgb --out ${SAR_CLI_OUT}/rgb.png)
 sar_cli_test(RenderRawDepthWritesAPng 0 "wrote .*depth16.png" render --view depth --raw --out ${SAR_CLI_OUT}/depth16.png)
 sar_cli_test(RenderOverviewWritesAPng 0 "wrote .*overview.png" render --view overview --width 320 --height 240 --out ${SAR_CLI_OUT}/overview.png)
@@ -90,6 +95,8 @@ sar_cli_test(SensePoseInsideTheBoxIsAnError 2 "^error: --pose: .* inside an obst
 add_test(NAME Cli.TrainSavesResumesAndEvalLoads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_eval_roundtrip.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/roundtrip)
 sar_cli_test(EvalRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar checkpoint" eval --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt --sensors geometric)
+sar_cli_test(EvalRejectsAnEndlessCheckpoint 2 "^error: .*/dev/zero"
+             eval --load /dev/zero --sensors geometric)
 sar_cli_test(EvalRejectsATabularCheckpointForRl 2 "^error: .*a checkpoint of a 'tabular' learner" eval --policy rl --load ${SAR_CLI_OUT}/roundtrip/t.ckpt --sensors geometric)
 set_tests_properties(Cli.EvalRejectsATabularCheckpointForRl PROPERTIES DEPENDS Cli.TrainSavesResumesAndEvalLoads)
 add_test(NAME Cli.FrontierEvalExploresAndWritesTheCsv

@@ -98,6 +98,6 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
   }
 }
 
-Config load_config(const std::string& path) { return parse_config(read_text_file(path), path); }
+Config load_config(const std::string& path) { return parse_config(read_text_file(path, "config"), path); }
 
 }  // namespace sar

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <sstream>
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
+
+#include "engine/core/bounded_read.h"
 
 namespace sar {
 namespace {
@@ -316,18 +319,22 @@ YamlValue parse_yaml(const std::string& text, const std::string& source_name) {
   return YamlValue(root, source_name, std::min(line_of(root), last_line), "");
 }
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path, std::string_view kind) {
   namespace fs = std::filesystem;
   std::error_code ec;  // a status that cannot be read counts as a missing file
   const auto status = fs::status(path, ec);
   if (!fs::exists(status)) throw input_error(path, 0, "no such file");
   if (fs::is_directory(status)) throw input_error(path, 0, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw input_error(path, 0, "cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw input_error(path, 0, "read error");
-  return text.str();
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                              std::fclose);
+  if (!file) throw input_error(path, 0, "cannot open for reading");
+  // One byte past the cap tells a file that is too long from one that just fits.
+  std::string text;
+  if (!read_up_to(file.get(), kMaxTextFileBytes + 1, text)) throw input_error(path, 0, "read error");
+  if (text.size() > kMaxTextFileBytes)
+    throw input_error(path, 0, "more than " + std::to_string(kMaxTextFileBytes >> 20) +
+                                   " MiB: not a " + std::string(kind) + " file");
+  return text;
 }
 
 Error yaml_error(const std::string& source_name, const YAML::Exception& e) {

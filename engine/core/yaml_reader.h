@@ -6,6 +6,7 @@
 /// scalars for their type (a quoted "1.5" is a string, not a number), numbers for NaN/inf and
 /// for their range. A value's label names where it sits ("kinect.width", "tag 7: size").
 
+#include <cstddef>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -124,8 +125,12 @@ class YamlValue {
 /// Parses one YAML document; empty, comment-only, binary or multi-document text and syntax
 /// errors throw located errors. The root's label is empty.
 YamlValue parse_yaml(const std::string& text, const std::string& source_name);
-/// Reads a whole file; a missing, unreadable or non-regular file throws an Error naming it.
-std::string read_text_file(const std::string& path);
+/// The most read_text_file reads; the largest world or config file is a few kB.
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{4} << 20;
+/// Reads a whole file; a missing, unreadable or directory path, or a file longer than
+/// kMaxTextFileBytes (/dev/zero), throws an Error naming it. `kind` names what the file should
+/// be in that error ("world": "more than 4 MiB: not a world file").
+std::string read_text_file(const std::string& path, std::string_view kind = "sar input");
 /// Turns a yaml-cpp exception into a located sar::Error.
 Error yaml_error(const std::string& source_name, const YAML::Exception& e);
 

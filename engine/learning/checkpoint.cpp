@@ -9,6 +9,7 @@
 
 #include "engine/core/atomic_file.h"
 #include "engine/core/binary_io.h"
+#include "engine/core/bounded_read.h"
 #include "engine/core/error.h"
 #include "engine/learning/crc32.h"
 
@@ -161,13 +162,15 @@ Checkpoint load_checkpoint(const std::string& path) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr)
     throw input_error(path, 0, std::string("cannot read checkpoint: ") + std::strerror(errno));
+  // The header first: a file that does not start as a checkpoint (/dev/zero) is read no further.
   std::string bytes;
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, got);
-  const bool failed = std::ferror(file) != 0;
+  bool ok = read_up_to(file, kSizeEnd, bytes);
+  if (ok && bytes.starts_with(kMagic)) ok = read_up_to(file, kMaxCheckpointBytes + 1, bytes);
   std::fclose(file);
-  if (failed) throw input_error(path, 0, "cannot read checkpoint: read error");
+  if (!ok) throw input_error(path, 0, "cannot read checkpoint: read error");
+  if (bytes.size() > kMaxCheckpointBytes)
+    throw input_error(path, 0, "more than " + std::to_string(kMaxCheckpointBytes >> 30) +
+                                   " GiB: not a sar checkpoint");
   return decode_checkpoint(bytes, path);
 }
 

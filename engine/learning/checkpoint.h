@@ -1,6 +1,7 @@
 #pragma once
 /// Checkpoint: everything a training run needs to resume, in one versioned, checksummed binary file.
 
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -42,6 +43,9 @@ struct Checkpoint {
 inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: the replay buffer; 3: the episode
 /// The oldest format version this build still reads.
 inline constexpr std::uint32_t kOldestCheckpointVersion = 2;
+/// The most load_checkpoint reads: a real checkpoint is 1-4 MB, so this bound only stops an
+/// endless or absurd file from taking all memory.
+inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
 
 /// The file's bytes (what save_checkpoint writes); throws sar::Error if the checkpoint is
 /// inconsistent (layer sizes vs parameter count, momentum length).
@@ -52,7 +56,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path);
 /// Writes the checkpoint to path atomically (a temporary file renamed into place).
 void save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 /// Reads a checkpoint; throws sar::Error naming path for a missing file, a file that is not a
-/// checkpoint, another format version, truncation, a checksum mismatch or inconsistent contents.
+/// checkpoint or is longer than kMaxCheckpointBytes, another format version, truncation, a
+/// checksum mismatch or inconsistent contents.
 Checkpoint load_checkpoint(const std::string& path);
 
 /// Throws sar::Error "<path>: layer sizes A do not match the config's B" unless they match.

@@ -259,7 +259,7 @@ World parse_world(const std::string& yaml_text, const std::string& source_name, 
 }
 
 World load_world(const std::string& path, double robot_radius) {
-  return parse_world(read_text_file(path), path, robot_radius);
+  return parse_world(read_text_file(path, "world"), path, robot_radius);
 }
 
 }  // namespace sar::world

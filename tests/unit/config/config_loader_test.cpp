@@ -155,6 +155,11 @@ TEST(ConfigLoader, RejectsAMissingFileNamingThePath) {
   }
 }
 
+TEST(ConfigLoader, RefusesAnEndlessFileWithoutReadingItAll) {
+  EXPECT_EQ(test::error_message_of([] { load_config("/dev/zero"); }, "/dev/zero"),
+            "/dev/zero: more than 4 MiB: not a config file");
+}
+
 TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "sar_config_loader";
   std::filesystem::remove_all(dir);

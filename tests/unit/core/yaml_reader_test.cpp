@@ -184,5 +184,22 @@ TEST(YamlReader, ReadsTextFilesAndNamesMissingOnes) {
   EXPECT_EQ(error_of([&] { read_text_file(dir.string()); }), dir.string() + ": is a directory, not a file");
 }
 
+TEST(YamlReader, RefusesAnEndlessFileAfterReadingOneByteMoreThanTheCap) {
+  EXPECT_EQ(error_of([] { read_text_file("/dev/zero", "world"); }),
+            "/dev/zero: more than 4 MiB: not a world file");
+}
+
+TEST(YamlReader, ReadsAFileOfExactlyTheCapAndRefusesOneByteMore) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "sar_yaml_reader_cap";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "big.yaml").string();
+  std::ofstream(path) << std::string(kMaxTextFileBytes, '#');
+  EXPECT_EQ(read_text_file(path).size(), kMaxTextFileBytes);
+  std::ofstream(path, std::ios::app) << '#';
+  EXPECT_EQ(error_of([&] { read_text_file(path, "config"); }),
+            path + ": more than 4 MiB: not a config file");
+}
+
 }  // namespace
 }  // namespace sar

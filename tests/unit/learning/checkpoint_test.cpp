@@ -182,6 +182,11 @@ TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
   EXPECT_EQ(load_error(""), "run.ckpt: empty file, not a sar checkpoint");
 }
 
+TEST(Checkpoint, AnEndlessFileIsRefusedByItsHeaderWithoutReadingOn) {
+  EXPECT_EQ(test::error_message_of([] { load_checkpoint("/dev/zero"); }, "/dev/zero"),
+            "/dev/zero: not a sar checkpoint (no SARCKPT header)");
+}
+
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;

@@ -223,6 +223,10 @@ TEST(WorldLoader, RejectsAMissingFileNamingThePath) {
   EXPECT_EQ(load_error_of(path), path + ": no such file");
 }
 
+TEST(WorldLoader, RejectsAnEndlessFileWithoutReadingItAll) {
+  EXPECT_EQ(load_error_of("/dev/zero"), "/dev/zero: more than 4 MiB: not a world file");
+}
+
 TEST(WorldLoader, RejectsADirectory) {
   const auto dir = temp_dir("dir").string();
   EXPECT_TRUE(contains(load_error_of(dir), dir + ": is a directory"));
