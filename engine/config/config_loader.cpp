@@ -64,7 +64,8 @@ Config parse(const std::string& text, const std::string& source) {
   Config c;
   c.source = source;
   for_each_config_section([&](const auto& table) {
-    if (const auto s = root.find(std::string(table.name))) read_section(*s, table, c.*table.member);
+    if (const auto s = root.find(std::string(table.name)))
+      read_section(*s, table, c.*table.member);
   });
 
   const KinectConfig& k = c.kinect;
@@ -98,6 +99,8 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
   }
 }
 
-Config load_config(const std::string& path) { return parse_config(read_text_file(path, "config"), path); }
+Config load_config(const std::string& path) {
+  return parse_config(read_text_file(path, "config"), path);
+}
 
 }  // namespace sar

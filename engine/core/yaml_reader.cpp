@@ -330,7 +330,8 @@ std::string read_text_file(const std::string& path, std::string_view kind) {
   if (!file) throw input_error(path, 0, "cannot open for reading");
   // One byte past the cap tells a file that is too long from one that just fits.
   std::string text;
-  if (!read_up_to(file.get(), kMaxTextFileBytes + 1, text)) throw input_error(path, 0, "read error");
+  if (!read_up_to(file.get(), kMaxTextFileBytes + 1, text))
+    throw input_error(path, 0, "read error");
   if (text.size() > kMaxTextFileBytes)
     throw input_error(path, 0, "more than " + std::to_string(kMaxTextFileBytes >> 20) +
                                    " MiB: not a " + std::string(kind) + " file");

@@ -35,7 +35,8 @@ void for_each_field(F&& f) {
 /// True when the field holds the same value in a and b.
 template <class Table, class Field>
 bool same_value(const Table& table, const Field& field, const Config& a, const Config& b) {
-  return std::visit([&](auto m) { return a.*table.member.*m == b.*table.member.*m; }, field.member);
+  return std::visit([&](auto m) { return a.*table.member.*m == b.*table.member.*m; },
+                    field.member);
 }
 
 TEST(ConfigFields, EachSectionTableListsEveryMemberOfItsStructOnce) {
