@@ -6,9 +6,11 @@
 /// scalars for their type (a quoted "1.5" is a string, not a number), numbers for NaN/inf and
 /// for their range. A value's label names where it sits ("kinect.width", "tag 7: size").
 
+#include <cstddef>
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,13 +29,17 @@ struct Range {
   bool hi_open = false;                                  ///< excludes hi itself
 
   /// Any finite number.
-  static Range any() { return {}; }
+  static constexpr Range any() { return {}; }
   /// x > 0.
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static constexpr Range positive() {
+    return {0.0, std::numeric_limits<double>::infinity(), true, false};
+  }
   /// x >= lo.
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+  static constexpr Range at_least(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), false, false};
+  }
   /// lo <= x <= hi.
-  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   /// True when x lies in the range.
   bool contains(double x) const;
   /// The condition in words: "> 0", ">= 1", "in [0, 1)".
@@ -71,6 +77,8 @@ class YamlValue {
 
   /// Requires a mapping with unique plain keys, each one of `allowed`.
   void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  /// The same, for a list of keys built at run time.
+  void expect_keys(std::span<const std::string_view> allowed) const;
   /// The value of a key this mapping must have.
   YamlValue at(const std::string& key) const;
   /// The value of a key this mapping may have.
@@ -117,8 +125,12 @@ class YamlValue {
 /// Parses one YAML document; empty, comment-only, binary or multi-document text and syntax
 /// errors throw located errors. The root's label is empty.
 YamlValue parse_yaml(const std::string& text, const std::string& source_name);
-/// Reads a whole file; a missing, unreadable or non-regular file throws an Error naming it.
-std::string read_text_file(const std::string& path);
+/// The most read_text_file reads; the largest world or config file is a few kB.
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{4} << 20;
+/// Reads a whole file; a missing, unreadable or directory path, or a file longer than
+/// kMaxTextFileBytes (/dev/zero), throws an Error naming it. `kind` names what the file should
+/// be in that error ("world": "more than 4 MiB: not a world file").
+std::string read_text_file(const std::string& path, std::string_view kind = "sar input");
 /// Turns a yaml-cpp exception into a located sar::Error.
 InputError yaml_error(const std::string& source_name, const YAML::Exception& e);
 
