@@ -11,7 +11,7 @@ namespace sar {
 /// What InputError and RuntimeFailure share: a one-line message that names the place; the CLI
 /// prints "error: <what()>". Not thrown itself: a failure is one of the two.
 class Error : public std::runtime_error {
- public:
+ protected:
   using std::runtime_error::runtime_error;
 };
 

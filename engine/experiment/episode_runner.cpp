@@ -31,12 +31,14 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
 
 EpisodeRunner::~EpisodeRunner() = default;
 
-void EpisodeRunner::map_frames() {
+void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
   const StageScope stage(Stage::Costmap);
-  for (const sensors::SensorFrame& frame : sensing_.frames()) {
-    const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
-    costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
-  }
+  const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
+  costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
+}
+
+void EpisodeRunner::finish_map() {
+  const StageScope stage(Stage::Costmap);
   costmap_.clear_footprint(robot_.pose().position(), config_.robot.radius);
   coverage_ = ground_truth_.coverage(costmap_);
   if (observer_)
@@ -50,8 +52,8 @@ void EpisodeRunner::reset_episode() {
   discovered_.clear();
   robot_.reset(world_.start);
   policy_.reset_episode();
-  sensing_.observe(obs_);
-  map_frames();
+  sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
+  finish_map();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
   encoder_.encode(obs_, grid_, state_);
 }
@@ -148,10 +150,12 @@ StepRecord EpisodeRunner::step(long step, double tau) {
     const StageScope stage(Stage::Learn);
     choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
   }
-  // 2. Simbody executes the action; the Kinect takes a frame every sensor period and at its end.
+  // 2. Simbody executes the action; the Kinect takes a frame every sensor period and at its end;
+  // 3. each frame updates the cost-map as soon as it is collected (while the renderer draws the
+  // next one), and after the action the footprint is cleared and the coverage measured.
   const double started = robot_.time();
   try {
-    sensing_.step(choice.action, next_obs_);
+    sensing_.step(choice.action, next_obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
   } catch (const sim::PhysicsDiverged& e) {
     // Nothing of this step is learned from; the episode starts over from the world's start.
     ++physics_resets_;
@@ -162,8 +166,7 @@ StepRecord EpisodeRunner::step(long step, double tau) {
     return r;
   }
   const double sim_seconds = robot_.time() - started;
-  // 3. The frames update the cost-map; the coverage follows.
-  map_frames();
+  finish_map();
   // 4. The exploration grid around the new pose, and the next state.
   const mapping::ExplorationStep next_grid =
       tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());

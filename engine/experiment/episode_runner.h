@@ -105,9 +105,12 @@ class EpisodeRunner {
   void restore(const EpisodeSnapshot& snapshot, const std::string& where);
 
  private:
-  /// Stage: the frames of the step update the cost-map in order, then the robot's footprint is
-  /// cleared and the coverage measured.
-  void map_frames();
+  /// Stage 3, per frame: a frame updates the cost-map (called as each frame is collected, so
+  /// that it overlaps the rendering of the next one).
+  void map_frame(const sensors::SensorFrame& frame);
+  /// Stage 3, after the action: the robot's footprint is cleared, the coverage measured, and the
+  /// step's frames go to the observer.
+  void finish_map();
   /// Stage: the valid pairs in view not yet discovered, discovered if the policy confirms them in
   /// next_state_; returns how many.
   int discover_victims();

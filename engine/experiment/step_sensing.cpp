@@ -17,14 +17,14 @@ void StepSensing::begin(sensors::Observation& out) {
   taken_ = 0;
 }
 
-void StepSensing::take_frame(const Pose2& pose, sensors::Observation& out) {
+void StepSensing::take_frame(const Pose2& pose, sensors::Observation& out, const FrameSink& sink) {
   const StageScope not_physics(Stage::Other);  // a frame taken inside Robot::execute
   sensors_.submit(pose);
   ++pending_;
-  if (pending_ == sensors::Sensors::kMaxPending) collect(out);
+  if (pending_ == sensors::Sensors::kMaxPending) collect(out, sink);
 }
 
-void StepSensing::collect(sensors::Observation& out) {
+void StepSensing::collect(sensors::Observation& out, const FrameSink& sink) {
   if (taken_ == static_cast<int>(frames_.size())) frames_.emplace_back();
   sensors::SensorFrame& frame = frames_[static_cast<std::size_t>(taken_++)];
   sensors_.collect(frame);
@@ -38,12 +38,13 @@ void StepSensing::collect(sensors::Observation& out) {
   }
   for (int p : frame.pairs)
     if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
+  if (sink) sink(frame);
 }
 
-void StepSensing::finish(sensors::Observation& out) {
+void StepSensing::finish(sensors::Observation& out, const FrameSink& sink) {
   {
     const StageScope not_physics(Stage::Other);
-    while (pending_ > 0) collect(out);
+    while (pending_ > 0) collect(out, sink);
   }
   out.pose = robot_.pose();
   out.scan = frames_[static_cast<std::size_t>(taken_ - 1)].scan;
@@ -52,12 +53,13 @@ void StepSensing::finish(sensors::Observation& out) {
   std::sort(out.pairs.begin(), out.pairs.end());
 }
 
-sim::ActionResult StepSensing::step(sim::Action action, sensors::Observation& out) {
+sim::ActionResult StepSensing::step(sim::Action action, sensors::Observation& out,
+                                    const FrameSink& sink) {
   begin(out);
   sim::ActionResult r;
   try {
     const StageScope physics(Stage::Physics);
-    r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out); });
+    r = robot_.execute(action, [&](const Pose2& pose, double) { take_frame(pose, out, sink); });
   } catch (const sim::PhysicsDiverged&) {
     // The frames already submitted are collected (and dropped), so the backend is idle again.
     const StageScope not_physics(Stage::Other);
@@ -65,15 +67,15 @@ sim::ActionResult StepSensing::step(sim::Action action, sensors::Observation& ou
     throw;
   }
   out.bumps = r.bumped;
-  finish(out);
+  finish(out, sink);
   return r;
 }
 
-void StepSensing::observe(sensors::Observation& out) {
+void StepSensing::observe(sensors::Observation& out, const FrameSink& sink) {
   begin(out);
-  take_frame(robot_.pose(), out);
+  take_frame(robot_.pose(), out, sink);
   out.bumps = robot_.bumps();
-  finish(out);
+  finish(out, sink);
 }
 
 }  // namespace sar::experiment
