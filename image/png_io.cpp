@@ -69,13 +69,19 @@ ReadResult read_simple(const std::string& path, png_uint_32 format, int bytes_pe
 void write_png(const std::string& path, const Image& image) {
   int type = 0;
   switch (image.channels) {
-    case 1: type = PNG_COLOR_TYPE_GRAY; break;
-    case 3: type = PNG_COLOR_TYPE_RGB; break;
-    case 4: type = PNG_COLOR_TYPE_RGBA; break;
-    default: throw LogicError("cannot write " + path + ": unsupported channel count");
+    case 1:
+      type = PNG_COLOR_TYPE_GRAY;
+      break;
+    case 3:
+      type = PNG_COLOR_TYPE_RGB;
+      break;
+    case 4:
+      type = PNG_COLOR_TYPE_RGBA;
+      break;
+    default:
+      throw LogicError("cannot write " + path + ": unsupported channel count");
   }
-  if (image.pixels.size() !=
-      static_cast<std::size_t>(image.width) * image.height * image.channels)
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels)
     throw LogicError("cannot write " + path + ": pixel buffer does not match the image size");
   write_rows(path, image.width, image.height, type, 8, image.pixels.data(),
              static_cast<std::size_t>(image.width) * image.channels);

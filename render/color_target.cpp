@@ -10,7 +10,7 @@ namespace sar::render {
 ColorTarget::ColorTarget(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw LogicError("render target size " + std::to_string(width) + "x" + std::to_string(height) +
-                " is out of range (1..16384)");
+                     " is out of range (1..16384)");
   glGenRenderbuffers(1, &color_);
   glBindRenderbuffer(GL_RENDERBUFFER, color_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
@@ -20,7 +20,8 @@ ColorTarget::ColorTarget(int width, int height) : width_(width), height_(height)
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw RuntimeFailure("OpenGL render target incomplete (status 0x" + std::to_string(status) + ")");
+    throw RuntimeFailure("OpenGL render target incomplete (status 0x" + std::to_string(status) +
+                         ")");
 }
 
 ColorTarget::~ColorTarget() {

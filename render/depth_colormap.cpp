@@ -20,8 +20,8 @@ void turbo(double t, std::uint8_t rgb[3]) {
     rgb[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c[i], 0.0, 1.0)));
 }
 
-image::Image colorize_depth(const std::vector<float>& depth, int width, int height,
-                            double near, double far) {
+image::Image colorize_depth(const std::vector<float>& depth, int width, int height, double near,
+                            double far) {
   image::Image img{width, height, 3, std::vector<std::uint8_t>(depth.size() * 3, 0)};
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (!std::isfinite(depth[i])) continue;  // invalid or too near stays black
@@ -34,7 +34,8 @@ std::vector<std::uint16_t> depth_to_millimetres(const std::vector<float>& depth)
   std::vector<std::uint16_t> mm(depth.size(), 0);
   for (std::size_t i = 0; i < depth.size(); ++i)
     if (std::isfinite(depth[i]) && depth[i] > 0.0f)
-      mm[i] = static_cast<std::uint16_t>(std::min(65535L, std::lround(static_cast<double>(depth[i]) * 1000.0)));
+      mm[i] = static_cast<std::uint16_t>(
+          std::min(65535L, std::lround(static_cast<double>(depth[i]) * 1000.0)));
   return mm;
 }
 

@@ -77,7 +77,8 @@ std::unique_ptr<EglContext> EglContext::create_headless() {
   }
   if (dpy == EGL_NO_DISPLAY) {
     if (!has_extension(client_ext, "EGL_MESA_platform_surfaceless"))
-      throw RuntimeFailure("EGL: neither a GPU device nor Mesa's surfaceless platform is available");
+      throw RuntimeFailure(
+          "EGL: neither a GPU device nor Mesa's surfaceless platform is available");
     dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     ctx->platform_ = "surfaceless";
   }
@@ -91,16 +92,28 @@ std::unique_ptr<EglContext> EglContext::create_headless() {
   EGLConfig config = nullptr;
   EGLint n_configs = 0;
   for (EGLint surface_type : {EGLint{EGL_PBUFFER_BIT}, EGLint{0}}) {
-    const EGLint config_attribs[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                     EGL_SURFACE_TYPE, surface_type,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_SURFACE_TYPE,
+                                     surface_type,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_NONE};
     if (eglChooseConfig(dpy, config_attribs, &config, 1, &n_configs) && n_configs > 0) break;
   }
   if (n_configs < 1) throw RuntimeFailure(egl_error_text("EGL: no OpenGL-capable config"));
   if (!eglBindAPI(EGL_OPENGL_API)) throw RuntimeFailure(egl_error_text("EGL: cannot bind OpenGL"));
-  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                    3,
+                                    EGL_CONTEXT_MINOR_VERSION,
+                                    3,
                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                    EGL_NONE};
   EGLContext c = eglCreateContext(dpy, config, EGL_NO_CONTEXT, context_attribs);
   if (c == EGL_NO_CONTEXT)
     throw RuntimeFailure(egl_error_text("EGL: cannot create an OpenGL 3.3 core context"));

@@ -8,7 +8,8 @@ namespace sar::render {
 
 /// Owns an EGL display and context with no surface; drawing goes to framebuffer objects.
 /// SAR_EGL_PLATFORM=surfaceless|device forces a platform; by default a GPU device is used when
-/// the driver offers one (NVIDIA, or Mesa on a DRM device) and Mesa's surfaceless platform otherwise.
+/// the driver offers one (NVIDIA, or Mesa on a DRM device) and Mesa's surfaceless platform
+/// otherwise.
 class EglContext {
  public:
   /// Creates the context and makes it current on the calling thread; throws RuntimeFailure.

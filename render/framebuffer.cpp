@@ -26,7 +26,7 @@ GLuint make_texture(GLint internal, GLenum format, GLenum type, int w, int h) {
 Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw LogicError("framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                " is out of range (1..16384)");
+                     " is out of range (1..16384)");
   color_ = make_texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height);
   depth_linear_ = make_texture(GL_R32F, GL_RED, GL_FLOAT, width, height);
   glGenRenderbuffers(1, &depth_rb_);
@@ -92,7 +92,8 @@ void Framebuffer::read_depth_rows(std::vector<float>& out, int first_row, int ro
   glReadPixels(0, height_ - first_row - rows, width_, rows, GL_RED, GL_FLOAT, scratch_.data());
   auto* dst = reinterpret_cast<std::uint8_t*>(out.data());
   for (int y = 0; y < rows; ++y)
-    std::memcpy(dst + row * static_cast<std::size_t>(first_row + y), scratch_.data() + row * (rows - 1 - y), row);
+    std::memcpy(dst + row * static_cast<std::size_t>(first_row + y),
+                scratch_.data() + row * (rows - 1 - y), row);
 }
 
 void Framebuffer::read_rgb(std::vector<std::uint8_t>& out) {

@@ -26,7 +26,8 @@ class Framebuffer {
   /// Reads the colour attachment as RGBA8 in GL's row order, bottom row first (no flip: the
   /// cheapest read-back, for callers that convert the pixels anyway).
   void read_rgba_bottom_up(std::vector<std::uint8_t>& out);
-  /// Reads the linear depth attachment (metres along the view axis, 0 = nothing hit), top row first.
+  /// Reads the linear depth attachment (metres along the view axis, 0 = nothing hit), top row
+  /// first.
   void read_depth(std::vector<float>& out);
   /// Reads only image rows [first_row, first_row + rows) (top-down) of the linear depth into
   /// their place in out, which is sized width * height; the other rows are left as they were.

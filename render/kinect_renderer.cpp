@@ -33,7 +33,8 @@ void KinectRenderer::read_color(sensors::RgbdFrame& frame) {
 }
 
 void KinectRenderer::to_rgb(sensors::RgbdFrame& frame) const {
-  const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
+  const std::size_t w = static_cast<std::size_t>(frame.width),
+                    h = static_cast<std::size_t>(frame.height);
   frame.rgb.resize(w * h * 3);
   for (std::size_t y = 0; y < h; ++y) {
     const std::uint8_t* src = rgba_.data() + (h - 1 - y) * w * 4;  // GL rows run bottom-up
@@ -47,7 +48,8 @@ void KinectRenderer::to_rgb(sensors::RgbdFrame& frame) const {
 }
 
 void KinectRenderer::to_grey(sensors::RgbdFrame& frame) const {
-  const std::size_t w = static_cast<std::size_t>(frame.width), h = static_cast<std::size_t>(frame.height);
+  const std::size_t w = static_cast<std::size_t>(frame.width),
+                    h = static_cast<std::size_t>(frame.height);
   frame.grey.resize(w * h);
   for (std::size_t y = 0; y < h; ++y) {
     const std::uint8_t* src = rgba_.data() + (h - 1 - y) * w * 4;
@@ -60,7 +62,8 @@ void KinectRenderer::to_grey(sensors::RgbdFrame& frame) const {
 }
 
 void KinectRenderer::to_kinect_depth(sensors::RgbdFrame& frame, int first_row, int rows) const {
-  const float lo = static_cast<float>(camera_.depth_min), hi = static_cast<float>(camera_.depth_max);
+  const float lo = static_cast<float>(camera_.depth_min),
+              hi = static_cast<float>(camera_.depth_max);
   constexpr float kNear = -std::numeric_limits<float>::infinity();
   constexpr float kInvalid = std::numeric_limits<float>::quiet_NaN();
   // The background reads 0 (no surface): invalid. A surface nearer than depth_min is -inf (too

@@ -22,7 +22,8 @@ class KinectRenderer : public sensors::RgbdSource {
   void capture(const Pose2& base, sensors::RgbdFrame& frame) override;
   /// What the rendered sensors read: the grey image and only depth rows [first_row, first_row +
   /// rows). rgb and the other depth rows wait for complete().
-  void capture_depth_rows(const Pose2& base, sensors::RgbdFrame& frame, int first_row, int rows) override;
+  void capture_depth_rows(const Pose2& base, sensors::RgbdFrame& frame, int first_row,
+                          int rows) override;
   /// Fills rgb and the rest of depth of a frame from the last capture_depth_rows(), which the
   /// framebuffer still holds; false for any other frame.
   bool complete(sensors::RgbdFrame& frame) override;
@@ -50,8 +51,8 @@ class KinectRenderer : public sensors::RgbdSource {
   sensors::CameraModel camera_;
   Framebuffer target_;
   std::vector<std::uint8_t> rgba_;  ///< the last frame's colour as read back, bottom row first
-  std::uint64_t serial_ = 0;  ///< draws so far: the framebuffer holds draw number serial_
-  bool rows_only_ = false;    ///< draw serial_ was read back only in part
+  std::uint64_t serial_ = 0;        ///< draws so far: the framebuffer holds draw number serial_
+  bool rows_only_ = false;          ///< draw serial_ was read back only in part
 };
 
 }  // namespace sar::render

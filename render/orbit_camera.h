@@ -1,5 +1,6 @@
 #pragma once
-/// OrbitCamera: the GUI's interactive third-person camera (orbit, pan, zoom; top-down and chase presets).
+/// OrbitCamera: the GUI's interactive third-person camera (orbit, pan, zoom; top-down and chase
+/// presets).
 
 #include <Eigen/Core>
 
@@ -13,9 +14,9 @@ namespace sar::render {
 /// direction from the target to the eye (0 = eye east of the target), pitch the elevation.
 struct OrbitCamera {
   Eigen::Vector3d target{0.0, 0.0, 0.0};
-  double yaw = -kPi / 2;  ///< eye south of the target, looking north
-  double pitch = 0.95;    ///< ~54 degrees above the floor
-  double distance = 15.0; ///< m from the target
+  double yaw = -kPi / 2;   ///< eye south of the target, looking north
+  double pitch = 0.95;     ///< ~54 degrees above the floor
+  double distance = 15.0;  ///< m from the target
   double fovy = 45.0 * kPi / 180.0;
 
   /// The whole world from above its southern side (as overview_camera frames it).

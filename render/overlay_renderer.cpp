@@ -21,13 +21,14 @@ OverlayRenderer::~OverlayRenderer() {
 }
 
 OverlayVertex OverlayRenderer::vertex(const Eigen::Vector3d& p, const Eigen::Vector4f& c) {
-  return OverlayVertex{{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())},
-                       {c[0], c[1], c[2], c[3]},
-                       {0.0f, 0.0f}};
+  return OverlayVertex{
+      {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())},
+      {c[0], c[1], c[2], c[3]},
+      {0.0f, 0.0f}};
 }
 
-void OverlayRenderer::draw(const ViewCamera& camera, GLenum mode, const std::vector<OverlayVertex>& v,
-                           GLuint texture) const {
+void OverlayRenderer::draw(const ViewCamera& camera, GLenum mode,
+                           const std::vector<OverlayVertex>& v, GLuint texture) const {
   if (v.empty()) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -56,7 +57,8 @@ void OverlayRenderer::lines(const ViewCamera& camera, const std::vector<OverlayV
   draw(camera, GL_LINES, v, 0);
 }
 
-void OverlayRenderer::triangles(const ViewCamera& camera, const std::vector<OverlayVertex>& v) const {
+void OverlayRenderer::triangles(const ViewCamera& camera,
+                                const std::vector<OverlayVertex>& v) const {
   draw(camera, GL_TRIANGLES, v, 0);
 }
 

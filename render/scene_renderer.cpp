@@ -103,7 +103,8 @@ SceneRenderer::SceneRenderer(const world::World& world, const RobotConfig& robot
   std::vector<std::uint8_t> texels(static_cast<std::size_t>(cells) * cells * n, 255);
   for (std::size_t i = 0; i < world.tags.size(); ++i) {
     const world::TagBitmap b = world::tag36h11_bitmap(world.tags[i].id);
-    std::copy(b.cells.begin(), b.cells.end(), texels.begin() + static_cast<std::ptrdiff_t>(i * b.cells.size()));
+    std::copy(b.cells.begin(), b.cells.end(),
+              texels.begin() + static_cast<std::ptrdiff_t>(i * b.cells.size()));
   }
   glGenTextures(1, &tag_textures_);
   glBindTexture(GL_TEXTURE_2D_ARRAY, tag_textures_);
@@ -132,7 +133,8 @@ void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& came
   program.set("u_tags", 0);
 }
 
-void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh, const Eigen::Matrix4f& model) {
+void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh,
+                              const Eigen::Matrix4f& model) {
   if (mesh.count == 0) return;
   program.set("u_model", model);
   glBindVertexArray(mesh.vao);

@@ -49,7 +49,8 @@ class SceneRenderer {
   /// Sets the per-frame uniforms of one program.
   void prepare(const ShaderProgram& program, const ViewCamera& camera) const;
   /// Draws one mesh with u_model = model.
-  static void draw_mesh(const ShaderProgram& program, const Mesh& mesh, const Eigen::Matrix4f& model);
+  static void draw_mesh(const ShaderProgram& program, const Mesh& mesh,
+                        const Eigen::Matrix4f& model);
 
   const world::World& world_;
   // One program per kind of surface (shaders/scene.frag's SURFACE), each drawing its own batch,

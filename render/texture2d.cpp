@@ -26,8 +26,8 @@ void Texture2D::upload(int width, int height, int channels, const std::uint8_t* 
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, format, GL_UNSIGNED_BYTE, pixels);
   }
   // A grey image shows grey, not red: replicate the one channel.
-  const GLint swizzle[4] = {GL_RED, channels == 1 ? GL_RED : GL_GREEN, channels == 1 ? GL_RED : GL_BLUE,
-                            channels == 4 ? GL_ALPHA : GL_ONE};
+  const GLint swizzle[4] = {GL_RED, channels == 1 ? GL_RED : GL_GREEN,
+                            channels == 1 ? GL_RED : GL_BLUE, channels == 4 ? GL_ALPHA : GL_ONE};
   glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Texture2D: an RGBA8 GL texture that images (costmap, Kinect frames) are uploaded into for display.
+/// Texture2D: an RGBA8 GL texture that images (costmap, Kinect frames) are uploaded into for
+/// display.
 
 #include <cstdint>
 

@@ -68,8 +68,8 @@ ViewCamera overview_camera(const world::World& world, int width, int height) {
   const double distance = 0.56 * span / std::tan(0.5 * fovy) + 1.0;
   const double elevation = 56.0 * std::numbers::pi / 180.0;
   const Eigen::Vector3d target(centre.x(), centre.y() - 0.04 * extent.y(), 0.0);
-  const Eigen::Vector3d eye = target + distance * Eigen::Vector3d(0.0, -std::cos(elevation),
-                                                                  std::sin(elevation));
+  const Eigen::Vector3d eye =
+      target + distance * Eigen::Vector3d(0.0, -std::cos(elevation), std::sin(elevation));
   ViewCamera c;
   c.view = look_at(eye, target);
   c.projection = perspective(fovy, aspect, 0.1, 4.0 * distance);

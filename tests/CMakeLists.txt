@@ -105,7 +105,7 @@ add_test(NAME Build.LayeringCheckFires
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/build/layering
                  -P ${SAR_CHECK_LAYERING})
 set_tests_properties(Build.LayeringCheckFires PROPERTIES PASS_REGULAR_EXPRESSION
-  "^app/gui/panel.cpp:4: app/gui must not include app/cli/z.h \\(app/cli\\)
+  "^app/gui/panel.cpp:3: app/gui must not include app/cli/z.h \\(app/cli\\)
 engine/world/x.h:4: engine/world must not include engine/experiment/y.h \\(engine/experiment\\)
 CMake Error.*2 include\\(s\\) run")
 

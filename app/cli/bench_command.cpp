@@ -91,13 +91,14 @@ nlohmann::json backend_json(const BackendBench& b) {
   }
   breakdown["total"] = total;
 
-  nlohmann::json j = {{"steps", b.steps},
-                      {"steps_per_s", b.steps_per_s()},
-                      {"frames_per_step", b.frames_per_step()},
-                      {"sim_s_per_step", b.steps > 0 ? b.sim_s / static_cast<double>(b.steps) : 0.0},
-                      {"sim_speed", b.sim_speed()},
-                      {"cpu_ms_per_step", b.cpu_ms_per_step()},
-                      {"breakdown_ms", breakdown}};
+  nlohmann::json j = {
+      {"steps", b.steps},
+      {"steps_per_s", b.steps_per_s()},
+      {"frames_per_step", b.frames_per_step()},
+      {"sim_s_per_step", b.steps > 0 ? b.sim_s / static_cast<double>(b.steps) : 0.0},
+      {"sim_speed", b.sim_speed()},
+      {"cpu_ms_per_step", b.cpu_ms_per_step()},
+      {"breakdown_ms", breakdown}};
   if (b.floor_s > 0.0) {
     j["floor_steps_per_s"] = b.floor_steps_per_s();
     j["of_floor"] = b.steps_per_s() / b.floor_steps_per_s();
@@ -111,7 +112,8 @@ void print_table(const BenchOptions& o, const BackendBench& rendered, const Back
                  const nlohmann::json& machine) {
   std::printf("sar bench: %ld training steps per backend, seed %llu\n\n", o.steps,
               static_cast<unsigned long long>(o.seed));
-  std::printf("%-10s %8s %8s %7s %9s %9s", "backend", "steps/s", "floor/s", "frames", "sim s", "x real");
+  std::printf("%-10s %8s %8s %7s %9s %9s", "backend", "steps/s", "floor/s", "frames", "sim s",
+              "x real");
   for (const Column& c : kColumns) std::printf(" %8s", c.heading);
   std::printf(" %8s %8s\n", "total", "cpu");
   std::printf("%-10s %8s %8s %7s %9s %9s", "", "", "", "/step", "/step", "");
@@ -131,19 +133,24 @@ void print_table(const BenchOptions& o, const BackendBench& rendered, const Back
     }
     std::printf(" %8.3f %8.3f\n", total, b->cpu_ms_per_step());
   }
-  std::printf("\n(ms/step: wall time per stage, adding up to the step; render is the drawing, waiting and\n"
-              " read-back llvmpipe's threads did not overlap with other work. cpu: process CPU time over all\n"
-              " threads, llvmpipe's included, less disturbed by load than wall time)\n");
+  std::printf(
+      "\n(ms/step: wall time per stage, adding up to the step; render is the drawing, waiting and\n"
+      " read-back llvmpipe's threads did not overlap with other work. cpu: process CPU time over "
+      "all\n"
+      " threads, llvmpipe's included, less disturbed by load than wall time)\n");
   if (rendered.floor_s > 0.0) {
-    std::printf("rendered runs at %.0f %% of its floor: render + readback + detection of the same %ld frames "
-                "alone, %.3f ms/step (cpu %.3f)\n",
-                100.0 * rendered.steps_per_s() / rendered.floor_steps_per_s(), rendered.frames,
-                1e3 * rendered.floor_s / static_cast<double>(rendered.steps),
-                1e3 * rendered.floor_cpu_s / static_cast<double>(rendered.steps));
-    std::printf("  and at %.0f %% of that loop with llvmpipe drawing the next frame during each detection "
-                "(%.1f steps/s)\n",
-                100.0 * rendered.steps_per_s() / rendered.overlapped_floor_steps_per_s(),
-                rendered.overlapped_floor_steps_per_s());
+    std::printf(
+        "rendered runs at %.0f %% of its floor: render + readback + detection of the same %ld "
+        "frames "
+        "alone, %.3f ms/step (cpu %.3f)\n",
+        100.0 * rendered.steps_per_s() / rendered.floor_steps_per_s(), rendered.frames,
+        1e3 * rendered.floor_s / static_cast<double>(rendered.steps),
+        1e3 * rendered.floor_cpu_s / static_cast<double>(rendered.steps));
+    std::printf(
+        "  and at %.0f %% of that loop with llvmpipe drawing the next frame during each detection "
+        "(%.1f steps/s)\n",
+        100.0 * rendered.steps_per_s() / rendered.overlapped_floor_steps_per_s(),
+        rendered.overlapped_floor_steps_per_s());
   }
   std::printf("\nmachine: %s, %u cores, %s\n", machine["cpu"].get<std::string>().c_str(),
               machine["cores"].get<unsigned>(), machine["gl_renderer"].get<std::string>().c_str());
@@ -161,9 +168,11 @@ void run_bench(const BenchOptions& o) {
   for (const char* backend : {"rendered", "geometric"}) {
     if (!o.sensors.empty() && o.sensors != backend) continue;
     std::fprintf(stderr, "bench: %s, %ld steps...\n", backend, o.steps);
-    (std::string(backend) == "rendered" ? rendered : geometric) = bench_backend(scene, backend, o.steps, o.seed);
+    (std::string(backend) == "rendered" ? rendered : geometric) =
+        bench_backend(scene, backend, o.steps, o.seed);
   }
-  const nlohmann::json machine = machine_json(rendered.gl_renderer.empty() ? "none" : rendered.gl_renderer);
+  const nlohmann::json machine =
+      machine_json(rendered.gl_renderer.empty() ? "none" : rendered.gl_renderer);
   if (o.json) {
     nlohmann::json out;
     if (rendered.steps > 0) out["rendered"] = backend_json(rendered);
@@ -179,7 +188,8 @@ void run_bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure training steps/s per sensor backend, with a per-stage breakdown");
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Measure training steps/s per sensor backend, with a per-stage breakdown");
   add_scene_options(*cmd, o->scene);
   cmd->add_option("--seed", o->seed, "Random seed of the training run")->capture_default_str();
   cmd->add_option("--steps", o->steps, "Timed training steps per backend")

@@ -71,7 +71,8 @@ std::pair<double, double> floor_seconds(RenderSession& session, const Scene& sce
 
 }  // namespace
 
-BackendBench bench_backend(const Scene& scene, const std::string& backend, long steps, std::uint64_t seed) {
+BackendBench bench_backend(const Scene& scene, const std::string& backend, long steps,
+                           std::uint64_t seed) {
   BackendBench b;
   b.backend = backend;
   std::optional<RenderSession> session;
@@ -88,8 +89,8 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   }
   experiment::Agent agent = experiment::make_agent("rl", scene.world, scene.config, seed, true);
   experiment::EpisodeRunner runner(scene.world, scene.config, *sensors, *agent.policy, seed);
-  experiment::TrainingRun run(
-      runner, learning::TauSchedule(scene.config.learning.tau_max, scene.config.learning.tau_min, steps));
+  experiment::TrainingRun run(runner, learning::TauSchedule(scene.config.learning.tau_max,
+                                                            scene.config.learning.tau_min, steps));
   run.start();  // the first frame also compiles llvmpipe's shaders: not timed
 
   std::vector<Pose2> poses;  // every frame's pose (of steps and of episode starts), for the floor
@@ -106,8 +107,8 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   b.cpu_s = process_cpu_seconds() - cpu_start;
   clock.uninstall();
   b.steps = steps;
-  for (std::size_t s = 0; s < b.stage_ms.size(); ++s) b.stage_ms[s] = clock.ms(static_cast<Stage>(s));
-
+  for (std::size_t s = 0; s < b.stage_ms.size(); ++s)
+    b.stage_ms[s] = clock.ms(static_cast<Stage>(s));
 
   if (session && !poses.empty()) {
     std::tie(b.floor_s, b.floor_cpu_s) = floor_seconds(*session, scene, poses, false);

@@ -12,7 +12,8 @@
 namespace sar::cli {
 
 int run(int argc, char** argv) {
-  CLI::App app{"sar: reinforcement-learning robot search and rescue (simulator and trainer)", "sar"};
+  CLI::App app{"sar: reinforcement-learning robot search and rescue (simulator and trainer)",
+               "sar"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sar 0.1.0");
   add_render_command(app);
@@ -31,7 +32,8 @@ int run(int argc, char** argv) {
     known = known || (argc > 1 && sub->get_name() == argv[1]);
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {
-    std::cerr << "error: unknown subcommand '" << argv[1] << "' (expected one of: " << names << ")\n";
+    std::cerr << "error: unknown subcommand '" << argv[1] << "' (expected one of: " << names
+              << ")\n";
     return 2;
   }
   // A subcommand with subcommands of its own (`sar experiment paper`) names them the same way.
@@ -44,8 +46,8 @@ int run(int argc, char** argv) {
       found = found || sub->get_name() == argv[2];
     }
     if (!parent->get_subcommands({}).empty() && !found) {
-      std::cerr << "error: unknown " << argv[1] << " '" << argv[2] << "' (expected one of: " << listed
-                << ")\n";
+      std::cerr << "error: unknown " << argv[1] << " '" << argv[2]
+                << "' (expected one of: " << listed << ")\n";
       return 2;
     }
   }

@@ -18,7 +18,8 @@ void add_sim_options(CLI::App& app, SimOptions& options) {
   app.add_option("--sensors", options.sensors, "Sensor backend")
       ->check(CLI::IsMember({"rendered", "geometric"}))
       ->capture_default_str();
-  app.add_option("--seed", options.seed, "Random seed (Kinect noise, policies)")->capture_default_str();
+  app.add_option("--seed", options.seed, "Random seed (Kinect noise, policies)")
+      ->capture_default_str();
 }
 
 Pose2 parse_pose(const std::string& text, const std::string& flag) {

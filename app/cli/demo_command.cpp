@@ -40,8 +40,9 @@ void run_demo(const DemoOptions& o) {
     std::snprintf(stem, sizeof stem, "%s/%03d", dir.c_str(), i);
     const sensors::RgbdFrame& f = session.kinect(pose);
     image::write_png(std::string(stem) + "_rgb.png", image::Image{f.width, f.height, 3, f.rgb});
-    image::write_png(std::string(stem) + "_depth.png",
-                      render::colorize_depth(f.depth, f.width, f.height, cam.depth_min, cam.depth_max));
+    image::write_png(
+        std::string(stem) + "_depth.png",
+        render::colorize_depth(f.depth, f.width, f.height, cam.depth_min, cam.depth_max));
     image::write_png(std::string(stem) + "_overview.png", session.overview(pose, 800, 600));
     ++written;
   }
@@ -52,10 +53,13 @@ void run_demo(const DemoOptions& o) {
 
 void add_demo_command(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* cmd = app.add_subcommand("demo", "Headless demo: render Kinect and overview frames to PNG");
+  CLI::App* cmd =
+      app.add_subcommand("demo", "Headless demo: render Kinect and overview frames to PNG");
   add_scene_options(*cmd, o->scene);
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Number of poses")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--frames", o->frames, "Number of poses")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->callback([o] { run_demo(*o); });
 }
 

@@ -8,10 +8,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/json_output.h"
-#include "app/cli/common.h"
-#include "engine/sim/robot.h"
 #include "engine/core/error.h"
 #include "engine/experiment/step_sensing.h"
+#include "engine/sim/robot.h"
 
 namespace sar::cli {
 namespace {
@@ -31,7 +30,8 @@ std::vector<sim::Action> parse_actions(const std::string& text) {
   while (std::getline(ss, name, ',')) {
     const auto a = sim::parse_action(name);
     if (!a)
-      throw InputError("--actions: '" + name + "' is not an action (F, L15, L30, L60, R15, R30, R60, L90, R90)");
+      throw InputError("--actions: '" + name +
+                       "' is not an action (F, L15, L30, L60, R15, R30, R60, L90, R90)");
     out.push_back(*a);
   }
   if (out.empty()) throw InputError("--actions: give at least one action, e.g. F,L30,F");
@@ -64,10 +64,11 @@ void run_drive(const DriveOptions& o) {
                   r.bumped.any() ? "  BUMPED" : "", r.timed_out ? "  timed out" : "", r.end_pose.x,
                   r.end_pose.y, r.end_pose.yaw);
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "%zu actions, %d frames (%s), %.2f ms wall per step, %.1f s simulated\n",
-               actions.size(), frames, stack.sensors().name(), ms / static_cast<double>(actions.size()),
-               robot.time());
+               actions.size(), frames, stack.sensors().name(),
+               ms / static_cast<double>(actions.size()), robot.time());
   if (o.json) {
     const nlohmann::json out = {{"pose", to_json(robot.pose())},
                                 {"bumps", to_json(robot.bumps())},
@@ -85,7 +86,8 @@ void add_drive_command(CLI::App& app) {
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--pose", o->pose, "Start pose X,Y,YAW (m, m, rad); default: the world's start");
-  cmd->add_option("--actions", o->actions, "Comma-separated actions: F, L15, L30, L60, R15, R30, R60, L90, R90")
+  cmd->add_option("--actions", o->actions,
+                  "Comma-separated actions: F, L15, L30, L60, R15, R30, R60, L90, R90")
       ->required();
   cmd->add_flag("--json", o->json, "Print one JSON object on stdout");
   cmd->callback([o] { run_drive(*o); });

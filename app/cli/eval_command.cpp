@@ -8,7 +8,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
-#include "app/cli/common.h"
 #include "engine/core/error.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
@@ -38,14 +37,17 @@ void run_eval(const EvalOptions& o) {
   experiment::Agent agent = experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed,
                                                    scene.config.episode.learn_during_eval);
   SensorStack stack(scene, o.sim);
-  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
+  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy,
+                                   o.sim.seed);
   if (!o.load.empty()) {
     const learning::Checkpoint ckpt = learning::load_checkpoint(o.load);
-    // The evaluation's own seed drives action selection: the checkpoint's generator is not restored.
+    // The evaluation's own seed drives action selection: the checkpoint's generator is not
+    // restored.
     experiment::AgentState st = agent.state(nullptr);
     experiment::restore_checkpoint(ckpt, o.load, scene.config, st, false);
   } else if (trained) {
-    std::fprintf(stderr, "warning: no --load: evaluating an untrained %s agent\n", o.policy.c_str());
+    std::fprintf(stderr, "warning: no --load: evaluating an untrained %s agent\n",
+                 o.policy.c_str());
   }
 
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
@@ -57,7 +59,8 @@ void run_eval(const EvalOptions& o) {
   Progress progress("eval " + o.policy, max_steps);
   while (!evaluation.done()) {
     const experiment::StepRecord r = evaluation.step(tau);
-    if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
+    if (r.physics_reset)
+      progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     if (csv) csv->write(r);
     char extra[80];
     std::snprintf(extra, sizeof extra, "coverage %.2f  victims %d/%d", r.coverage, r.victims,
@@ -86,11 +89,14 @@ void run_eval(const EvalOptions& o) {
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
-    std::printf("%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, victims %d/%d, explored at %s, all victims at %s\n",
-                o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps,
-                policy_done ? " (policy done)" : "", runner.coverage(), runner.victims(),
-                scene.world.valid_pair_count(), explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
-                victims_at > 0 ? std::to_string(victims_at).c_str() : "never");
+    std::printf(
+        "%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, victims %d/%d, explored at %s, "
+        "all victims at %s\n",
+        o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps,
+        policy_done ? " (policy done)" : "", runner.coverage(), runner.victims(),
+        scene.world.valid_pair_count(),
+        explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
+        victims_at > 0 ? std::to_string(victims_at).c_str() : "never");
   }
 }
 
@@ -98,7 +104,8 @@ void run_eval(const EvalOptions& o) {
 
 void add_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
-  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a policy for one episode from the start pose");
+  CLI::App* cmd =
+      app.add_subcommand("eval", "Evaluate a policy for one episode from the start pose");
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--policy", o->policy, "Policy")

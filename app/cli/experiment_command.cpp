@@ -30,7 +30,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
-#include "app/cli/common.h"
 #include "app/report/costmap_image.h"
 #include "app/report/line_plot.h"
 #include "engine/core/atomic_file.h"
@@ -75,11 +74,12 @@ void run_one(const RunOptions& o) {
   const experiment::Arm arm = experiment::arm_named(o.arm);
   SensorStack stack(scene, o.sim);
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
-  const experiment::RunResult r = experiment::run_arm(
-      scene.world, scene.config, stack.sensors(), arm, o.sim.seed, max_steps, [](long done, long total) {
-        std::printf("progress %ld %ld\n", done, total);
-        std::fflush(stdout);
-      });
+  const experiment::RunResult r =
+      experiment::run_arm(scene.world, scene.config, stack.sensors(), arm, o.sim.seed, max_steps,
+                          [](long done, long total) {
+                            std::printf("progress %ld %ld\n", done, total);
+                            std::fflush(stdout);
+                          });
   nlohmann::json trail = nlohmann::json::array();
   for (const Pose2& p : r.trail) trail.push_back({p.x, p.y, p.yaw});
   const nlohmann::json j = {{"arm", r.arm},
@@ -136,19 +136,35 @@ std::string last_line_of(const std::string& path) {
 
 void start(Job& job, const PaperOptions& o, const std::string& exe, long max_steps) {
   int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0) throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
-  std::vector<std::string> args = {exe, "experiment", "run", "--arm", job.arm.name,
-                                   "--seed", std::to_string(job.seed), "--sensors", o.sensors,
-                                   "--world", o.scene.world_path, "--config", o.scene.config_path,
-                                   "--max-steps", std::to_string(max_steps), "--out", job.result,
-                                   "--costmap", job.costmap};
+  if (pipe2(fds, O_CLOEXEC) != 0)
+    throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
+  std::vector<std::string> args = {exe,
+                                   "experiment",
+                                   "run",
+                                   "--arm",
+                                   job.arm.name,
+                                   "--seed",
+                                   std::to_string(job.seed),
+                                   "--sensors",
+                                   o.sensors,
+                                   "--world",
+                                   o.scene.world_path,
+                                   "--config",
+                                   o.scene.config_path,
+                                   "--max-steps",
+                                   std::to_string(max_steps),
+                                   "--out",
+                                   job.result,
+                                   "--costmap",
+                                   job.costmap};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, job.log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int rc = posix_spawn(&job.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   close(fds[1]);
@@ -259,7 +275,8 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
                    const PaperOptions& o, const Scene& scene, long max_steps) {
   std::map<std::string, std::vector<Loaded>> by_arm;
   std::ostringstream runs_csv;
-  runs_csv << "arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_victims,"
+  runs_csv << "arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_"
+              "victims,"
               "coverage,victims,valid_pairs,bumped_steps,physics_resets\n";
   for (const Job& job : jobs) {
     std::ifstream in(job.result);
@@ -276,13 +293,16 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
     char cov[32];
     std::snprintf(cov, sizeof cov, "%.4f", j.at("coverage").get<double>());
     runs_csv << job.arm.name << "," << job.seed << "," << job.arm.train_steps << ","
-             << j.at("sensors").get<std::string>() << "," << (j.at("learning_during_eval").get<bool>() ? 1 : 0)
-             << "," << j.at("steps").get<long>() << "," << steps("steps_to_explore") << ","
+             << j.at("sensors").get<std::string>() << ","
+             << (j.at("learning_during_eval").get<bool>() ? 1 : 0) << ","
+             << j.at("steps").get<long>() << "," << steps("steps_to_explore") << ","
              << steps("steps_to_victims") << "," << cov << "," << j.at("victims").get<int>() << ","
              << j.at("valid_pairs").get<int>() << "," << j.at("bumped_steps").get<int>() << ","
              << j.at("physics_resets").get<int>() << "\n";
     if (const int resets = j.at("physics_resets").get<int>(); resets > 0)
-      std::fprintf(stderr, "warning: %s seed %d: the physics diverged %d time%s (each an episode reset; runs.csv column physics_resets)\n",
+      std::fprintf(stderr,
+                   "warning: %s seed %d: the physics diverged %d time%s (each an episode reset; "
+                   "runs.csv column physics_resets)\n",
                    job.arm.name.c_str(), job.seed, resets, resets == 1 ? "" : "s");
     by_arm[job.arm.name].push_back({&job, std::move(j)});
   }
@@ -290,11 +310,13 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
 
   std::ostringstream summary;
   summary << "arm,runs,explore_success_rate,explore_q1,explore_median,explore_q3,"
-             "victims_success_rate,victims_q1,victims_median,victims_q3,coverage_median,victims_found_median\n";
+             "victims_success_rate,victims_q1,victims_median,victims_q3,coverage_median,victims_"
+             "found_median\n";
   std::ostringstream table;
   char line[512];
   std::snprintf(line, sizeof line, "%-10s %4s  %-28s  %-28s  %8s  %7s\n", "arm", "runs",
-                "explored: rate  q1/median/q3", "all victims: rate  q1/med/q3", "coverage", "victims");
+                "explored: rate  q1/median/q3", "all victims: rate  q1/med/q3", "coverage",
+                "victims");
   table << line;
   std::vector<report::Series> exploration, victims;
   const auto n = static_cast<std::size_t>(max_steps);
@@ -316,15 +338,18 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
     }
     const double cov_median = experiment::quantile(final_cov, 0.5);
     const double vic_median = experiment::quantile(final_vic, 0.5);
-    summary << arm.name << "," << runs.size() << "," << ex.success_rate() << "," << cell(ex.q1) << ","
-            << cell(ex.median) << "," << cell(ex.q3) << "," << vi.success_rate() << "," << cell(vi.q1) << ","
-            << cell(vi.median) << "," << cell(vi.q3) << "," << cov_median << "," << vic_median << "\n";
-    const std::string ex_text = std::to_string(static_cast<int>(std::lround(100 * ex.success_rate()))) + "%  " +
-                                shown(ex.q1) + "/" + shown(ex.median) + "/" + shown(ex.q3);
-    const std::string vi_text = std::to_string(static_cast<int>(std::lround(100 * vi.success_rate()))) + "%  " +
-                                shown(vi.q1) + "/" + shown(vi.median) + "/" + shown(vi.q3);
-    std::snprintf(line, sizeof line, "%-10s %4zu  %-28s  %-28s  %8.3f  %7g\n", arm.name.c_str(), runs.size(),
-                  ex_text.c_str(), vi_text.c_str(), cov_median, vic_median);
+    summary << arm.name << "," << runs.size() << "," << ex.success_rate() << "," << cell(ex.q1)
+            << "," << cell(ex.median) << "," << cell(ex.q3) << "," << vi.success_rate() << ","
+            << cell(vi.q1) << "," << cell(vi.median) << "," << cell(vi.q3) << "," << cov_median
+            << "," << vic_median << "\n";
+    const std::string ex_text =
+        std::to_string(static_cast<int>(std::lround(100 * ex.success_rate()))) + "%  " +
+        shown(ex.q1) + "/" + shown(ex.median) + "/" + shown(ex.q3);
+    const std::string vi_text =
+        std::to_string(static_cast<int>(std::lround(100 * vi.success_rate()))) + "%  " +
+        shown(vi.q1) + "/" + shown(vi.median) + "/" + shown(vi.q3);
+    std::snprintf(line, sizeof line, "%-10s %4zu  %-28s  %-28s  %8.3f  %7g\n", arm.name.c_str(),
+                  runs.size(), ex_text.c_str(), vi_text.c_str(), cov_median, vic_median);
     table << line;
 
     std::vector<double> x(n);
@@ -342,7 +367,8 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
       return l->j.at("coverage").get<double>() < r->j.at("coverage").get<double>();
     });
     const Loaded* typical = order[(order.size() - 1) / 2];
-    image::write_png(o.out + "/costmap_" + arm.name + ".png", image::read_png_rgba(typical->job->costmap));
+    image::write_png(o.out + "/costmap_" + arm.name + ".png",
+                     image::read_png_rgba(typical->job->costmap));
   }
   write_text(o.out + "/summary.csv", summary.str());
 
@@ -360,26 +386,33 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
   report::write_line_plot_png(o.out + "/victims.png", spec, victims);
 
   std::cout << "sar experiment paper: " << o.seeds << " seeds (" << o.first_seed << ".."
-            << o.first_seed + o.seeds - 1 << "), " << o.sensors << " sensors, evaluation up to " << max_steps
-            << " steps, learning during evaluation "
-            << (scene.config.episode.learn_during_eval ? "on" : "off") << " (the frontier agent never learns)\n"
-            << "steps to complete exploration (coverage >= " << scene.config.episode.coverage_complete
-            << ") and to discover all " << scene.world.valid_pair_count() << " valid pairs:\n"
-            << table.str() << "wrote " << o.out << "/{runs.csv, summary.csv, exploration.png, victims.png, costmap_*.png}\n";
+            << o.first_seed + o.seeds - 1 << "), " << o.sensors << " sensors, evaluation up to "
+            << max_steps << " steps, learning during evaluation "
+            << (scene.config.episode.learn_during_eval ? "on" : "off")
+            << " (the frontier agent never learns)\n"
+            << "steps to complete exploration (coverage >= "
+            << scene.config.episode.coverage_complete << ") and to discover all "
+            << scene.world.valid_pair_count() << " valid pairs:\n"
+            << table.str() << "wrote " << o.out
+            << "/{runs.csv, summary.csv, exploration.png, victims.png, costmap_*.png}\n";
 }
 
 void run_paper(const PaperOptions& o) {
   const Scene scene = load_scene(o.scene);  // bad files fail here, before any worker starts
   if (o.sensors == "rendered") SensorStack probe(scene, {o.sensors, 1});  // and a missing GL, too
-  for (const char* sub : {"", "/runs", "/costmaps", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
+  for (const char* sub : {"", "/runs", "/costmaps", "/logs"})
+    ensure_writable_dir(o.out + sub, "--out");
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
-  const int parallel = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int parallel =
+      o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const std::vector<experiment::Arm> arms = experiment::paper_arms();
   std::vector<Job> jobs;
   // Longest runs first, so that the last ones to finish are short.
   std::vector<experiment::Arm> by_length = arms;
   std::stable_sort(by_length.begin(), by_length.end(),
-                   [](const experiment::Arm& a, const experiment::Arm& b) { return a.train_steps > b.train_steps; });
+                   [](const experiment::Arm& a, const experiment::Arm& b) {
+                     return a.train_steps > b.train_steps;
+                   });
   for (const experiment::Arm& arm : by_length)
     for (int s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
       Job j;
@@ -403,26 +436,36 @@ void add_experiment_command(CLI::App& app) {
 
   auto p = std::make_shared<PaperOptions>();
   CLI::App* paper = cmd->add_subcommand(
-      "paper", "The paper's evaluation: RL after 250/500/1000 training steps, random walk, frontier");
+      "paper",
+      "The paper's evaluation: RL after 250/500/1000 training steps, random walk, frontier");
   add_scene_options(*paper, p->scene);
   paper->add_option("--sensors", p->sensors, "Sensor backend")
       ->check(CLI::IsMember({"rendered", "geometric"}))
       ->capture_default_str();
-  paper->add_option("--seeds", p->seeds, "Seeds per arm")->check(CLI::Range(1, 10000))->capture_default_str();
-  paper->add_option("--first-seed", p->first_seed, "First seed")->check(CLI::Range(0, 1000000000))->capture_default_str();
-  paper->add_option("--jobs", p->jobs, "Worker processes (default: the number of cores)")->check(CLI::Range(1, 1024));
-  paper->add_option("--max-steps", p->max_steps, "Evaluation step limit (default: episode.eval_max_steps)")
+  paper->add_option("--seeds", p->seeds, "Seeds per arm")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  paper->add_option("--first-seed", p->first_seed, "First seed")
+      ->check(CLI::Range(0, 1000000000))
+      ->capture_default_str();
+  paper->add_option("--jobs", p->jobs, "Worker processes (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  paper
+      ->add_option("--max-steps", p->max_steps,
+                   "Evaluation step limit (default: episode.eval_max_steps)")
       ->check(CLI::Range(1L, 1000000L));
   paper->add_option("--out", p->out, "Output directory")->required();
   paper->callback([p] { run_paper(*p); });
 
   auto r = std::make_shared<RunOptions>();
-  CLI::App* run = cmd->add_subcommand("run", "One run of an experiment (used by its worker processes)");
+  CLI::App* run =
+      cmd->add_subcommand("run", "One run of an experiment (used by its worker processes)");
   run->group("");  // internal: not listed in --help
   add_scene_options(*run, r->scene);
   add_sim_options(*run, r->sim);
   run->add_option("--arm", r->arm, "Arm")->required();
-  run->add_option("--max-steps", r->max_steps, "Evaluation step limit")->check(CLI::Range(1L, 1000000L));
+  run->add_option("--max-steps", r->max_steps, "Evaluation step limit")
+      ->check(CLI::Range(1L, 1000000L));
   run->add_option("--out", r->out, "Result JSON")->required();
   run->add_option("--costmap", r->costmap, "Final costmap PNG");
   run->callback([r] { run_one(*r); });

@@ -15,7 +15,8 @@ namespace {
 void check(const gui::GuiOptions& o, bool steps_given, bool play_given) {
   const auto mode = gui::parse_mode(o.mode);
   if (!mode) throw InputError("--mode: " + o.mode + " not in {" + gui::mode_ids() + "}");
-  if (!gui::mode_info(*mode).available) throw InputError(std::string("--mode: ") + gui::mode_info(*mode).unavailable);
+  if (!gui::mode_info(*mode).available)
+    throw InputError(std::string("--mode: ") + gui::mode_info(*mode).unavailable);
   if (o.headless) {
     if (o.screenshot.empty()) throw InputError("--headless: needs --screenshot F.png");
     if (play_given) throw InputError("--play: only applies to the window (not --headless)");
@@ -31,29 +32,41 @@ void check(const gui::GuiOptions& o, bool steps_given, bool play_given) {
 
 void add_gui_command(CLI::App& app) {
   auto o = std::make_shared<gui::GuiOptions>();
-  CLI::App* cmd = app.add_subcommand("gui", "Interactive trainer (Dear ImGui), or --headless to a PNG");
+  CLI::App* cmd =
+      app.add_subcommand("gui", "Interactive trainer (Dear ImGui), or --headless to a PNG");
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--mode", o->mode, "Starting mode: " + gui::mode_ids())->capture_default_str();
   cmd->add_option("--load", o->load, "Checkpoint to load at the start")->check(CLI::ExistingFile);
-  cmd->add_flag("--headless", o->headless, "No window: run --steps, render the UI with EGL, save --screenshot");
-  CLI::Option* steps = cmd->add_option("--steps", o->steps, "Headless: steps to run before the screenshot")
-                           ->check(CLI::Range(0L, 100000000L));
-  cmd->add_option("--screenshot", o->screenshot, "Headless: the PNG to write; window: where P/F12 save");
-  cmd->add_option("--width", o->width, "UI width in px (laid out for 1280 x 800; text keeps its size)")->check(CLI::Range(960, 8192))->capture_default_str();
-  cmd->add_option("--height", o->height, "UI height in px")->check(CLI::Range(600, 8192))->capture_default_str();
+  cmd->add_flag("--headless", o->headless,
+                "No window: run --steps, render the UI with EGL, save --screenshot");
+  CLI::Option* steps =
+      cmd->add_option("--steps", o->steps, "Headless: steps to run before the screenshot")
+          ->check(CLI::Range(0L, 100000000L));
+  cmd->add_option("--screenshot", o->screenshot,
+                  "Headless: the PNG to write; window: where P/F12 save");
+  cmd->add_option("--width", o->width,
+                  "UI width in px (laid out for 1280 x 800; text keeps its size)")
+      ->check(CLI::Range(960, 8192))
+      ->capture_default_str();
+  cmd->add_option("--height", o->height, "UI height in px")
+      ->check(CLI::Range(600, 8192))
+      ->capture_default_str();
   CLI::Option* play = cmd->add_flag("--play", o->play, "Window: start running instead of paused");
   cmd->add_option("--speed", o->speed, "Steps per UI frame")
       ->check(CLI::IsMember({"1", "2", "5", "10", "50", "max"}))
       ->capture_default_str();
-  cmd->add_option("--tau-decay", o->tau_decay, "Training steps tau decays over (default: --steps headless, else 1000)")
+  cmd->add_option("--tau-decay", o->tau_decay,
+                  "Training steps tau decays over (default: --steps headless, else 1000)")
       ->check(CLI::Range(1L, 100000000L));
   cmd->callback([o, steps, play] {
     check(*o, steps->count() > 0, play->count() > 0);
     const Scene scene = load_scene(o->scene);
     if (!o->screenshot.empty()) ensure_writable_file(o->screenshot, "--screenshot");
-    if (o->headless) gui::run_headless(scene, *o);
-    else gui::run_window(scene, *o);
+    if (o->headless)
+      gui::run_headless(scene, *o);
+    else
+      gui::run_window(scene, *o);
   });
 }
 

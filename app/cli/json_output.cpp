@@ -31,9 +31,12 @@ json to_json(const sim::Bumps& b) {
 json to_json(const sensors::LaserScan& s) {
   json ranges = json::array();
   for (float r : s.ranges) ranges.push_back(float_json(r));
-  return {{"angle_min", s.angle_min},   {"angle_max", s.angle_max},
-          {"angle_increment", s.angle_increment}, {"range_min", s.range_min},
-          {"range_max", s.range_max},   {"ranges", ranges}};
+  return {{"angle_min", s.angle_min},
+          {"angle_max", s.angle_max},
+          {"angle_increment", s.angle_increment},
+          {"range_min", s.range_min},
+          {"range_max", s.range_max},
+          {"ranges", ranges}};
 }
 
 json tags_json(const std::vector<sensors::TagDetection>& tags) {
@@ -54,14 +57,18 @@ json tags_json(const std::vector<sensors::TagDetection>& tags) {
 
 json pairs_json(const std::vector<int>& pairs, const world::World& world) {
   json out = json::array();
-  for (int p : pairs) out.push_back({{"pair", p}, {"valid", world.pairs[static_cast<std::size_t>(p)].valid}});
+  for (int p : pairs)
+    out.push_back({{"pair", p}, {"valid", world.pairs[static_cast<std::size_t>(p)].valid}});
   return out;
 }
 
 json to_json(const sim::ActionResult& r) {
-  return {{"action", sim::action_name(r.action)}, {"distance", r.distance},
-          {"turned", r.turned},                   {"sim_time", r.sim_time},
-          {"bumped", to_json(r.bumped)},          {"timed_out", r.timed_out}};
+  return {{"action", sim::action_name(r.action)},
+          {"distance", r.distance},
+          {"turned", r.turned},
+          {"sim_time", r.sim_time},
+          {"bumped", to_json(r.bumped)},
+          {"timed_out", r.timed_out}};
 }
 
 }  // namespace sar::cli

@@ -17,8 +17,11 @@ std::string clock_text(double seconds) {
 }  // namespace
 
 Progress::Progress(std::string label, long total)
-    : label_(std::move(label)), total_(total), tty_(::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      tty_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 double Progress::rate() const {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -58,13 +61,14 @@ void Progress::print(long done, const std::string& extra, bool final) {
   if (tty_) {
     constexpr int kWidth = 28;
     std::string bar(kWidth, ' ');
-    for (int i = 0; i < static_cast<int>(frac * kWidth); ++i) bar[static_cast<std::size_t>(i)] = '#';
-    std::fprintf(stderr, "\r%s [%s] %3.0f%% %ld/%ld  %.1f steps/s  ETA %s  %s\033[K%s", label_.c_str(),
-                 bar.c_str(), 100.0 * frac, done, total_, r, clock_text(eta).c_str(), extra.c_str(),
-                 final ? "\n" : "");
+    for (int i = 0; i < static_cast<int>(frac * kWidth); ++i)
+      bar[static_cast<std::size_t>(i)] = '#';
+    std::fprintf(stderr, "\r%s [%s] %3.0f%% %ld/%ld  %.1f steps/s  ETA %s  %s\033[K%s",
+                 label_.c_str(), bar.c_str(), 100.0 * frac, done, total_, r,
+                 clock_text(eta).c_str(), extra.c_str(), final ? "\n" : "");
   } else {
-    std::fprintf(stderr, "%s: %ld/%ld steps (%.0f%%), %.1f steps/s, ETA %s  %s\n", label_.c_str(), done,
-                 total_, 100.0 * frac, r, clock_text(eta).c_str(), extra.c_str());
+    std::fprintf(stderr, "%s: %ld/%ld steps (%.0f%%), %.1f steps/s, ETA %s  %s\n", label_.c_str(),
+                 done, total_, 100.0 * frac, r, clock_text(eta).c_str(), extra.c_str());
   }
   std::fflush(stderr);
 }

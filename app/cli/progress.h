@@ -12,7 +12,8 @@ class Progress {
   Progress(std::string label, long total);
   /// Reports that `done` steps are done; `extra` is appended (coverage, episode, ...).
   void update(long done, const std::string& extra = "");
-  /// Prints "warning: <message>" on a line of its own (a terminal bar is redrawn by the next update).
+  /// Prints "warning: <message>" on a line of its own (a terminal bar is redrawn by the next
+  /// update).
   void warn(const std::string& message);
   /// Ends the bar with a final line.
   void finish(const std::string& extra = "");

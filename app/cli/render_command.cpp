@@ -42,8 +42,8 @@ void run_render(const RenderOptions& o) {
       image::write_png16(o.out, f.width, f.height, render::depth_to_millimetres(f.depth));
     } else {
       const auto& c = session.camera();
-      image::write_png(o.out,
-                        render::colorize_depth(f.depth, f.width, f.height, c.depth_min, c.depth_max));
+      image::write_png(
+          o.out, render::colorize_depth(f.depth, f.width, f.height, c.depth_min, c.depth_max));
     }
   }
   std::cerr << "wrote " << o.out << "\n";
@@ -53,7 +53,8 @@ void run_render(const RenderOptions& o) {
 
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render the Kinect's RGB or depth, or an overview, to PNG");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render the Kinect's RGB or depth, or an overview, to PNG");
   add_scene_options(*cmd, o->scene);
   cmd->add_option("--pose", o->pose, "Robot pose X,Y,YAW (m, m, rad); default: the world's start");
   cmd->add_option("--view", o->view, "What to render")

@@ -6,7 +6,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/json_output.h"
-#include "app/cli/common.h"
 #include "engine/sim/robot.h"
 
 namespace sar::cli {
@@ -33,13 +32,11 @@ void run_sense(const SenseOptions& o) {
   sensors::sector_means(frame.scan, scene.config.scan.sectors, sectors);
 
   if (o.json) {
-    const nlohmann::json out = {{"pose", to_json(frame.pose)},
-                                {"bumps", to_json(bumps)},
-                                {"scan", to_json(frame.scan)},
-                                {"sectors", sectors},
-                                {"tags", tags_json(frame.tags)},
-                                {"pairs", pairs_json(frame.pairs, scene.world)},
-                                {"sensors", stack.sensors().name()}};
+    const nlohmann::json out = {
+        {"pose", to_json(frame.pose)},      {"bumps", to_json(bumps)},
+        {"scan", to_json(frame.scan)},      {"sectors", sectors},
+        {"tags", tags_json(frame.tags)},    {"pairs", pairs_json(frame.pairs, scene.world)},
+        {"sensors", stack.sensors().name()}};
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -50,17 +47,20 @@ void run_sense(const SenseOptions& o) {
   for (double s : sectors) std::printf(" %.2f", s);
   std::printf("\n");
   for (const auto& t : frame.tags)
-    std::printf("tag %d  pair %d %s  %.2f m  bearing %.1f deg\n", t.id, t.pair, world::role_name(t.role),
-                t.distance, t.bearing * 180.0 / kPi);
+    std::printf("tag %d  pair %d %s  %.2f m  bearing %.1f deg\n", t.id, t.pair,
+                world::role_name(t.role), t.distance, t.bearing * 180.0 / kPi);
   for (int p : frame.pairs)
-    std::printf("pair %d in view (%s)\n", p, scene.world.pairs[static_cast<std::size_t>(p)].valid ? "valid: a victim" : "not valid");
+    std::printf(
+        "pair %d in view (%s)\n", p,
+        scene.world.pairs[static_cast<std::size_t>(p)].valid ? "valid: a victim" : "not valid");
 }
 
 }  // namespace
 
 void add_sense_command(CLI::App& app) {
   auto o = std::make_shared<SenseOptions>();
-  CLI::App* cmd = app.add_subcommand("sense", "Sense at a pose: bumps, laser scan, sectors, tags, pairs");
+  CLI::App* cmd =
+      app.add_subcommand("sense", "Sense at a pose: bumps, laser scan, sectors, tags, pairs");
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--pose", o->pose, "Robot pose X,Y,YAW (m, m, rad); default: the world's start");

@@ -11,7 +11,6 @@
 #include "app/cli/common.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/progress.h"
-#include "app/cli/common.h"
 #include "engine/core/error.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
@@ -43,8 +42,9 @@ void save_frames(const std::string& dir, long step, const SensorStack& stack) {
   char stem[64];
   std::snprintf(stem, sizeof stem, "/step_%06ld", step);
   image::write_png(dir + stem + "_rgb.png", image::Image{f->width, f->height, 3, f->rgb});
-  image::write_png(dir + stem + "_depth.png",
-                    render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
+  image::write_png(
+      dir + stem + "_depth.png",
+      render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
 }
 
 /// The agent, the schedule and the episode in progress: what a resume needs to go on step for step.
@@ -60,14 +60,15 @@ void save(const std::string& path, const Scene& scene, experiment::Agent& agent,
 void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent,
                   const std::string& save) {
   const learning::QLearner* network = agent.learners.network.get();
-  const char* what = !std::isfinite(r.reward.total())                     ? "the reward"
-                     : (network && !std::isfinite(r.choice.q))              ? "the chosen Q-value"
-                     : (network && !network->network().parameters().allFinite()) ? "a network weight"
-                                                                                 : nullptr;
+  const char* what = !std::isfinite(r.reward.total())          ? "the reward"
+                     : (network && !std::isfinite(r.choice.q)) ? "the chosen Q-value"
+                     : (network && !network->network().parameters().allFinite())
+                         ? "a network weight"
+                         : nullptr;
   if (what == nullptr) return;
-  throw RuntimeFailure("step " + std::to_string(r.step) + ": " + what +
-                       " is not a finite number; training stopped" +
-                       (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
+  throw RuntimeFailure(
+      "step " + std::to_string(r.step) + ": " + what + " is not a finite number; training stopped" +
+      (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
 }
 
 /// Restores the checkpoint o.resume names into agent and runner and continues the run after its
@@ -88,18 +89,23 @@ void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
     runner.reset_episode();  // a version-2 checkpoint holds the agent only
     notes.push_back("the checkpoint holds no episode (format version 2), so a new episode starts");
   } else {
-    const experiment::EpisodeSnapshot episode = experiment::decode_episode(ckpt.episode_state, o.resume);
+    const experiment::EpisodeSnapshot episode =
+        experiment::decode_episode(ckpt.episode_state, o.resume);
     runner.restore(episode, o.resume);
     if (episode.sensors != sensors)
-      notes.push_back("the checkpoint's run sensed with " + episode.sensors + " sensors, this one with " + sensors);
+      notes.push_back("the checkpoint's run sensed with " + episode.sensors +
+                      " sensors, this one with " + sensors);
   }
   if (ckpt.schedule_steps != o.steps)
-    notes.push_back("the tau schedule now decays over --steps " + std::to_string(o.steps) + ", not the " +
-                    std::to_string(ckpt.schedule_steps) + " steps the checkpoint's run planned");
+    notes.push_back("the tau schedule now decays over --steps " + std::to_string(o.steps) +
+                    ", not the " + std::to_string(ckpt.schedule_steps) +
+                    " steps the checkpoint's run planned");
   run.resume(first - 1);
-  std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", o.resume.c_str(), first, runner.episode());
+  std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", o.resume.c_str(), first,
+               runner.episode());
   for (const std::string& n : notes)
-    std::fprintf(stderr, "note: %s, so the run differs from an unbroken one from here on\n", n.c_str());
+    std::fprintf(stderr, "note: %s, so the run differs from an unbroken one from here on\n",
+                 n.c_str());
 }
 
 int run_train(const TrainOptions& o) {
@@ -107,14 +113,19 @@ int run_train(const TrainOptions& o) {
   if (!o.save.empty()) ensure_writable_file(o.save, "--save");
   if (!o.log.empty()) ensure_writable_file(o.log, "--log");
   if (!o.frames.empty()) ensure_writable_dir(o.frames, "--frames");
-  experiment::Agent agent = experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed, true);
+  experiment::Agent agent =
+      experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed, true);
   SensorStack stack(scene, o.sim);
-  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy, o.sim.seed);
+  experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy,
+                                   o.sim.seed);
   experiment::TrainingRun run(
-      runner, learning::TauSchedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps),
+      runner,
+      learning::TauSchedule(scene.config.learning.tau_max, scene.config.learning.tau_min, o.steps),
       o.save.empty() ? 0 : o.checkpoint_every);
-  if (!o.resume.empty()) resume(o, scene, agent, runner, run, stack.sensors().name());
-  else run.start();
+  if (!o.resume.empty())
+    resume(o, scene, agent, runner, run, stack.sensors().name());
+  else
+    run.start();
   const long first = run.steps_done() + 1;
 
   std::unique_ptr<experiment::StepCsv> csv;
@@ -123,7 +134,8 @@ int run_train(const TrainOptions& o) {
   const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, save, exit
   while (!run.finished() && !InterruptGuard::requested()) {
     const experiment::StepRecord r = run.step();
-    if (r.physics_reset) progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
+    if (r.physics_reset)
+      progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     check_finite(r, agent, o.save);
     if (csv) csv->write(r);
     if (!o.frames.empty() && r.step % o.every == 0) save_frames(o.frames, r.step, stack);
@@ -140,15 +152,18 @@ int run_train(const TrainOptions& o) {
   if (!o.save.empty()) save(o.save, scene, agent, runner, run);
   if (const int sig = InterruptGuard::requested()) {
     std::fprintf(stderr, "interrupted (%s) after step %ld%s%s; continue with --resume\n",
-                 sig == SIGINT ? "SIGINT" : "SIGTERM", last, o.save.empty() ? "" : ", checkpoint saved to ",
-                 o.save.c_str());
+                 sig == SIGINT ? "SIGINT" : "SIGTERM", last,
+                 o.save.empty() ? "" : ", checkpoint saved to ", o.save.c_str());
     return InterruptGuard::exit_status();
   }
-  std::fprintf(stderr, "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s%s\n",
-               o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
-               runner.physics_resets() > 0
-                   ? (", " + std::to_string(runner.physics_resets()) + " physics resets").c_str() : "",
-               o.save.empty() ? "" : "; saved ", o.save.c_str());
+  std::fprintf(
+      stderr,
+      "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s%s\n",
+      o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
+      runner.physics_resets() > 0
+          ? (", " + std::to_string(runner.physics_resets()) + " physics resets").c_str()
+          : "",
+      o.save.empty() ? "" : "; saved ", o.save.c_str());
   return 0;
 }
 
@@ -156,22 +171,34 @@ int run_train(const TrainOptions& o) {
 
 void add_train_command(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
-  CLI::App* cmd = app.add_subcommand("train", "Train the Q-learning agent (or the tabular learner)");
+  CLI::App* cmd =
+      app.add_subcommand("train", "Train the Q-learning agent (or the tabular learner)");
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
-  cmd->add_option("--steps", o->steps, "Training steps")->check(CLI::Range(1L, 100000000L))->capture_default_str();
-  cmd->add_option("--save", o->save, "Checkpoint to write at the end (and every --checkpoint-every steps)");
+  cmd->add_option("--steps", o->steps, "Training steps")
+      ->check(CLI::Range(1L, 100000000L))
+      ->capture_default_str();
+  cmd->add_option("--save", o->save,
+                  "Checkpoint to write at the end (and every --checkpoint-every steps)");
   cmd->add_option("--log", o->log, "Per-step CSV log");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Write the checkpoint every K steps")
       ->check(CLI::Range(1L, 100000000L));
-  cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint")->check(CLI::ExistingFile);
-  cmd->add_option("--policy", o->policy, "Learner")->check(CLI::IsMember({"rl", "tabular"}))->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Save the Kinect RGB and depth of every --every-th step here");
-  cmd->add_option("--every", o->every, "Step interval for --frames")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--policy", o->policy, "Learner")
+      ->check(CLI::IsMember({"rl", "tabular"}))
+      ->capture_default_str();
+  cmd->add_option("--frames", o->frames,
+                  "Save the Kinect RGB and depth of every --every-th step here");
+  cmd->add_option("--every", o->every, "Step interval for --frames")
+      ->check(CLI::Range(1L, 100000000L))
+      ->capture_default_str();
   cmd->callback([o] {
-    if (o->checkpoint_every > 0 && o->save.empty()) throw InputError("--checkpoint-every: needs --save CKPT");
+    if (o->checkpoint_every > 0 && o->save.empty())
+      throw InputError("--checkpoint-every: needs --save CKPT");
     if (!o->frames.empty() && o->sim.sensors != "rendered")
-      throw InputError("--frames: needs --sensors rendered (the geometric backend draws no images)");
+      throw InputError(
+          "--frames: needs --sensors rendered (the geometric backend draws no images)");
     if (const int status = run_train(*o); status != 0) throw ExitStatus{status};
   });
 }

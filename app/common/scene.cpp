@@ -51,16 +51,19 @@ std::string unwritable_because(const std::string& dir) {
 
 void ensure_writable_dir(const std::string& dir, const std::string& flag) {
   if (const std::string why = unwritable_because(dir); !why.empty())
-    throw InputError(flag + ": " + (why.rfind("cannot", 0) == 0 ? why : "cannot write in " + dir + ": " + why));
+    throw InputError(flag + ": " +
+                     (why.rfind("cannot", 0) == 0 ? why : "cannot write in " + dir + ": " + why));
 }
 
 void ensure_writable_file(const std::string& path, const std::string& flag) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(flag + ": " + path + " is a directory, not a file");
-  if (const std::string why = unwritable_because(std::filesystem::path(path).parent_path().string());
+  if (const std::string why =
+          unwritable_because(std::filesystem::path(path).parent_path().string());
       !why.empty())
-    throw InputError(flag + ": " + (why.rfind("cannot", 0) == 0 ? why : "cannot write " + path + ": " + why));
+    throw InputError(flag + ": " +
+                     (why.rfind("cannot", 0) == 0 ? why : "cannot write " + path + ": " + why));
 }
 
 }  // namespace sar::app

@@ -8,13 +8,14 @@ namespace sar::app {
 SensorStack::SensorStack(const Scene& scene, const SimOptions& options) {
   if (options.sensors == "rendered") {
     render_.emplace(scene);
-    auto rendered = std::make_unique<sensors::RenderedSensors>(render_->kinect_source(), scene.world,
-                                                               render_->camera(), scene.config, options.seed);
+    auto rendered = std::make_unique<sensors::RenderedSensors>(
+        render_->kinect_source(), scene.world, render_->camera(), scene.config, options.seed);
     rendered_ = rendered.get();
     sensors_ = std::move(rendered);
   } else {
     sensors_ = std::make_unique<sensors::GeometricSensors>(
-        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, options.seed);
+        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config,
+        options.seed);
   }
 }
 

@@ -13,7 +13,8 @@ AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_
   evaluate_ = make_policy("rl", learners_, world, config, config.episode.learn_during_eval);
   random_ = make_policy("random", learners_, world, config, false);
   tabular_ = make_policy("tabular", learners_, world, config, true);
-  std::unique_ptr<agents::Policy> frontier = make_policy("frontier", learners_, world, config, false);
+  std::unique_ptr<agents::Policy> frontier =
+      make_policy("frontier", learners_, world, config, false);
   frontier_.reset(dynamic_cast<agents::FrontierPolicy*>(frontier.get()));
   if (!frontier_) throw LogicError("AgentSet: 'frontier' is not the frontier policy");
   frontier.release();
@@ -21,12 +22,18 @@ AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_
 
 agents::Policy& AgentSet::policy(Mode mode) {
   switch (mode) {
-    case Mode::Train: return *train_;
-    case Mode::Evaluate: return *evaluate_;
-    case Mode::RandomWalk: return *random_;
-    case Mode::Tabular: return *tabular_;
-    case Mode::Teleop: return teleop_;
-    case Mode::Frontier: return *frontier_;
+    case Mode::Train:
+      return *train_;
+    case Mode::Evaluate:
+      return *evaluate_;
+    case Mode::RandomWalk:
+      return *random_;
+    case Mode::Tabular:
+      return *tabular_;
+    case Mode::Teleop:
+      return teleop_;
+    case Mode::Frontier:
+      return *frontier_;
   }
   throw LogicError("AgentSet: no policy for mode " + std::to_string(static_cast<int>(mode)));
 }
@@ -40,7 +47,8 @@ void AgentSet::set_learning_rates(std::optional<double> alpha_nn, std::optional<
   // references to these objects) and carry the weights, momentum, replay buffer and table over.
   learning::QLearner network(lc, seed_);
   network.network() = learners_.network->network();
-  network.replay() = learners_.network->replay();  // the transitions gathered so far, and their sampler
+  network.replay() =
+      learners_.network->replay();  // the transitions gathered so far, and their sampler
   *learners_.network = std::move(network);
   learning::TabularQ table(lc);
   const auto& old = learners_.table->table();

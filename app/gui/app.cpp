@@ -56,20 +56,40 @@ void GuiApp::teleop(sim::Action a) { ui_.send(cmd::Teleop{a}); }
 void GuiApp::on_key(Key key) {
   if (ImGui::GetIO().WantTextInput) return;
   switch (key) {
-    case Key::Space: ui_.send(cmd::TogglePause{}); break;
-    case Key::N: ui_.send(cmd::Step{}); break;
-    case Key::R: ui_.send(cmd::ResetEpisode{}); break;
+    case Key::Space:
+      ui_.send(cmd::TogglePause{});
+      break;
+    case Key::N:
+      ui_.send(cmd::Step{});
+      break;
+    case Key::R:
+      ui_.send(cmd::ResetEpisode{});
+      break;
     case Key::P:
-    case Key::F12: ui_.screenshot_requested = true; break;
-    case Key::Escape: ui_.quit_requested = true; break;
+    case Key::F12:
+      ui_.screenshot_requested = true;
+      break;
+    case Key::Escape:
+      ui_.quit_requested = true;
+      break;
     case Key::Up:
-    case Key::W: teleop(sim::Action::Forward); break;
+    case Key::W:
+      teleop(sim::Action::Forward);
+      break;
     case Key::Left:
-    case Key::A: teleop(sim::Action::L30); break;
+    case Key::A:
+      teleop(sim::Action::L30);
+      break;
     case Key::Right:
-    case Key::D: teleop(sim::Action::R30); break;
-    case Key::Q: teleop(sim::Action::L15); break;
-    case Key::E: teleop(sim::Action::R15); break;
+    case Key::D:
+      teleop(sim::Action::R30);
+      break;
+    case Key::Q:
+      teleop(sim::Action::L15);
+      break;
+    case Key::E:
+      teleop(sim::Action::R15);
+      break;
     case Key::Down:
     case Key::S:  // no reverse gear: turn around in two quarter turns
       teleop(sim::Action::L90);
@@ -85,8 +105,10 @@ void GuiApp::frame(float width, float height, double ui_fps) {
   const Layout l = layout_for(width, height);
   if (s.fatal || s.version == 0) {
     begin_panel("sar gui", Rect{0, 0, width, height});
-    if (!s.fatal) ImGui::TextUnformatted("starting the simulation...");
-    else ImGui::TextWrapped("error: %s", s.fatal_message.c_str());
+    if (!s.fatal)
+      ImGui::TextUnformatted("starting the simulation...");
+    else
+      ImGui::TextWrapped("error: %s", s.fatal_message.c_str());
     ImGui::End();
   } else {
     controls_->draw(l.controls, s, ui_);

@@ -35,7 +35,8 @@ struct AppSettings {
 /// The UI; construct and use on the thread whose GL context is current.
 class GuiApp {
  public:
-  GuiApp(const app::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots, const AppSettings& settings);
+  GuiApp(const app::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots,
+         const AppSettings& settings);
   ~GuiApp();
   GuiApp(const GuiApp&) = delete;
   GuiApp& operator=(const GuiApp&) = delete;

@@ -32,9 +32,12 @@ std::string describe(const Command& command) {
             return c.steps_per_frame > 0 ? "speed " + std::to_string(c.steps_per_frame) + "/frame"
                                          : std::string("speed max");
           },
-          [](const cmd::SetTau& c) { return "tau " + (c.tau ? number(*c.tau) : std::string("schedule")); },
+          [](const cmd::SetTau& c) {
+            return "tau " + (c.tau ? number(*c.tau) : std::string("schedule"));
+          },
           [](const cmd::SetLearningRates& c) {
-            return "alpha_nn " + optional_number(c.alpha_nn) + " alpha_rl " + optional_number(c.alpha_rl);
+            return "alpha_nn " + optional_number(c.alpha_nn) + " alpha_rl " +
+                   optional_number(c.alpha_rl);
           },
           [](const cmd::SetSensors& c) { return "sensors " + c.backend; },
           [](const cmd::SetScheduleSteps& c) { return "tau-decay " + std::to_string(c.steps); },

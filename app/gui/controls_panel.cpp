@@ -12,8 +12,9 @@ struct Speed {
   int steps_per_frame;
   const char* label;
 };
-constexpr Speed kSpeeds[] = {{1, "1 step / frame"},   {2, "2 steps / frame"},  {5, "5 steps / frame"},
-                             {10, "10 steps / frame"}, {50, "50 steps / frame"}, {0, "as fast as possible"}};
+constexpr Speed kSpeeds[] = {{1, "1 step / frame"},    {2, "2 steps / frame"},
+                             {5, "5 steps / frame"},   {10, "10 steps / frame"},
+                             {50, "50 steps / frame"}, {0, "as fast as possible"}};
 
 ImVec2 centre_of_last_item() {
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -43,7 +44,8 @@ void ControlsPanel::draw_run(const Snapshot& s, UiContext& ui) {
     if (!m.available) ImGui::BeginDisabled();
     // An unbuilt mode stays in the list, greyed out, saying why.
     const char* label = m.available ? m.label : m.unavailable;
-    if (ImGui::RadioButton(label, s.mode == m.mode) && s.mode != m.mode) ui.send(cmd::SetMode{m.mode});
+    if (ImGui::RadioButton(label, s.mode == m.mode) && s.mode != m.mode)
+      ui.send(cmd::SetMode{m.mode});
     if (m.mode == Mode::Teleop) ui.teleop_button = centre_of_last_item();
     if (!m.available) ImGui::EndDisabled();
   }
@@ -84,7 +86,8 @@ void ControlsPanel::draw_run(const Snapshot& s, UiContext& ui) {
   ImGui::InputInt("##seed", &seed_);
   if (seed_ < 0) seed_ = 0;
   ImGui::SameLine();
-  if (ImGui::Button("Restart", ImVec2(-1.0f, 0))) ui.send(cmd::Restart{static_cast<std::uint64_t>(seed_)});
+  if (ImGui::Button("Restart", ImVec2(-1.0f, 0)))
+    ui.send(cmd::Restart{static_cast<std::uint64_t>(seed_)});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("New network from this seed, new episode, step 0");
 }
 
@@ -93,8 +96,10 @@ void ControlsPanel::draw_learning(const Snapshot& s, UiContext& ui) {
   if (ImGui::Checkbox("override tau", &tau_on_))
     ui.send(cmd::SetTau{tau_on_ ? std::optional<double>(tau_) : std::nullopt});
   ImGui::SameLine();
-  if (std::isnan(s.tau_next)) ImGui::TextDisabled("(none in this mode)");
-  else ImGui::Text("next %.4f", s.tau_next);
+  if (std::isnan(s.tau_next))
+    ImGui::TextDisabled("(none in this mode)");
+  else
+    ImGui::Text("next %.4f", s.tau_next);
   if (tau_on_) {
     if (ImGui::SliderFloat("##tau", &tau_, 0.005f, 1.0f, "tau %.3f", ImGuiSliderFlags_Logarithmic))
       ui.send(cmd::SetTau{static_cast<double>(tau_)});
@@ -102,7 +107,8 @@ void ControlsPanel::draw_learning(const Snapshot& s, UiContext& ui) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("decays over");
     ImGui::SameLine();
-    if (ImGui::InputInt("##decay", &schedule_steps_, 100, 1000, ImGuiInputTextFlags_EnterReturnsTrue))
+    if (ImGui::InputInt("##decay", &schedule_steps_, 100, 1000,
+                        ImGuiInputTextFlags_EnterReturnsTrue))
       ui.send(cmd::SetScheduleSteps{std::max(1, schedule_steps_)});
   }
   auto rates = [&] {
@@ -134,8 +140,9 @@ void ControlsPanel::draw_files(const Snapshot& s, UiContext& ui) {
   if (ImGui::Button("Screenshot", ImVec2(w, 0))) ui.screenshot_requested = true;
   if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("Space play/pause  N step  R reset  P/F12 shot  Esc quit  teleop: arrows/WASD, "
-                     "Q/E 15 deg, S turn around");
+  ImGui::TextWrapped(
+      "Space play/pause  N step  R reset  P/F12 shot  Esc quit  teleop: arrows/WASD, "
+      "Q/E 15 deg, S turn around");
   ImGui::PopStyleColor();
 }
 

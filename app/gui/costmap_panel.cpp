@@ -31,14 +31,15 @@ void CostmapPanel::upload(const Snapshot& s) {
     for (int x = 0; x < g.width; ++x) {
       const std::uint8_t v = s.map_cells[static_cast<std::size_t>(g.index(x, y))];
       put(&rgb_[(static_cast<std::size_t>(row) * g.width + x) * 3],
-          v == mapping::Costmap::kFree ? palette::kFree
+          v == mapping::Costmap::kFree     ? palette::kFree
           : v == mapping::Costmap::kLethal ? palette::kLethal
                                            : palette::kUnknown);
     }
   }
   for (const Eigen::Vector2i& c : s.frontier_cells)
     if (g.contains(c.x(), c.y()))
-      put(&rgb_[(static_cast<std::size_t>(g.height - 1 - c.y()) * g.width + c.x()) * 3], palette::kFrontier);
+      put(&rgb_[(static_cast<std::size_t>(g.height - 1 - c.y()) * g.width + c.x()) * 3],
+          palette::kFrontier);
   texture_.upload(g.width, g.height, 3, rgb_.data());
 }
 
@@ -52,7 +53,8 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
     }
     const mapping::GridGeometry& g = s.map_geometry;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float legend_h = ImGui::GetTextLineHeightWithSpacing() * (s.mode == Mode::Frontier ? 2.0f : 1.0f);
+    const float legend_h =
+        ImGui::GetTextLineHeightWithSpacing() * (s.mode == Mode::Frontier ? 2.0f : 1.0f);
     const float side = std::max(16.0f, std::min(avail.x, avail.y - legend_h));
     ImVec2 p0 = ImGui::GetCursorScreenPos();
     p0.x += (avail.x - side) / 2.0f;
@@ -75,10 +77,14 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
           const Eigen::AlignedBox2d b = grid_.cell_box(robot, {row, col});
           dl->AddRect(at(b.min().x(), b.max().y()), at(b.max().x(), b.min().y()), palette::kGrid);
         }
-      const Eigen::AlignedBox2d outer(grid_.cell_box(robot, {4, 0}).min(), grid_.cell_box(robot, {0, 4}).max());
-      const Eigen::AlignedBox2d inner(grid_.cell_box(robot, {3, 1}).min(), grid_.cell_box(robot, {1, 3}).max());
-      dl->AddRect(at(outer.min().x(), outer.max().y()), at(outer.max().x(), outer.min().y()), palette::kSensing, 0, 0, 1.5f);
-      dl->AddRect(at(inner.min().x(), inner.max().y()), at(inner.max().x(), inner.min().y()), palette::kExploring, 0, 0, 1.5f);
+      const Eigen::AlignedBox2d outer(grid_.cell_box(robot, {4, 0}).min(),
+                                      grid_.cell_box(robot, {0, 4}).max());
+      const Eigen::AlignedBox2d inner(grid_.cell_box(robot, {3, 1}).min(),
+                                      grid_.cell_box(robot, {1, 3}).max());
+      dl->AddRect(at(outer.min().x(), outer.max().y()), at(outer.max().x(), outer.min().y()),
+                  palette::kSensing, 0, 0, 1.5f);
+      dl->AddRect(at(inner.min().x(), inner.max().y()), at(inner.max().x(), inner.min().y()),
+                  palette::kExploring, 0, 0, 1.5f);
       if (s.trail.size() > 1) {
         std::vector<ImVec2> pts;
         pts.reserve(s.trail.size());
@@ -110,9 +116,11 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
     const float right = ImGui::GetCursorScreenPos().x + avail.x;
     auto swatch = [right](ImU32 col, const char* label) {
       const float sz = ImGui::GetTextLineHeight() - 2;
-      if (ImGui::GetCursorScreenPos().x + sz + 3 + ImGui::CalcTextSize(label).x > right) ImGui::NewLine();
+      if (ImGui::GetCursorScreenPos().x + sz + 3 + ImGui::CalcTextSize(label).x > right)
+        ImGui::NewLine();
       const ImVec2 p = ImGui::GetCursorScreenPos();
-      ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 1), ImVec2(p.x + sz, p.y + 1 + sz), col);
+      ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 1),
+                                                ImVec2(p.x + sz, p.y + 1 + sz), col);
       ImGui::Dummy(ImVec2(sz, sz));
       ImGui::SameLine(0, 3);
       ImGui::TextUnformatted(label);

@@ -19,10 +19,14 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
     else
       ImGui::TextDisabled("no step yet this episode");
     ImGui::Text("bumpers");
-    for (auto [on, name] : {std::pair{s.observation.bumps.left, "L"}, std::pair{s.observation.bumps.front, "F"}, std::pair{s.observation.bumps.right, "R"}}) {
+    for (auto [on, name] :
+         {std::pair{s.observation.bumps.left, "L"}, std::pair{s.observation.bumps.front, "F"},
+          std::pair{s.observation.bumps.right, "R"}}) {
       ImGui::SameLine();
-      if (on) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "[%s]", name);
-      else ImGui::TextDisabled(" %s ", name);
+      if (on)
+        ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "[%s]", name);
+      else
+        ImGui::TextDisabled(" %s ", name);
     }
     ImGui::Text("victims %d / %d found", s.victims, s.valid_pairs);
     if (!s.discovered.empty()) {
@@ -33,7 +37,8 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
     }
     ImGui::Separator();
     if (s.observation.tags.empty()) ImGui::TextDisabled("no tags seen this step");
-    if (!s.observation.tags.empty() && ImGui::BeginTable("tags", 4, ImGuiTableFlags_SizingStretchProp)) {
+    if (!s.observation.tags.empty() &&
+        ImGui::BeginTable("tags", 4, ImGuiTableFlags_SizingStretchProp)) {
       ImGui::TableSetupColumn("tag");
       ImGui::TableSetupColumn("role");
       ImGui::TableSetupColumn("pair");
@@ -48,8 +53,10 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
         ImGui::TableNextColumn();
         ImGui::TextColored(col, "%s", d.pair >= 0 ? world::role_name(d.role) : "-");
         ImGui::TableNextColumn();
-        if (d.pair >= 0) ImGui::TextColored(col, "%d %s", d.pair, valid ? "valid" : "invalid");
-        else ImGui::TextDisabled("-");
+        if (d.pair >= 0)
+          ImGui::TextColored(col, "%d %s", d.pair, valid ? "valid" : "invalid");
+        else
+          ImGui::TextDisabled("-");
         ImGui::TableNextColumn();
         ImGui::Text("%.1f m", d.distance);
       }
@@ -57,8 +64,8 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
     }
     for (int p : s.observation.pairs) {
       const bool valid = w.pairs[static_cast<std::size_t>(p)].valid;
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)), "pair %d in view: %s", p,
-                         valid ? "valid (a victim)" : "not valid");
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)),
+                         "pair %d in view: %s", p, valid ? "valid (a victim)" : "not valid");
     }
   }
   ImGui::End();

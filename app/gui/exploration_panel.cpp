@@ -22,7 +22,8 @@ ImU32 heat(double f) {
 /// Black or white, whichever reads on the background.
 ImU32 ink(ImU32 bg) {
   const int r = bg & 0xff, g = (bg >> 8) & 0xff, b = (bg >> 16) & 0xff;
-  return (299 * r + 587 * g + 114 * b) / 1000 > 140 ? palette::rgba(0, 0, 0) : palette::rgba(255, 255, 255);
+  return (299 * r + 587 * g + 114 * b) / 1000 > 140 ? palette::rgba(0, 0, 0)
+                                                    : palette::rgba(255, 255, 255);
 }
 
 }  // namespace
@@ -44,13 +45,16 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     const Eigen::AlignedBox2d& world = ui.scene.world.bounds;
     auto draw_cell = [&](mapping::GridCellRef c, double f, ImU32 ring) {
       const auto [a, b] = box(c);
-      const Eigen::AlignedBox2d inside = grid.cell_box(s.observation.pose.position(), c).intersection(world);
+      const Eigen::AlignedBox2d inside =
+          grid.cell_box(s.observation.pose.position(), c).intersection(world);
       if (inside.isEmpty() || inside.volume() < 1e-6) {
         // Wholly outside the world: not unexplored, not an input worth reading (it reads 0).
         dl->AddRectFilled(a, b, palette::rgba(40, 40, 44));
-        dl->AddRect(ImVec2(a.x + 1.5f, a.y + 1.5f), ImVec2(b.x - 1.5f, b.y - 1.5f), ring, 0, 0, 1.0f);
+        dl->AddRect(ImVec2(a.x + 1.5f, a.y + 1.5f), ImVec2(b.x - 1.5f, b.y - 1.5f), ring, 0, 0,
+                    1.0f);
         const ImVec2 ts = ImGui::CalcTextSize("out");
-        dl->AddText(ImVec2(0.5f * (a.x + b.x - ts.x), 0.5f * (a.y + b.y - ts.y)), palette::kDim, "out");
+        dl->AddText(ImVec2(0.5f * (a.x + b.x - ts.x), 0.5f * (a.y + b.y - ts.y)), palette::kDim,
+                    "out");
         return;
       }
       const ImU32 bg = heat(f);
@@ -70,7 +74,9 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     const ImVec2 c(0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
     dl->AddCircleFilled(c, cell * 0.18f, palette::kRobot);
     const Eigen::Vector2d h = s.observation.pose.heading();
-    dl->AddLine(c, ImVec2(c.x + cell * 0.4f * static_cast<float>(h.x()), c.y - cell * 0.4f * static_cast<float>(h.y())),
+    dl->AddLine(c,
+                ImVec2(c.x + cell * 0.4f * static_cast<float>(h.x()),
+                       c.y - cell * 0.4f * static_cast<float>(h.y())),
                 palette::kRobot, 2.0f);
     dl->AddText(ImVec2(p0.x + 2, p0.y - 1), palette::rgba(255, 255, 255, 160), "N");
     ImGui::Dummy(ImVec2(avail.x, side));
@@ -81,7 +87,8 @@ void draw_exploration_panel(const Rect& r, const Snapshot& s, const UiContext& u
     ImGui::Text("sensing ring:   increase %+.3f", s.grid.sensing_increase);
     ImGui::PopStyleColor();
     const double cs = ui.scene.config.mapping.grid_cell_size;
-    ImGui::TextDisabled("in cells of %.0f m2; reward %+.3f", cs * cs, s.last ? s.last->reward.exploration : 0.0);
+    ImGui::TextDisabled("in cells of %.0f m2; reward %+.3f", cs * cs,
+                        s.last ? s.last->reward.exploration : 0.0);
   }
   ImGui::End();
 }

@@ -16,13 +16,13 @@ struct GuiOptions {
   std::string mode = "train";
   std::string load;
   bool headless = false;
-  long steps = 0;               ///< headless: steps to run before the screenshot
-  std::string screenshot;       ///< headless: the PNG; windowed: where P / F12 save
+  long steps = 0;          ///< headless: steps to run before the screenshot
+  std::string screenshot;  ///< headless: the PNG; windowed: where P / F12 save
   int width = 1280;
   int height = 800;
-  bool play = false;            ///< windowed: start running
-  std::string speed = "1";      ///< steps per UI frame: 1, 2, 5, 10, 50 or max
-  long tau_decay = 0;           ///< steps tau decays over; 0: --steps when headless, else 1000
+  bool play = false;        ///< windowed: start running
+  std::string speed = "1";  ///< steps per UI frame: 1, 2, 5, 10, 50 or max
+  long tau_decay = 0;       ///< steps tau decays over; 0: --steps when headless, else 1000
 };
 
 /// The simulation settings the options ask for.

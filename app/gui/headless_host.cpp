@@ -7,16 +7,16 @@
 #include <cstdio>
 #include <thread>
 
-#include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include "app/gui/app.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/ui_target.h"
 #include "engine/core/error.h"
-#include "image/png_io.h"
 #include "engine/learning/checkpoint.h"
+#include "image/png_io.h"
 #include "render/egl_context.h"
 
 namespace sar::gui {
@@ -53,7 +53,8 @@ void run_headless(const app::Scene& scene, const GuiOptions& o) {
   queue.push(cmd::RunSteps{o.steps});
   const long pushed = queue.pushed();
 
-  GuiApp app(scene, queue, snapshots, AppSettings{true, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
+  GuiApp app(scene, queue, snapshots,
+             AppSettings{true, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
   // Wait for the worker to apply both commands and finish the steps.
   for (;;) {
     app.refresh();
@@ -77,9 +78,9 @@ void run_headless(const app::Scene& scene, const GuiOptions& o) {
   }
   image::write_png(o.screenshot, target.read_rgb());
   worker.stop();
-  std::fprintf(stderr, "wrote %s (%dx%d) after %ld steps (%s sensors, seed %llu)\n", o.screenshot.c_str(), o.width,
-               o.height, app.snapshot().step, app.snapshot().sensors.c_str(),
-               static_cast<unsigned long long>(o.sim.seed));
+  std::fprintf(stderr, "wrote %s (%dx%d) after %ld steps (%s sensors, seed %llu)\n",
+               o.screenshot.c_str(), o.width, o.height, app.snapshot().step,
+               app.snapshot().sensors.c_str(), static_cast<unsigned long long>(o.sim.seed));
 }
 
 }  // namespace sar::gui

@@ -12,8 +12,8 @@
 namespace sar::gui {
 
 KinectPanel::KinectPanel(const render::SceneRenderer& scene, const UiContext& ui)
-    : preview_camera_(sensors::CameraModel::from_config(ui.scene.config.kinect, ui.camera.intrinsics.width / 2,
-                                                        ui.camera.intrinsics.height / 2)),
+    : preview_camera_(sensors::CameraModel::from_config(
+          ui.scene.config.kinect, ui.camera.intrinsics.width / 2, ui.camera.intrinsics.height / 2)),
       preview_(scene, preview_camera_) {}
 
 void KinectPanel::upload(const sensors::RgbdFrame& f, double depth_min, double depth_max) {
@@ -34,20 +34,24 @@ void KinectPanel::update_images(const Snapshot& s) {
   }
   previewing_ = true;
   frame_id_ = -1;
-  if (have_ && s.observation.pose.x == preview_pose_.x && s.observation.pose.y == preview_pose_.y && s.observation.pose.yaw == preview_pose_.yaw) return;
+  if (have_ && s.observation.pose.x == preview_pose_.x && s.observation.pose.y == preview_pose_.y &&
+      s.observation.pose.yaw == preview_pose_.yaw)
+    return;
   preview_.capture(s.observation.pose, preview_frame_);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   upload(preview_frame_, preview_camera_.depth_min, preview_camera_.depth_max);
   preview_pose_ = s.observation.pose;
 }
 
-void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size, const UiContext& ui) const {
+void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size,
+                            const UiContext& ui) const {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   // Detections are in the sensor camera's pixels (OpenCV centres: +0.5 to reach the image's edges).
   const float kx = size.x / static_cast<float>(ui.camera.intrinsics.width);
   const float ky = size.y / static_cast<float>(ui.camera.intrinsics.height);
   auto at = [&](const Eigen::Vector2d& px) {
-    return ImVec2(p0.x + (static_cast<float>(px.x()) + 0.5f) * kx, p0.y + (static_cast<float>(px.y()) + 0.5f) * ky);
+    return ImVec2(p0.x + (static_cast<float>(px.x()) + 0.5f) * kx,
+                  p0.y + (static_cast<float>(px.y()) + 0.5f) * ky);
   };
   dl->PushClipRect(p0, ImVec2(p0.x + size.x, p0.y + size.y), true);
   std::vector<ImVec4> placed;  // label boxes so far: a label that would overlap one moves down
@@ -79,7 +83,8 @@ void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& s
         }
     }
     placed.emplace_back(tp.x, tp.y, tp.x + ts.x, tp.y + ts.y);
-    dl->AddRectFilled(ImVec2(tp.x - 1, tp.y), ImVec2(tp.x + ts.x + 1, tp.y + ts.y), IM_COL32(0, 0, 0, 170));
+    dl->AddRectFilled(ImVec2(tp.x - 1, tp.y), ImVec2(tp.x + ts.x + 1, tp.y + ts.y),
+                      IM_COL32(0, 0, 0, 170));
     dl->AddText(tp, col, label);
   }
   dl->PopClipRect();
@@ -102,9 +107,11 @@ void KinectPanel::draw(const Rect& r, const Snapshot& s, UiContext& ui) {
     ImGui::Text("depth %.2f-%.0f m, black: none", ui.camera.depth_min, ui.camera.depth_max);
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     if (have_) {
-      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(rgb_.id())), ImVec2(w, h));
+      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(rgb_.id())),
+                   ImVec2(w, h));
       ImGui::SameLine();
-      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(depth_.id())), ImVec2(w, h));
+      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(depth_.id())),
+                   ImVec2(w, h));
       draw_tags(s, p0, ImVec2(w, h), ui);
     }
   }

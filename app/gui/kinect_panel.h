@@ -26,7 +26,8 @@ class KinectPanel {
  private:
   void update_images(const Snapshot& s);
   void upload(const sensors::RgbdFrame& f, double depth_min, double depth_max);
-  void draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size, const UiContext& ui) const;
+  void draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size,
+                 const UiContext& ui) const;
 
   sensors::CameraModel preview_camera_;
   render::KinectRenderer preview_;

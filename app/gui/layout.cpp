@@ -17,7 +17,8 @@ Layout layout_for(float width, float height) {
   const float bottom = height - status_h;
   const float left = X(258), mid = X(758), right_mid = X(1019);
   const float ctl_bottom = Y(468), view_bottom = Y(396);
-  const float kin_bottom = Y(232), row2_bottom = std::round(kin_bottom + (bottom - kin_bottom) / 2.0f);
+  const float kin_bottom = Y(232),
+              row2_bottom = std::round(kin_bottom + (bottom - kin_bottom) / 2.0f);
   Layout l;
   l.controls = {0, 0, left, ctl_bottom};
   l.qvalues = {0, ctl_bottom, left, bottom - ctl_bottom};
@@ -35,8 +36,9 @@ Layout layout_for(float width, float height) {
 bool begin_panel(const char* title, const Rect& r, int extra_flags) {
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
-  const int flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | extra_flags;
+  const int flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                    ImGuiWindowFlags_NoBringToFrontOnFocus | extra_flags;
   return ImGui::Begin(title, nullptr, flags);
 }
 

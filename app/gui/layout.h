@@ -10,12 +10,12 @@ struct Rect {
 
 /// The panels' rectangles.
 struct Layout {
-  Rect controls, qvalues;            ///< left column
-  Rect view3d, plots;                ///< middle column
-  Rect kinect;                       ///< right column, top
-  Rect costmap, scan;                ///< right column, middle row
-  Rect exploration, detections;      ///< right column, bottom row
-  Rect status;                       ///< bottom strip
+  Rect controls, qvalues;        ///< left column
+  Rect view3d, plots;            ///< middle column
+  Rect kinect;                   ///< right column, top
+  Rect costmap, scan;            ///< right column, middle row
+  Rect exploration, detections;  ///< right column, bottom row
+  Rect status;                   ///< bottom strip
 };
 
 /// The layout for a width x height display (designed at 1280 x 800, proportional otherwise).

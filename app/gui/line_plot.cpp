@@ -8,8 +8,8 @@
 
 namespace sar::gui {
 
-void line_plot(const char* title, const std::vector<PlotSeries>& series, long first_step, float height,
-               float lo, float hi, bool fit) {
+void line_plot(const char* title, const std::vector<PlotSeries>& series, long first_step,
+               float height, float lo, float hi, bool fit) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -55,8 +55,10 @@ void line_plot(const char* title, const std::vector<PlotSeries>& series, long fi
     std::vector<ImVec2> pts;
     // Non-finite values (a step without that quantity) leave a gap: the line is drawn in runs.
     auto flush = [&](ImU32 color) {
-      if (pts.size() == 1) dl->AddCircleFilled(pts[0], 1.5f, color);
-      else if (pts.size() > 1) dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, 0, 1.2f);
+      if (pts.size() == 1)
+        dl->AddCircleFilled(pts[0], 1.5f, color);
+      else if (pts.size() > 1)
+        dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, 0, 1.2f);
       pts.clear();
     };
     for (const PlotSeries& s : series) {
@@ -67,14 +69,17 @@ void line_plot(const char* title, const std::vector<PlotSeries>& series, long fi
             flush(s.color);
             continue;
           }
-          const float x = n == 1 ? a.x : a.x + plot_w * static_cast<float>(i) / static_cast<float>(n - 1);
+          const float x =
+              n == 1 ? a.x : a.x + plot_w * static_cast<float>(i) / static_cast<float>(n - 1);
           pts.emplace_back(x, y_of(v[i]));
         }
       } else {
         // Many steps per pixel column: one point per column, its mean or its extreme.
         for (int c = 0; c < columns; ++c) {
-          const std::size_t i0 = n * static_cast<std::size_t>(c) / static_cast<std::size_t>(columns);
-          const std::size_t i1 = std::max(i0 + 1, n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(columns));
+          const std::size_t i0 =
+              n * static_cast<std::size_t>(c) / static_cast<std::size_t>(columns);
+          const std::size_t i1 = std::max(
+              i0 + 1, n * static_cast<std::size_t>(c + 1) / static_cast<std::size_t>(columns));
           float acc = 0.0f, ext = 0.0f;
           int finite = 0;
           for (std::size_t i = i0; i < i1; ++i) {
@@ -87,7 +92,8 @@ void line_plot(const char* title, const std::vector<PlotSeries>& series, long fi
             flush(s.color);
             continue;
           }
-          pts.emplace_back(a.x + static_cast<float>(c), y_of(s.extremes ? ext : acc / static_cast<float>(finite)));
+          pts.emplace_back(a.x + static_cast<float>(c),
+                           y_of(s.extremes ? ext : acc / static_cast<float>(finite)));
         }
       }
       flush(s.color);

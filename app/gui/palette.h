@@ -10,8 +10,8 @@ inline constexpr ImU32 rgba(int r, int g, int b, int a = 255) {
          (static_cast<ImU32>(a) << 24);
 }
 
-inline constexpr ImU32 kValidPair = rgba(80, 220, 100);     ///< a tag of a valid pair (a victim)
-inline constexpr ImU32 kInvalidPair = rgba(255, 150, 40);   ///< a tag of an invalid pair
+inline constexpr ImU32 kValidPair = rgba(80, 220, 100);    ///< a tag of a valid pair (a victim)
+inline constexpr ImU32 kInvalidPair = rgba(255, 150, 40);  ///< a tag of an invalid pair
 inline constexpr ImU32 kUnpaired = rgba(170, 170, 170);
 inline constexpr ImU32 kRobot = rgba(40, 200, 255);
 inline constexpr ImU32 kTrail = rgba(230, 90, 230);
@@ -21,9 +21,9 @@ inline constexpr ImU32 kSector = rgba(90, 200, 255);
 inline constexpr ImU32 kUnknown = rgba(62, 64, 72);
 inline constexpr ImU32 kFree = rgba(212, 216, 210);
 inline constexpr ImU32 kLethal = rgba(235, 55, 45);
-inline constexpr ImU32 kFrontier = rgba(60, 230, 120);     ///< frontier cells, and the planned path
-inline constexpr ImU32 kExploring = rgba(255, 200, 40);     ///< exploring ring (inner 8)
-inline constexpr ImU32 kSensing = rgba(80, 170, 255);       ///< sensing ring (outer 16)
+inline constexpr ImU32 kFrontier = rgba(60, 230, 120);   ///< frontier cells, and the planned path
+inline constexpr ImU32 kExploring = rgba(255, 200, 40);  ///< exploring ring (inner 8)
+inline constexpr ImU32 kSensing = rgba(80, 170, 255);    ///< sensing ring (outer 16)
 inline constexpr ImU32 kChosen = rgba(255, 200, 40);
 inline constexpr ImU32 kBar = rgba(100, 150, 220);
 inline constexpr ImU32 kGrid = rgba(255, 255, 255, 40);

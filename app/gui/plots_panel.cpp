@@ -35,17 +35,21 @@ void draw_plots_panel(const Rect& r, const Snapshot& s) {
       const std::vector<float> avg = moving_average(h.total, 50);
       std::vector<float> victims(h.victims.size());
       const float valid = static_cast<float>(std::max(1, s.valid_pairs));
-      std::transform(h.victims.begin(), h.victims.end(), victims.begin(), [&](float v) { return v / valid; });
-      line_plot("reward", {{&h.collision, palette::kCollision, "collision", true},
-                           {&h.exploration, palette::kExploration, "exploration", true},
-                           {&h.victim, palette::kVictim, "victim", true},
-                           {&h.total, palette::rgba(240, 240, 240, 110), "total", true},
-                           {&avg, palette::kTotal, "total avg 50"}},
+      std::transform(h.victims.begin(), h.victims.end(), victims.begin(),
+                     [&](float v) { return v / valid; });
+      line_plot("reward",
+                {{&h.collision, palette::kCollision, "collision", true},
+                 {&h.exploration, palette::kExploration, "exploration", true},
+                 {&h.victim, palette::kVictim, "victim", true},
+                 {&h.total, palette::rgba(240, 240, 240, 110), "total", true},
+                 {&avg, palette::kTotal, "total avg 50"}},
                 h.first_step, avail * 0.46f, -0.1f, 0.1f, true);
-      line_plot("episode", {{&h.coverage, palette::kCoverage, "coverage"},
-                            {&victims, palette::kVictim, "victims / valid pairs"}},
+      line_plot("episode",
+                {{&h.coverage, palette::kCoverage, "coverage"},
+                 {&victims, palette::kVictim, "victims / valid pairs"}},
                 h.first_step, avail * 0.31f, 0.0f, 1.0f, false);
-      line_plot("tau", {{&h.tau, palette::kTau, "temperature"}}, h.first_step, avail * 0.23f, 0.0f, 0.1f, true);
+      line_plot("tau", {{&h.tau, palette::kTau, "temperature"}}, h.first_step, avail * 0.23f, 0.0f,
+                0.1f, true);
     }
   }
   ImGui::End();

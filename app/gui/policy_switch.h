@@ -23,11 +23,15 @@ class PolicySwitch : public agents::Policy {
   agents::Choice choose(const agents::PolicyInput& input, std::mt19937_64& rng) override {
     return current().choose(input, rng);
   }
-  agents::Choice assess(const agents::PolicyInput& input) override { return current().assess(input); }
+  agents::Choice assess(const agents::PolicyInput& input) override {
+    return current().assess(input);
+  }
   void learn(const agents::Transition& t) override { current().learn(t); }
   bool learns() const override { return current().learns(); }
   agents::LearningSignal learning_signal() const override { return current().learning_signal(); }
-  bool confirms_victim(const Eigen::VectorXd& state) override { return current().confirms_victim(state); }
+  bool confirms_victim(const Eigen::VectorXd& state) override {
+    return current().confirms_victim(state);
+  }
   void reset_episode() override { current().reset_episode(); }
   bool done() const override { return current().done(); }
 

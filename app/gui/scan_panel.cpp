@@ -17,7 +17,8 @@ void arc(ImDrawList* dl, ImVec2 c, float r, double a0, double a1, ImU32 col, flo
   const int n = std::max(2, static_cast<int>(std::abs(a1 - a0) * static_cast<double>(r) / 4.0));
   for (int i = 0; i <= n; ++i) {
     const double a = a0 + (a1 - a0) * i / n;
-    dl->PathLineTo(ImVec2(c.x - r * static_cast<float>(std::sin(a)), c.y - r * static_cast<float>(std::cos(a))));
+    dl->PathLineTo(ImVec2(c.x - r * static_cast<float>(std::sin(a)),
+                          c.y - r * static_cast<float>(std::cos(a))));
   }
   dl->PathStroke(col, 0, thickness);
 }
@@ -33,8 +34,9 @@ void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const double half = 0.5 * ui.camera.horizontal_fov() + 0.05;
     const float plot_h = std::max(20.0f, avail.y - text_h);
-    const float scale = static_cast<float>(std::min(static_cast<double>(plot_h - 14.0f) / range_max,
-                                                    static_cast<double>(avail.x - 8.0f) / (2.0 * range_max * std::sin(half))));
+    const float scale = static_cast<float>(
+        std::min(static_cast<double>(plot_h - 14.0f) / range_max,
+                 static_cast<double>(avail.x - 8.0f) / (2.0 * range_max * std::sin(half))));
     const ImVec2 c(p0.x + avail.x / 2.0f, p0.y + plot_h - 6.0f);
     ImDrawList* dl = ImGui::GetWindowDrawList();
 
@@ -48,8 +50,9 @@ void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
                   palette::kDim, t);
     }
     for (double a : {-half, half})
-      dl->AddLine(c, ImVec2(c.x - scale * static_cast<float>(range_max * std::sin(a)),
-                            c.y - scale * static_cast<float>(range_max * std::cos(a))),
+      dl->AddLine(c,
+                  ImVec2(c.x - scale * static_cast<float>(range_max * std::sin(a)),
+                         c.y - scale * static_cast<float>(range_max * std::cos(a))),
                   palette::kGrid);
     arc(dl, c, scale * static_cast<float>(ui.scene.config.rewards.proximity_distance), -half, half,
         palette::rgba(255, 90, 80, 110), 1.0f);
@@ -64,9 +67,12 @@ void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
     // REP 117) as a solid stub to range_min.
     for (std::size_t i = 0; i < n; i += 10) {
       const float rr = scan.ranges[i];
-      if (std::isfinite(rr)) dl->AddLine(c, point(i, static_cast<double>(rr)), palette::kScanRay);
-      else if (rr > 0) dl->AddLine(c, point(i, range_max), palette::rgba(255, 120, 120, 25));
-      else dl->AddLine(c, point(i, scan.range_min), palette::kScanHit, 2.0f);
+      if (std::isfinite(rr))
+        dl->AddLine(c, point(i, static_cast<double>(rr)), palette::kScanRay);
+      else if (rr > 0)
+        dl->AddLine(c, point(i, range_max), palette::rgba(255, 120, 120, 25));
+      else
+        dl->AddLine(c, point(i, scan.range_min), palette::kScanHit, 2.0f);
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(scan.ranges[i])) continue;
@@ -79,7 +85,8 @@ void draw_scan_panel(const Rect& r, const Snapshot& s, const UiContext& ui) {
       const double lo = scan.bearings.front(), hi = scan.bearings.back();
       for (std::size_t k = 0; k < k_n; ++k) {
         const double a0 = lo + (hi - lo) * k / k_n, a1 = lo + (hi - lo) * (k + 1) / k_n;
-        arc(dl, c, scale * static_cast<float>(s.observation.sectors[k]), a0 + 0.004, a1 - 0.004, palette::kSector, 3.0f);
+        arc(dl, c, scale * static_cast<float>(s.observation.sectors[k]), a0 + 0.004, a1 - 0.004,
+            palette::kSector, 3.0f);
       }
     }
     dl->AddCircleFilled(c, 4.0f, palette::kRobot);

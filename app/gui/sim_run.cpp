@@ -28,7 +28,8 @@ void check_backend(const std::string& backend) {
 
 SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
     : scene_(scene), settings_(settings), mode_(settings.mode) {
-  if (!mode_info(mode_).available) throw InputError(std::string("--mode: ") + mode_info(mode_).unavailable);
+  if (!mode_info(mode_).available)
+    throw InputError(std::string("--mode: ") + mode_info(mode_).unavailable);
   check_backend(settings_.sensors);
   agents_ = std::make_unique<AgentSet>(scene_.world, scene_.config, settings_.seed);
   policy_.set(agents_->policy(mode_));
@@ -47,8 +48,8 @@ void SimRun::build_runner() {
   o.sensors = settings_.sensors;
   o.seed = settings_.seed;
   stack_ = std::make_unique<app::SensorStack>(scene_, o);
-  runner_ = std::make_unique<experiment::EpisodeRunner>(scene_.world, scene_.config, stack_->sensors(),
-                                                        policy_, settings_.seed);
+  runner_ = std::make_unique<experiment::EpisodeRunner>(scene_.world, scene_.config,
+                                                        stack_->sensors(), policy_, settings_.seed);
   runner_->observe_frames([this](const sensors::SensorFrame& f) {
     if (trail_.size() >= kMaxTrail) {
       // Keep every other point: the whole path stays, at half the density.
@@ -63,7 +64,8 @@ void SimRun::build_runner() {
 
 void SimRun::new_episode() {
   if (evaluates(mode_)) {
-    evaluation_ = std::make_unique<experiment::EvaluationEpisode>(*runner_, scene_.config.episode.eval_max_steps);
+    evaluation_ = std::make_unique<experiment::EvaluationEpisode>(
+        *runner_, scene_.config.episode.eval_max_steps);
     evaluation_->start();
   } else {
     evaluation_.reset();
@@ -127,8 +129,10 @@ void SimRun::set_mode(Mode mode) {
   mode_ = mode;
   policy_.set(agents_->policy(mode));
   show_choice_ = false;  // show what the new mode's policy makes of the state
-  if (evaluates(mode)) new_episode();
-  else evaluation_.reset();  // the episode goes on, under the new mode's policy
+  if (evaluates(mode))
+    new_episode();
+  else
+    evaluation_.reset();  // the episode goes on, under the new mode's policy
 }
 
 void SimRun::set_schedule_steps(long steps) {
@@ -139,14 +143,19 @@ void SimRun::set_schedule_steps(long steps) {
 double SimRun::tau_for(Mode mode) const {
   const LearningConfig& lc = scene_.config.learning;
   switch (mode) {
-    case Mode::RandomWalk: return 1.0;
+    case Mode::RandomWalk:
+      return 1.0;
     case Mode::Teleop:
-    case Mode::Frontier: return std::numeric_limits<double>::quiet_NaN();  // no temperature
-    case Mode::Evaluate: return tau_override_.value_or(lc.tau_min);
-    default: break;
+    case Mode::Frontier:
+      return std::numeric_limits<double>::quiet_NaN();  // no temperature
+    case Mode::Evaluate:
+      return tau_override_.value_or(lc.tau_min);
+    default:
+      break;
   }
   if (tau_override_) return *tau_override_;
-  return learning::TauSchedule(lc.tau_max, lc.tau_min, settings_.schedule_steps).at(training_steps_);
+  return learning::TauSchedule(lc.tau_max, lc.tau_min, settings_.schedule_steps)
+      .at(training_steps_);
 }
 
 experiment::StepRecord SimRun::step() {
@@ -183,8 +192,9 @@ std::string SimRun::evaluation_summary() const {
   std::snprintf(cov, sizeof cov, "%.2f", runner_->coverage());
   return std::string(mode_info(mode_).id) + " done at step " + std::to_string(m.steps) +
          (m.policy_done ? " (no frontier left)" : "") + ": coverage " + cov + ", victims " +
-         std::to_string(runner_->victims()) + "/" + std::to_string(scene_.world.valid_pair_count()) +
-         "; explored at " + at(m.steps_to_explore) + ", all victims at " + at(m.steps_to_victims);
+         std::to_string(runner_->victims()) + "/" +
+         std::to_string(scene_.world.valid_pair_count()) + "; explored at " +
+         at(m.steps_to_explore) + ", all victims at " + at(m.steps_to_victims);
 }
 
 std::string SimRun::save(const std::string& path) {
@@ -193,8 +203,9 @@ std::string SimRun::save(const std::string& path) {
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
   app::ensure_writable_file(path, "save");
-  learning::save_checkpoint(path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
-                                                              schedule, training_steps_, episode(), *runner_));
+  learning::save_checkpoint(
+      path, experiment::make_checkpoint(scene_.config, agents_->state(learner, runner_->rng()),
+                                        schedule, training_steps_, episode(), *runner_));
   return "saved the " + learner + " learner to " + path + " (" + std::to_string(training_steps_) +
          " training steps)";
 }
@@ -202,7 +213,8 @@ std::string SimRun::save(const std::string& path) {
 std::string SimRun::load(const std::string& path) {
   const learning::Checkpoint ckpt = learning::load_checkpoint(path);
   if (ckpt.policy != "rl" && ckpt.policy != "tabular")
-    throw InputError(path + ": a checkpoint of a '" + ckpt.policy + "' learner, which the GUI cannot drive");
+    throw InputError(path + ": a checkpoint of a '" + ckpt.policy +
+                     "' learner, which the GUI cannot drive");
   experiment::AgentState st = agents_->state(ckpt.policy, runner_->rng());
   experiment::restore_checkpoint(ckpt, path, scene_.config, st, false);
   training_steps_ = static_cast<long>(ckpt.step);

@@ -42,7 +42,8 @@ class SimRun {
   void reset_episode();
   /// New learners from seed, a new episode, counters back to 0.
   void restart(std::uint64_t seed);
-  /// Switches the sensor backend (a new episode); throws sar::Error and keeps the old one on failure.
+  /// Switches the sensor backend (a new episode); throws sar::Error and keeps the old one on
+  /// failure.
   void set_sensors(const std::string& backend);
   /// Switches mode; entering evaluate or frontier starts a fresh evaluation episode
   /// (experiment::EvaluationEpisode). Throws InputError for a mode this build lacks.

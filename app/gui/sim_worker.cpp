@@ -17,7 +17,12 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 SimWorker::SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose,
                      CommandQueue& queue, SnapshotBuffer& out)
-    : scene_(scene), settings_(settings), queue_(queue), out_(out), running_(play), verbose_(verbose) {
+    : scene_(scene),
+      settings_(settings),
+      queue_(queue),
+      out_(out),
+      running_(play),
+      verbose_(verbose) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -62,69 +67,70 @@ bool SimWorker::apply(const Command& c) {
   bool keep_going = true;
   bool deferred = false;  // logged after the steps it asked for
   try {
-    std::visit(
-        Overloaded{
-            [&](const cmd::Play&) {
-              if (run_->mode() == Mode::Teleop) {
-                message_ = "teleop: drive with the arrow keys or WASD";
-              } else {
-                if (run_->evaluation_done()) run_->reset_episode();
-                running_ = true;
-              }
-            },
-            [&](const cmd::Pause&) {
-              running_ = false;
-              single_steps_ = run_remaining_ = 0;
-            },
-            [&](const cmd::TogglePause&) {
-              if (running_) {
-                running_ = false;
-              } else if (run_->mode() != Mode::Teleop) {
-                if (run_->evaluation_done()) run_->reset_episode();
-                running_ = true;
-              }
-            },
-            [&](const cmd::Step&) {
-              running_ = false;
-              if (run_->mode() == Mode::Teleop) {
-                message_ = "teleop: drive with the arrow keys or WASD";
-                return;
-              }
-              ++single_steps_;
-              deferred = true;
-            },
-            [&](const cmd::RunSteps& r) {
-              running_ = false;
-              run_remaining_ += r.count;
-              deferred = r.count > 0;
-            },
-            [&](const cmd::ResetEpisode&) { run_->reset_episode(); },
-            [&](const cmd::Restart& r) {
-              running_ = false;
-              run_->restart(r.seed);
-            },
-            [&](const cmd::SetMode& m) {
-              run_->set_mode(m.mode);
-              if (m.mode == Mode::Teleop) running_ = false;
-            },
-            [&](const cmd::SetSpeed& s) { steps_per_frame_ = s.steps_per_frame; },
-            [&](const cmd::SetTau& t) { run_->set_tau_override(t.tau); },
-            [&](const cmd::SetLearningRates& r) { run_->set_learning_rates(r.alpha_nn, r.alpha_rl); },
-            [&](const cmd::SetSensors& s) { run_->set_sensors(s.backend); },
-            [&](const cmd::SetScheduleSteps& s) { run_->set_schedule_steps(s.steps); },
-            [&](const cmd::Save& s) { message_ = run_->save(s.path); },
-            [&](const cmd::Load& l) { message_ = run_->load(l.path); },
-            [&](const cmd::Teleop& t) {
-              if (run_->mode() != Mode::Teleop) {
-                message_ = "teleop keys drive the robot in teleop mode only";
-                return;
-              }
-              teleop_.push_back(t.action);
-              deferred = true;
-            },
-            [&](const cmd::Quit&) { keep_going = false; },
-        },
-        c);
+    std::visit(Overloaded{
+                   [&](const cmd::Play&) {
+                     if (run_->mode() == Mode::Teleop) {
+                       message_ = "teleop: drive with the arrow keys or WASD";
+                     } else {
+                       if (run_->evaluation_done()) run_->reset_episode();
+                       running_ = true;
+                     }
+                   },
+                   [&](const cmd::Pause&) {
+                     running_ = false;
+                     single_steps_ = run_remaining_ = 0;
+                   },
+                   [&](const cmd::TogglePause&) {
+                     if (running_) {
+                       running_ = false;
+                     } else if (run_->mode() != Mode::Teleop) {
+                       if (run_->evaluation_done()) run_->reset_episode();
+                       running_ = true;
+                     }
+                   },
+                   [&](const cmd::Step&) {
+                     running_ = false;
+                     if (run_->mode() == Mode::Teleop) {
+                       message_ = "teleop: drive with the arrow keys or WASD";
+                       return;
+                     }
+                     ++single_steps_;
+                     deferred = true;
+                   },
+                   [&](const cmd::RunSteps& r) {
+                     running_ = false;
+                     run_remaining_ += r.count;
+                     deferred = r.count > 0;
+                   },
+                   [&](const cmd::ResetEpisode&) { run_->reset_episode(); },
+                   [&](const cmd::Restart& r) {
+                     running_ = false;
+                     run_->restart(r.seed);
+                   },
+                   [&](const cmd::SetMode& m) {
+                     run_->set_mode(m.mode);
+                     if (m.mode == Mode::Teleop) running_ = false;
+                   },
+                   [&](const cmd::SetSpeed& s) { steps_per_frame_ = s.steps_per_frame; },
+                   [&](const cmd::SetTau& t) { run_->set_tau_override(t.tau); },
+                   [&](const cmd::SetLearningRates& r) {
+                     run_->set_learning_rates(r.alpha_nn, r.alpha_rl);
+                   },
+                   [&](const cmd::SetSensors& s) { run_->set_sensors(s.backend); },
+                   [&](const cmd::SetScheduleSteps& s) { run_->set_schedule_steps(s.steps); },
+                   [&](const cmd::Save& s) { message_ = run_->save(s.path); },
+                   [&](const cmd::Load& l) { message_ = run_->load(l.path); },
+                   [&](const cmd::Teleop& t) {
+                     if (run_->mode() != Mode::Teleop) {
+                       message_ = "teleop keys drive the robot in teleop mode only";
+                       return;
+                     }
+                     teleop_.push_back(t.action);
+                     deferred = true;
+                   },
+                   [&](const cmd::Quit&) { keep_going = false; },
+               },
+               c);
   } catch (const std::exception& e) {
     message_ = std::string("error: ") + e.what();
     error_ = std::current_exception();
@@ -243,8 +249,9 @@ void SimWorker::run() {
     }
   }
   if (verbose_) {
-    std::fprintf(stderr, "gui: worker ready (%s sensors, seed %llu) -> %s\n", run_->sensors().c_str(),
-                 static_cast<unsigned long long>(run_->seed()), state_text().c_str());
+    std::fprintf(stderr, "gui: worker ready (%s sensors, seed %llu) -> %s\n",
+                 run_->sensors().c_str(), static_cast<unsigned long long>(run_->seed()),
+                 state_text().c_str());
     std::fflush(stderr);
   }
   publish();
@@ -256,7 +263,8 @@ void SimWorker::run() {
       if (!apply(c)) return;
     const long frames = queue_.frames();
     if (frames != seen_frames) {
-      credit_ = std::min<long>(credit_ + (frames - seen_frames) * steps_per_frame_, 2L * steps_per_frame_);
+      credit_ = std::min<long>(credit_ + (frames - seen_frames) * steps_per_frame_,
+                               2L * steps_per_frame_);
       seen_frames = frames;
     }
     const bool paced = teleop_.empty() && single_steps_ == 0 && run_remaining_ == 0;
@@ -274,7 +282,8 @@ void SimWorker::run() {
         window_sim_ = 0.0;
       }
       // Publish when the UI has taken the last snapshot, so copies follow its frame rate.
-      if (!out_.pending() || now - last_publish_ > std::chrono::milliseconds(250) || !busy()) publish();
+      if (!out_.pending() || now - last_publish_ > std::chrono::milliseconds(250) || !busy())
+        publish();
       {
         // Wall time of stepping and publishing: the worker's real throughput.
         std::lock_guard lock(totals_mutex_);

@@ -28,8 +28,8 @@ class SimWorker {
  public:
   /// Starts the thread; the simulation is built there. `play` starts it running; `verbose`
   /// prints one "gui: <command> -> <state>" line on stderr per command applied.
-  SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose, CommandQueue& queue,
-            SnapshotBuffer& out);
+  SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose,
+            CommandQueue& queue, SnapshotBuffer& out);
   /// Asks the thread to quit and joins it.
   ~SimWorker();
   SimWorker(const SimWorker&) = delete;
@@ -67,7 +67,7 @@ class SimWorker {
   std::string message_;       // what the command being applied has to say
   std::string notice_;        // the last such message, shown in the controls
   std::exception_ptr error_;  // the error behind notice_, when it is one
-  std::string pending_log_;  // printed once the step(s) a command asked for are done
+  std::string pending_log_;   // printed once the step(s) a command asked for are done
   std::uint64_t version_ = 0;
   bool dirty_ = true;
 

@@ -26,7 +26,7 @@ namespace sar::gui {
 struct Decision {
   bool tabular = false;  ///< the table's 3 actions instead of the network's 8 outputs
   agents::Choice choice;
-  long step = 0;         ///< step the decision was made for
+  long step = 0;  ///< step the decision was made for
 };
 
 /// Per-step series for the plots, oldest first, one entry per step since first_step.
@@ -53,10 +53,10 @@ struct Snapshot {
   double alpha_nn = 0.0, alpha_rl = 0.0;  ///< in effect
   bool alpha_overridden = false;
   long schedule_steps = 1000;
-  double tau_next = 0.0;      ///< temperature the next step will use (NaN: none, teleop)
-  std::string sensors;        ///< "rendered" or "geometric"
+  double tau_next = 0.0;  ///< temperature the next step will use (NaN: none, teleop)
+  std::string sensors;    ///< "rendered" or "geometric"
   std::uint64_t seed = 1;
-  std::string message;        ///< the worker's last notice ("saved ...", "error: ...")
+  std::string message;  ///< the worker's last notice ("saved ...", "error: ...")
   /// The error behind message when it is one (InputError, RuntimeFailure, ...), to rethrow.
   std::exception_ptr error;
   /// Set when the simulation could not be built at all; fatal_message is its what().
@@ -64,28 +64,29 @@ struct Snapshot {
   std::string fatal_message;
 
   // Counters and rates.
-  long step = 0;              ///< steps taken since the start (all modes)
-  long training_steps = 0;    ///< steps the tau schedule has advanced (train, tabular)
+  long step = 0;            ///< steps taken since the start (all modes)
+  long training_steps = 0;  ///< steps the tau schedule has advanced (train, tabular)
   long episode_step = 0;
   int episode = 0;
-  double sim_time = 0.0;      ///< simulated seconds, all episodes
+  double sim_time = 0.0;  ///< simulated seconds, all episodes
   double steps_per_second = 0.0;
   double realtime_factor = 0.0;  ///< simulated seconds per wall second while running
 
   // The last step and what the robot observed after it (the episode's first observation before
   // its first step).
-  std::optional<experiment::StepRecord> last;     ///< none before the episode's first step
+  std::optional<experiment::StepRecord> last;  ///< none before the episode's first step
   sensors::Observation observation;
   double coverage = 0.0;
   int victims = 0;
   int valid_pairs = 0;
-  std::vector<int> discovered;                    ///< valid pairs found this episode
-  std::vector<sensors::TagDetection> frame_tags;  ///< tags of the step's last frame (the image shown)
-  std::vector<Eigen::Vector2f> trail;             ///< this episode's path, oldest first
+  std::vector<int> discovered;  ///< valid pairs found this episode
+  std::vector<sensors::TagDetection>
+      frame_tags;                      ///< tags of the step's last frame (the image shown)
+  std::vector<Eigen::Vector2f> trail;  ///< this episode's path, oldest first
 
   // Maps.
   mapping::GridGeometry map_geometry;
-  std::vector<std::uint8_t> map_cells;        ///< Costmap::data(), row 0 = south
+  std::vector<std::uint8_t> map_cells;  ///< Costmap::data(), row 0 = south
   mapping::ExplorationStep grid;
   // Frontier mode only: the frontier cells found this step, the planned path and its goal (cells).
   std::vector<Eigen::Vector2i> frontier_cells;
@@ -97,7 +98,7 @@ struct Snapshot {
 
   // The last Kinect frame of the rendered backend (has_frame false for geometric sensors).
   bool has_frame = false;
-  long frame_id = 0;                          ///< changes when frame does
+  long frame_id = 0;  ///< changes when frame does
   sensors::RgbdFrame frame;
 };
 

@@ -15,11 +15,14 @@ void draw_status_bar(const Rect& r, const Snapshot& s, const UiContext& ui, doub
     if (ui.headless)
       std::snprintf(rates, sizeof rates, "steps/s -  real time x -");
     else
-      std::snprintf(rates, sizeof rates, "%.0f steps/s  %.0fx real time  UI %.0f fps", s.steps_per_second,
-                    s.realtime_factor, ui_fps);
-    ImGui::Text("%s  |  step %ld  |  episode %d (step %ld)  |  sim time %ld:%02ld:%02ld  |  %s  |  %s, %s sensors, seed %llu",
-                s.running ? "RUNNING" : "PAUSED", s.step, s.episode, s.episode_step, t / 3600, (t / 60) % 60,
-                t % 60, rates, mode_info(s.mode).id, s.sensors.c_str(), static_cast<unsigned long long>(s.seed));
+      std::snprintf(rates, sizeof rates, "%.0f steps/s  %.0fx real time  UI %.0f fps",
+                    s.steps_per_second, s.realtime_factor, ui_fps);
+    ImGui::Text(
+        "%s  |  step %ld  |  episode %d (step %ld)  |  sim time %ld:%02ld:%02ld  |  %s  |  %s, %s "
+        "sensors, seed %llu",
+        s.running ? "RUNNING" : "PAUSED", s.step, s.episode, s.episode_step, t / 3600,
+        (t / 60) % 60, t % 60, rates, mode_info(s.mode).id, s.sensors.c_str(),
+        static_cast<unsigned long long>(s.seed));
   }
   ImGui::End();
   ImGui::PopStyleVar();

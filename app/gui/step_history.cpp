@@ -21,7 +21,8 @@ void StepHistory::push(const experiment::StepRecord& r) {
   // Drop a block at a time so that the cost of erasing stays small per step.
   const std::size_t block = capacity_ / 5 + 1;
   if (h_.size() >= capacity_ + block) {
-    for (auto* v : {&h_.total, &h_.collision, &h_.exploration, &h_.victim, &h_.coverage, &h_.victims, &h_.tau})
+    for (auto* v : {&h_.total, &h_.collision, &h_.exploration, &h_.victim, &h_.coverage,
+                    &h_.victims, &h_.tau})
       drop_front(*v, block);
     h_.first_step += static_cast<long>(block);
   }

@@ -1,5 +1,6 @@
 #pragma once
-/// TeleopPolicy: the person at the keyboard as a Policy — each step executes the action they asked for.
+/// TeleopPolicy: the person at the keyboard as a Policy — each step executes the action they asked
+/// for.
 
 #include "engine/agents/policy.h"
 

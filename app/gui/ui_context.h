@@ -18,12 +18,12 @@ struct UiContext {
   const app::Scene& scene;
   sensors::CameraModel camera;
   CommandQueue& queue;
-  bool headless = false;        ///< no wall-clock numbers, no window
+  bool headless = false;  ///< no wall-clock numbers, no window
 
   bool screenshot_requested = false;
   bool quit_requested = false;
-  ImVec2 play_button{0, 0};     ///< centre of the Play button, in display pixels
-  ImVec2 teleop_button{0, 0};   ///< centre of the teleop mode button
+  ImVec2 play_button{0, 0};    ///< centre of the Play button, in display pixels
+  ImVec2 teleop_button{0, 0};  ///< centre of the teleop mode button
 
   /// Sends a command to the worker.
   void send(Command c) { queue.push(std::move(c)); }

@@ -1,7 +1,7 @@
 #include "app/gui/ui_target.h"
 
-#include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 namespace sar::gui {
 

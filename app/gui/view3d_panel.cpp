@@ -22,13 +22,16 @@ const Eigen::Vector4f kValidColor{0.31f, 0.86f, 0.39f, 1.0f};
 const Eigen::Vector4f kInvalidColor{1.0f, 0.59f, 0.16f, 1.0f};
 const Eigen::Vector4f kUnpairedColor{0.67f, 0.67f, 0.67f, 1.0f};
 
-void quad(std::vector<render::OverlayVertex>& out, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-          const Eigen::Vector3d& c, const Eigen::Vector3d& d, const Eigen::Vector4f& color) {
-  for (const Eigen::Vector3d* p : {&a, &b, &c, &a, &c, &d}) out.push_back(OverlayRenderer::vertex(*p, color));
+void quad(std::vector<render::OverlayVertex>& out, const Eigen::Vector3d& a,
+          const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+          const Eigen::Vector4f& color) {
+  for (const Eigen::Vector3d* p : {&a, &b, &c, &a, &c, &d})
+    out.push_back(OverlayRenderer::vertex(*p, color));
 }
 
 /// A frame around a tag's printed square, in its plane and a little in front of it.
-void tag_frame(std::vector<render::OverlayVertex>& out, const world::Tag& tag, const Eigen::Vector4f& color) {
+void tag_frame(std::vector<render::OverlayVertex>& out, const world::Tag& tag,
+               const Eigen::Vector4f& color) {
   const auto c = tag.corners();  // TL, TR, BR, BL
   const Eigen::Vector3d n(tag.normal.x(), tag.normal.y(), 0.0);
   const Eigen::Vector3d centre = tag.center + 0.01 * n;
@@ -88,7 +91,8 @@ void View3DPanel::handle_mouse(const Snapshot& s) {
                    ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f);
   if (ImGui::IsItemActive() && pan) {
     follow_ = false;
-    camera_.pan(-io.MouseDelta.x / std::max(1.0f, size.y), io.MouseDelta.y / std::max(1.0f, size.y));
+    camera_.pan(-io.MouseDelta.x / std::max(1.0f, size.y),
+                io.MouseDelta.y / std::max(1.0f, size.y));
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) camera_.zoom(std::pow(0.88, io.MouseWheel));
   if (follow_) {
@@ -131,15 +135,18 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
 
   if (show_map_ && costmap_.width() > 0) {
     const mapping::GridGeometry& g = s.map_geometry;
-    const Eigen::AlignedBox2d box(g.origin, g.origin + g.resolution * Eigen::Vector2d(g.width, g.height));
+    const Eigen::AlignedBox2d box(g.origin,
+                                  g.origin + g.resolution * Eigen::Vector2d(g.width, g.height));
     overlay_.floor_image(cam, costmap_.id(), box, 0.004f);
   }
   lines_.clear();
   triangles_.clear();
   if (show_trail_)
     for (std::size_t i = 1; i < s.trail.size(); ++i) {
-      lines_.push_back(OverlayRenderer::vertex({s.trail[i - 1].x(), s.trail[i - 1].y(), 0.02}, kTrailColor));
-      lines_.push_back(OverlayRenderer::vertex({s.trail[i].x(), s.trail[i].y(), 0.02}, kTrailColor));
+      lines_.push_back(
+          OverlayRenderer::vertex({s.trail[i - 1].x(), s.trail[i - 1].y(), 0.02}, kTrailColor));
+      lines_.push_back(
+          OverlayRenderer::vertex({s.trail[i].x(), s.trail[i].y(), 0.02}, kTrailColor));
     }
   if (show_scan_ && !s.observation.scan.ranges.empty()) {
     const Eigen::Vector3d o = ui.camera.world_from_optical(s.observation.pose).translation();
@@ -147,12 +154,15 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
       const double a = s.observation.pose.yaw + s.observation.scan.bearings[i];
       return Eigen::Vector3d(o.x() + r * std::cos(a), o.y() + r * std::sin(a), o.z());
     };
-    const std::size_t n = std::min(s.observation.scan.ranges.size(), s.observation.scan.bearings.size());
+    const std::size_t n =
+        std::min(s.observation.scan.ranges.size(), s.observation.scan.bearings.size());
     // Rays to the returns; +inf (nothing within range_max) faintly to range_max; -inf (a surface
     // nearer than range_min, REP 117) a solid stub to range_min.
     for (std::size_t i = 0; i < n; i += 8) {
       const float r = s.observation.scan.ranges[i];
-      const double len = std::isfinite(r) ? static_cast<double>(r) : r > 0 ? s.observation.scan.range_max : s.observation.scan.range_min;
+      const double len = std::isfinite(r) ? static_cast<double>(r)
+                         : r > 0          ? s.observation.scan.range_max
+                                          : s.observation.scan.range_min;
       const Eigen::Vector4f& c = std::isfinite(r) ? kRayColor : r > 0 ? kNoReturnColor : kHitColor;
       lines_.push_back(OverlayRenderer::vertex(o, c));
       lines_.push_back(OverlayRenderer::vertex(end(i, len), c));
@@ -177,10 +187,12 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
 }
 
 void View3DPanel::draw(const Rect& r, const Snapshot& s, UiContext& ui) {
-  if (begin_panel("World 3D", r, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+  if (begin_panel("World 3D", r,
+                  ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
     toolbar(s);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const int w = std::max(16, static_cast<int>(avail.x)), h = std::max(16, static_cast<int>(avail.y));
+    const int w = std::max(16, static_cast<int>(avail.x)),
+              h = std::max(16, static_cast<int>(avail.y));
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("##view3d", ImVec2(static_cast<float>(w), static_cast<float>(h)),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
@@ -190,7 +202,8 @@ void View3DPanel::draw(const Rect& r, const Snapshot& s, UiContext& ui) {
     // FBO textures are bottom-up: flip v.
     ImGui::GetWindowDrawList()->AddImage(
         reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_->color_texture())), p0,
-        ImVec2(p0.x + static_cast<float>(w), p0.y + static_cast<float>(h)), ImVec2(0, 1), ImVec2(1, 0));
+        ImVec2(p0.x + static_cast<float>(w), p0.y + static_cast<float>(h)), ImVec2(0, 1),
+        ImVec2(1, 0));
     ImGui::GetWindowDrawList()->AddText(ImVec2(p0.x + 6, p0.y + static_cast<float>(h) - 18),
                                         IM_COL32(220, 220, 220, 200),
                                         "drag: orbit, right-drag: pan, wheel: zoom");

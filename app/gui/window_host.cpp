@@ -2,8 +2,8 @@
 // OpenGL3 backends, and the UI drawn into an RGBA8 framebuffer that is blitted to the window.
 // Keyboard shortcuts are taken from GLFW's key events (queued, so a press shorter than a frame
 // still counts) and handed to the UI after each poll.
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -11,9 +11,9 @@
 #include <vector>
 
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include "app/gui/app.h"
 #include "app/gui/gui_options.h"
@@ -36,30 +36,48 @@ struct WindowEvents {
 
 std::optional<Key> to_key(int k) {
   switch (k) {
-    case GLFW_KEY_SPACE: return Key::Space;
-    case GLFW_KEY_N: return Key::N;
-    case GLFW_KEY_R: return Key::R;
-    case GLFW_KEY_P: return Key::P;
-    case GLFW_KEY_F12: return Key::F12;
-    case GLFW_KEY_ESCAPE: return Key::Escape;
-    case GLFW_KEY_UP: return Key::Up;
-    case GLFW_KEY_DOWN: return Key::Down;
-    case GLFW_KEY_LEFT: return Key::Left;
-    case GLFW_KEY_RIGHT: return Key::Right;
-    case GLFW_KEY_W: return Key::W;
-    case GLFW_KEY_A: return Key::A;
-    case GLFW_KEY_S: return Key::S;
-    case GLFW_KEY_D: return Key::D;
-    case GLFW_KEY_Q: return Key::Q;
-    case GLFW_KEY_E: return Key::E;
-    default: return std::nullopt;
+    case GLFW_KEY_SPACE:
+      return Key::Space;
+    case GLFW_KEY_N:
+      return Key::N;
+    case GLFW_KEY_R:
+      return Key::R;
+    case GLFW_KEY_P:
+      return Key::P;
+    case GLFW_KEY_F12:
+      return Key::F12;
+    case GLFW_KEY_ESCAPE:
+      return Key::Escape;
+    case GLFW_KEY_UP:
+      return Key::Up;
+    case GLFW_KEY_DOWN:
+      return Key::Down;
+    case GLFW_KEY_LEFT:
+      return Key::Left;
+    case GLFW_KEY_RIGHT:
+      return Key::Right;
+    case GLFW_KEY_W:
+      return Key::W;
+    case GLFW_KEY_A:
+      return Key::A;
+    case GLFW_KEY_S:
+      return Key::S;
+    case GLFW_KEY_D:
+      return Key::D;
+    case GLFW_KEY_Q:
+      return Key::Q;
+    case GLFW_KEY_E:
+      return Key::E;
+    default:
+      return std::nullopt;
   }
 }
 
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
   if (action != GLFW_PRESS) return;
-  if (const auto k = to_key(key)) static_cast<WindowEvents*>(glfwGetWindowUserPointer(w))->keys.push_back(*k);
+  if (const auto k = to_key(key))
+    static_cast<WindowEvents*>(glfwGetWindowUserPointer(w))->keys.push_back(*k);
 }
 
 /// GLFW, the window and ImGui's backends for the life of a scope.
@@ -126,7 +144,8 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
   if (!o.load.empty()) queue.push(cmd::Load{o.load});
   if (steps_per_frame(o) != 1) queue.push(cmd::SetSpeed{steps_per_frame(o)});
   {
-    GuiApp app(scene, queue, snapshots, AppSettings{false, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
+    GuiApp app(scene, queue, snapshots,
+               AppSettings{false, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
     UiTarget target;
     const auto start = Clock::now();
     auto fps_start = start;
@@ -175,10 +194,12 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
       }
       if (!announced && app.snapshot().version > 0) {
         // The layout is known once a frame with the simulation's snapshot has been drawn.
-        std::fprintf(stderr, "gui: ready (window %.0fx%.0f; play button at %.0f,%.0f; teleop mode at %.0f,%.0f)\n",
-                     static_cast<double>(display.x), static_cast<double>(display.y),
-                     static_cast<double>(app.play_button().x), static_cast<double>(app.play_button().y),
-                     static_cast<double>(app.teleop_button().x), static_cast<double>(app.teleop_button().y));
+        std::fprintf(
+            stderr,
+            "gui: ready (window %.0fx%.0f; play button at %.0f,%.0f; teleop mode at %.0f,%.0f)\n",
+            static_cast<double>(display.x), static_cast<double>(display.y),
+            static_cast<double>(app.play_button().x), static_cast<double>(app.play_button().y),
+            static_cast<double>(app.teleop_button().x), static_cast<double>(app.teleop_button().y));
         std::fflush(stderr);
         announced = true;
       }
@@ -192,7 +213,8 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
                  "gui: quit after %ld frames in %.1f s (%.1f fps); %ld steps in %.1f s of stepping "
                  "(%.1f steps/s, %.0fx real time)\n",
                  frames, seconds, frames / std::max(1e-9, seconds), t.steps, t.busy_seconds,
-                 t.steps / std::max(1e-9, t.busy_seconds), t.sim_seconds / std::max(1e-9, t.busy_seconds));
+                 t.steps / std::max(1e-9, t.busy_seconds),
+                 t.sim_seconds / std::max(1e-9, t.busy_seconds));
   }
   worker.reset();
 }

@@ -12,6 +12,7 @@ namespace sar::report {
 
 /// An RGB image of map, `scale` pixels per cell, with the trail (a polyline through the poses,
 /// start marked green, end red) drawn over it.
-image::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail, int scale = 2);
+image::Image costmap_image(const mapping::Costmap& map, const std::vector<Pose2>& trail,
+                           int scale = 2);
 
 }  // namespace sar::report

@@ -33,7 +33,7 @@ std::string quoted(const Series& s) { return "series '" + s.label + "'"; }
 void validate(const PlotSpec& spec, const std::vector<Series>& series) {
   if (spec.width < 200 || spec.width > 8000 || spec.height < 150 || spec.height > 8000)
     throw LogicError("line plot: size " + std::to_string(spec.width) + "x" +
-                std::to_string(spec.height) + " is outside 200..8000 x 150..8000 pixels");
+                     std::to_string(spec.height) + " is outside 200..8000 x 150..8000 pixels");
   for (const auto& [lo, hi, axis] :
        {std::tuple{spec.x_min, spec.x_max, "x"}, std::tuple{spec.y_min, spec.y_max, "y"}}) {
     if ((lo && !finite(*lo)) || (hi && !finite(*hi)))
@@ -45,12 +45,13 @@ void validate(const PlotSpec& spec, const std::vector<Series>& series) {
     throw LogicError("line plot: line_width must be > 0 and band_alpha in [0, 1]");
   for (const Series& s : series) {
     if (s.median.size() != s.x.size())
-      throw LogicError("line plot: " + quoted(s) + ": " + std::to_string(s.x.size()) + " x values but " +
-                  std::to_string(s.median.size()) + " medians");
+      throw LogicError("line plot: " + quoted(s) + ": " + std::to_string(s.x.size()) +
+                       " x values but " + std::to_string(s.median.size()) + " medians");
     if (s.lo.size() != s.hi.size() || (!s.lo.empty() && s.lo.size() != s.x.size()))
-      throw LogicError("line plot: " + quoted(s) + ": the band needs lo and hi with one value per x (" +
-                  std::to_string(s.x.size()) + "), got " + std::to_string(s.lo.size()) + " and " +
-                  std::to_string(s.hi.size()));
+      throw LogicError("line plot: " + quoted(s) +
+                       ": the band needs lo and hi with one value per x (" +
+                       std::to_string(s.x.size()) + "), got " + std::to_string(s.lo.size()) +
+                       " and " + std::to_string(s.hi.size()));
   }
 }
 

@@ -1,1 +1,2 @@
-#error "engine/ must not include <imgui.h>: graphics live in render/ and app/ (docs/architecture.md §2)"
+#error \
+    "engine/ must not include <imgui.h>: graphics live in render/ and app/ (docs/architecture.md §2)"

@@ -27,10 +27,10 @@ struct Choice {
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
   sim::Action action = sim::Action::Forward;
-  int output = -1;              ///< index of the chosen output in values (-1: none)
-  double q = kNone;             ///< the chosen action's value (NaN when the policy has none)
-  double victim_output = kNone; ///< the network's victim output (NaN when the policy has none)
-  double tau = kNone;           ///< the temperature the choice was drawn at (NaN: none)
+  int output = -1;               ///< index of the chosen output in values (-1: none)
+  double q = kNone;              ///< the chosen action's value (NaN when the policy has none)
+  double victim_output = kNone;  ///< the network's victim output (NaN when the policy has none)
+  double tau = kNone;            ///< the temperature the choice was drawn at (NaN: none)
   /// Every output the policy computed for the state: the network's motions then its victim
   /// output, or the table's row; empty for a policy without values (frontier, teleop).
   std::vector<double> values;
@@ -48,9 +48,9 @@ enum class LearningSignal {
 /// One transition to learn from.
 struct Transition {
   const Eigen::VectorXd& state;
-  const sensors::Observation& obs;       ///< observation of `state`
+  const sensors::Observation& obs;  ///< observation of `state`
   const Choice& choice;
-  double reward;                         ///< of the policy's learning_signal()
+  double reward;  ///< of the policy's learning_signal()
   const Eigen::VectorXd& next_state;
   const sensors::Observation& next_obs;  ///< observation of `next_state`
 };

@@ -45,8 +45,8 @@ Choice RlPolicy::assess(const PolicyInput& input) {
 
 Choice RlPolicy::choose(const PolicyInput& input, std::mt19937_64& rng) {
   Choice c = values(input);
-  c.output = learning::boltzmann_select(c.values.data(), weights_.data(), sim::kMotions, c.tau,
-                                        rng, c.probabilities.data());
+  c.output = learning::boltzmann_select(c.values.data(), weights_.data(), sim::kMotions, c.tau, rng,
+                                        c.probabilities.data());
   c.action = sim::network_action(c.output);
   c.q = c.values[static_cast<std::size_t>(c.output)];
   return c;

@@ -1,5 +1,6 @@
 #pragma once
-/// Config: every tunable of a run (robot, Kinect, scan, detector, learning), paper defaults built in.
+/// Config: every tunable of a run (robot, Kinect, scan, detector, learning), paper defaults built
+/// in.
 
 #include <string>
 #include <vector>
@@ -8,24 +9,24 @@ namespace sar {
 
 /// TurtleBot 2 (Kobuki) base.
 struct RobotConfig {
-  double radius = 0.176;         ///< m, base cylinder
-  double base_height = 0.11;     ///< m
-  double mass = 6.0;             ///< kg, with Kinect and plates
-  double forward_speed = 0.3;    ///< m/s while executing an action
-  double turn_rate = 1.0;        ///< rad/s while executing an action
+  double radius = 0.176;       ///< m, base cylinder
+  double base_height = 0.11;   ///< m
+  double mass = 6.0;           ///< kg, with Kinect and plates
+  double forward_speed = 0.3;  ///< m/s while executing an action
+  double turn_rate = 1.0;      ///< rad/s while executing an action
 };
 
 /// Kinect v1 RGB-D camera: intrinsics, mount on the base, valid depth range, noise.
 struct KinectConfig {
-  int width = 640;                       ///< px
-  int height = 480;                      ///< px
-  double horizontal_fov_deg = 57.0;      ///< fx = (width / 2) / tan(hfov / 2)
-  double mount_x = -0.087;               ///< m, optical centre ahead of the base centre (negative = behind)
-  double mount_y = 0.0;                  ///< m, to the left
-  double mount_z = 0.297;                ///< m, above the floor
-  double depth_min = 0.45;               ///< m, nearer is invalid
-  double depth_max = 5.0;                ///< m, farther is invalid
-  bool noise = false;                    ///< axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2
+  int width = 640;                   ///< px
+  int height = 480;                  ///< px
+  double horizontal_fov_deg = 57.0;  ///< fx = (width / 2) / tan(hfov / 2)
+  double mount_x = -0.087;  ///< m, optical centre ahead of the base centre (negative = behind)
+  double mount_y = 0.0;     ///< m, to the left
+  double mount_z = 0.297;   ///< m, above the floor
+  double depth_min = 0.45;  ///< m, nearer is invalid
+  double depth_max = 5.0;   ///< m, farther is invalid
+  bool noise = false;       ///< axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2
 };
 
 /// depthimage_to_laserscan settings and the sector summary fed to the learner.
@@ -39,8 +40,8 @@ struct ScanConfig {
 /// AprilTag detector settings.
 struct DetectorConfig {
   std::string family = "tag36h11";
-  double decimate = 2.0;   ///< quad_decimate
-  double sigma = 0.0;      ///< quad_sigma (blur)
+  double decimate = 2.0;  ///< quad_decimate
+  double sigma = 0.0;     ///< quad_sigma (blur)
   int threads = 1;
   bool refine_edges = true;
 };
@@ -64,40 +65,42 @@ struct LearningConfig {
 struct EpisodeConfig {
   double coverage_complete = 0.98;  ///< coverage at which exploration counts as complete
   int eval_max_steps = 1000;
-  bool learn_during_eval = true;    ///< the paper's agent keeps learning online
+  bool learn_during_eval = true;  ///< the paper's agent keeps learning online
 };
 
 /// Cost-map and exploration grid geometry.
 struct MappingConfig {
-  double resolution = 0.05;  ///< m per costmap cell
-  int grid_cells = 5;        ///< exploration grid is grid_cells x grid_cells
+  double resolution = 0.05;     ///< m per costmap cell
+  int grid_cells = 5;           ///< exploration grid is grid_cells x grid_cells
   double grid_cell_size = 2.0;  ///< m
 };
 
 /// The three reward terms (docs/architecture.md §7). The paper gives their shape, not their
 /// sizes; these sizes are ours and keep a step's total reward within about [-1.5, 1.5].
 struct RewardConfig {
-  double bump = -1.0;               ///< collision: a bumper pressed during the step
-  double proximity_distance = 1.0;  ///< m: forward with the nearest sector mean below this is penalised
-  double proximity_penalty = -0.5;  ///< ... by this at distance 0, rising linearly to 0 at proximity_distance
-  double forward = 0.2;             ///< forward otherwise (keeps the policy from spinning, paper §III.III)
-  double exploration = 1.0;         ///< per grid cell's worth of (exploring decrease + sensing increase)
-  double victim = 1.0;              ///< a valid pair discovered for the first time in the episode
+  double bump = -1.0;  ///< collision: a bumper pressed during the step
+  double proximity_distance =
+      1.0;  ///< m: forward with the nearest sector mean below this is penalised
+  double proximity_penalty =
+      -0.5;              ///< ... by this at distance 0, rising linearly to 0 at proximity_distance
+  double forward = 0.2;  ///< forward otherwise (keeps the policy from spinning, paper §III.III)
+  double exploration = 1.0;  ///< per grid cell's worth of (exploring decrease + sensing increase)
+  double victim = 1.0;       ///< a valid pair discovered for the first time in the episode
 };
 
 /// Simbody integration, the action controller and contact (docs/architecture.md §5, §14).
 struct SimConfig {
-  double accuracy = 1e-3;             ///< error-controlled integrator accuracy (RK3)
-  double max_step = 0.02;             ///< s, largest step: no tunnelling (docs/architecture.md §14)
-  double control_period = 0.02;       ///< s of sim time between action-controller updates
-  double sensor_period = 0.6;         ///< s of sim time between Kinect frames during an action
-  double forward_distance = 0.5;      ///< m, the forward action (paper §III.III)
-  double timeout_factor = 3.0;        ///< an action times out after factor x nominal time + 1 s
-  double bump_force = 2.0;            ///< N, contact force on a bumper arc that presses it
-  double contact_stiffness = 2.0e5;   ///< N/m^1.5, Hunt-Crossley stiffness of base vs obstacles
-  double contact_dissipation = 1.0;   ///< s/m, Hunt-Crossley dissipation
-  double contact_friction = 0.3;      ///< Coulomb coefficient, base vs obstacles
-  double traction = 0.6;              ///< wheel-floor friction: drive force <= traction m g
+  double accuracy = 1e-3;            ///< error-controlled integrator accuracy (RK3)
+  double max_step = 0.02;            ///< s, largest step: no tunnelling (docs/architecture.md §14)
+  double control_period = 0.02;      ///< s of sim time between action-controller updates
+  double sensor_period = 0.6;        ///< s of sim time between Kinect frames during an action
+  double forward_distance = 0.5;     ///< m, the forward action (paper §III.III)
+  double timeout_factor = 3.0;       ///< an action times out after factor x nominal time + 1 s
+  double bump_force = 2.0;           ///< N, contact force on a bumper arc that presses it
+  double contact_stiffness = 2.0e5;  ///< N/m^1.5, Hunt-Crossley stiffness of base vs obstacles
+  double contact_dissipation = 1.0;  ///< s/m, Hunt-Crossley dissipation
+  double contact_friction = 0.3;     ///< Coulomb coefficient, base vs obstacles
+  double traction = 0.6;             ///< wheel-floor friction: drive force <= traction m g
 };
 
 /// The frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9;
@@ -107,17 +110,24 @@ struct SimConfig {
 /// A* path cost − size_weight × cluster length (size_weight 0: the nearest by path, as
 /// frontier_exploration; a large weight approaches explore_lite's "largest first").
 struct FrontierConfig {
-  int min_cluster_size = 4;         ///< cells: smaller frontier clusters are ignored
-  double size_weight = 0.0;         ///< m of path cost traded per m of frontier (cells x resolution)
-  double inflation_margin = 0.08;   ///< m added to robot.radius: nearer cells to an obstacle are not traversable
-  double clearance_distance = 0.3;  ///< m beyond the inflated radius over which a path pays for closeness
-  double clearance_cost = 2.0;      ///< extra cost per m of path at the inflated radius, falling linearly to 0
-  double lookahead = 1.0;           ///< m along the path: the waypoint the robot turns toward
-  double heading_tolerance = 0.2;   ///< rad: a larger heading error to the waypoint turns, a smaller goes forward
-  double target_radius = 0.15;      ///< m: the target lives while a frontier cell lies this near its goal
-  int no_progress_steps = 8;        ///< steps without the path to the target getting shorter: blacklist it
-  int bump_limit = 2;               ///< bumps while pursuing one target: blacklist it
-  double blacklist_radius = 0.3;    ///< m: frontiers whose goal lies this near a blacklisted goal are skipped
+  int min_cluster_size = 4;  ///< cells: smaller frontier clusters are ignored
+  double size_weight = 0.0;  ///< m of path cost traded per m of frontier (cells x resolution)
+  double inflation_margin =
+      0.08;  ///< m added to robot.radius: nearer cells to an obstacle are not traversable
+  double clearance_distance =
+      0.3;  ///< m beyond the inflated radius over which a path pays for closeness
+  double clearance_cost =
+      2.0;  ///< extra cost per m of path at the inflated radius, falling linearly to 0
+  double lookahead = 1.0;  ///< m along the path: the waypoint the robot turns toward
+  double heading_tolerance =
+      0.2;  ///< rad: a larger heading error to the waypoint turns, a smaller goes forward
+  double target_radius =
+      0.15;  ///< m: the target lives while a frontier cell lies this near its goal
+  int no_progress_steps =
+      8;               ///< steps without the path to the target getting shorter: blacklist it
+  int bump_limit = 2;  ///< bumps while pursuing one target: blacklist it
+  double blacklist_radius =
+      0.3;  ///< m: frontiers whose goal lies this near a blacklisted goal are skipped
 };
 
 /// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).

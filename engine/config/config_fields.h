@@ -20,8 +20,8 @@ namespace sar {
 
 /// A field of section struct S: which member it is, by kind of value.
 template <class S>
-using FieldMember = std::variant<double S::*, int S::*, bool S::*, std::string S::*,
-                                 std::vector<int> S::*>;
+using FieldMember =
+    std::variant<double S::*, int S::*, bool S::*, std::string S::*, std::vector<int> S::*>;
 
 /// A check beyond the range, run on a section right after the field is read from `value`.
 template <class S>
@@ -56,18 +56,17 @@ struct ConfigField {
 /// One section of Config ("kinect") with its fields, in file and canonical_text order.
 template <class S>
 struct ConfigSection {
-  std::string_view name;                     ///< the YAML section, prefix in canonical_text
-  S Config::*member;                         ///< where the section lives in Config
-  std::span<const ConfigField<S>> fields;    ///< every member of S, once
+  std::string_view name;                   ///< the YAML section, prefix in canonical_text
+  S Config::*member;                       ///< where the section lives in Config
+  std::span<const ConfigField<S>> fields;  ///< every member of S, once
 };
 
 /// Every section of Config, in the order of the file, the loader and canonical_text.
 using ConfigSections =
     std::tuple<ConfigSection<RobotConfig>, ConfigSection<KinectConfig>, ConfigSection<ScanConfig>,
                ConfigSection<DetectorConfig>, ConfigSection<LearningConfig>,
-               ConfigSection<EpisodeConfig>, ConfigSection<MappingConfig>,
-               ConfigSection<SimConfig>, ConfigSection<RewardConfig>,
-               ConfigSection<FrontierConfig>>;
+               ConfigSection<EpisodeConfig>, ConfigSection<MappingConfig>, ConfigSection<SimConfig>,
+               ConfigSection<RewardConfig>, ConfigSection<FrontierConfig>>;
 
 /// The table (config_fields.cpp).
 const ConfigSections& config_sections();

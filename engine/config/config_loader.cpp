@@ -64,16 +64,17 @@ Config parse(const std::string& text, const std::string& source) {
   Config c;
   c.source = source;
   for_each_config_section([&](const auto& table) {
-    if (const auto s = root.find(std::string(table.name)))
-      read_section(*s, table, c.*table.member);
+    if (const auto s = root.find(std::string(table.name))) read_section(*s, table, c.*table.member);
   });
 
   const KinectConfig& k = c.kinect;
   require(k.depth_min < k.depth_max, root, "kinect.depth_min", "kinect.depth_max",
-          "kinect.depth_min (" + num(k.depth_min) + ") must be < kinect.depth_max (" + num(k.depth_max) + ")");
+          "kinect.depth_min (" + num(k.depth_min) + ") must be < kinect.depth_max (" +
+              num(k.depth_max) + ")");
   const ScanConfig& sc = c.scan;
   require(sc.range_min < sc.range_max, root, "scan.range_min", "scan.range_max",
-          "scan.range_min (" + num(sc.range_min) + ") must be < scan.range_max (" + num(sc.range_max) + ")");
+          "scan.range_min (" + num(sc.range_min) + ") must be < scan.range_max (" +
+              num(sc.range_max) + ")");
   require(sc.scan_height <= k.height, root, "kinect.height", "scan.scan_height",
           "scan.scan_height (" + std::to_string(sc.scan_height) + ") must be <= kinect.height (" +
               std::to_string(k.height) + ")");
@@ -82,7 +83,8 @@ Config parse(const std::string& text, const std::string& source) {
               std::to_string(k.width) + "), one beam per image column");
   const LearningConfig& l = c.learning;
   require(l.tau_min <= l.tau_max, root, "learning.tau_max", "learning.tau_min",
-          "learning.tau_min (" + num(l.tau_min) + ") must be <= learning.tau_max (" + num(l.tau_max) + ")");
+          "learning.tau_min (" + num(l.tau_min) + ") must be <= learning.tau_max (" +
+              num(l.tau_max) + ")");
   require(c.sim.max_step <= c.sim.control_period, root, "sim.control_period", "sim.max_step",
           "sim.max_step (" + num(c.sim.max_step) + ") must be <= sim.control_period (" +
               num(c.sim.control_period) + ")");

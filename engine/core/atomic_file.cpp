@@ -13,8 +13,7 @@ namespace sar {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temp_ = path_ + ".tmp." + std::to_string(::getpid());
   file_ = std::fopen(temp_.c_str(), "wb");
-  if (file_ == nullptr)
-    throw RuntimeFailure("cannot write " + path_ + ": " + std::strerror(errno));
+  if (file_ == nullptr) throw RuntimeFailure("cannot write " + path_ + ": " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {

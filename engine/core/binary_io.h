@@ -53,14 +53,17 @@ class BinaryReader {
       : bytes_(bytes), pos_(begin), end_(end), where_(std::move(where)), what_(std::move(what)) {}
 
   std::uint64_t u(int n, const char* field) {
-    if (end_ - pos_ < static_cast<std::size_t>(n)) fail(std::string("'") + field + "' runs past the end");
+    if (end_ - pos_ < static_cast<std::size_t>(n))
+      fail(std::string("'") + field + "' runs past the end");
     std::uint64_t v = 0;
     for (int i = 0; i < n; ++i)
       v |= std::uint64_t{static_cast<unsigned char>(bytes_[pos_ + i])} << (8 * i);
     pos_ += n;
     return v;
   }
-  int i32(const char* field) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(u(4, field))); }
+  int i32(const char* field) {
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(u(4, field)));
+  }
   double f64(const char* field) { return std::bit_cast<double>(u(8, field)); }
   /// A u64 count of elements of element_bytes each, checked against what is left.
   std::uint64_t count(const char* field, std::size_t element_bytes) {

@@ -6,14 +6,22 @@ thread_local StageClock* StageClock::current_ = nullptr;
 
 const char* stage_name(Stage s) {
   switch (s) {
-    case Stage::Other: return "other";
-    case Stage::Physics: return "physics";
-    case Stage::Render: return "render";
-    case Stage::Detect: return "detect";
-    case Stage::Scan: return "scan";
-    case Stage::Costmap: return "costmap";
-    case Stage::Learn: return "learn";
-    case Stage::Count: break;
+    case Stage::Other:
+      return "other";
+    case Stage::Physics:
+      return "physics";
+    case Stage::Render:
+      return "render";
+    case Stage::Detect:
+      return "detect";
+    case Stage::Scan:
+      return "scan";
+    case Stage::Costmap:
+      return "costmap";
+    case Stage::Learn:
+      return "learn";
+    case Stage::Count:
+      break;
   }
   return "?";
 }

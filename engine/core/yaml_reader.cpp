@@ -31,7 +31,8 @@ std::string describe(const YAML::Node& node) {
 int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
 
 int line_at(const std::string& text, std::size_t offset) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return 1 + static_cast<int>(std::count(text.begin(),
+                                         text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 /// Byte offset of the first byte that cannot be in a YAML text (C0 control, DEL, bad UTF-8).
@@ -78,7 +79,8 @@ class DocumentStarts : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
     node(mark);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
@@ -86,7 +88,8 @@ class DocumentStarts : public YAML::EventHandler {
     node(mark);
   }
   void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
     node(mark);
   }
   void OnMapEnd() override {}
@@ -111,8 +114,8 @@ bool Range::contains(double x) const {
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
-           (hi_open ? ")" : "]");
+    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]");
   if (has_lo) return (lo_open ? "> " : ">= ") + format_number(lo);
   if (has_hi) return (hi_open ? "< " : "<= ") + format_number(hi);
   return "a finite number";
@@ -128,7 +131,10 @@ std::string format_number(double x) {
 }
 
 YamlValue::YamlValue(YAML::Node node, std::string source, int line, std::string label, bool named)
-    : node_(std::move(node)), source_(std::move(source)), line_(line), label_(std::move(label)),
+    : node_(std::move(node)),
+      source_(std::move(source)),
+      line_(line),
+      label_(std::move(label)),
       named_(named) {}
 
 YamlValue YamlValue::named(std::string label) const {
@@ -143,8 +149,8 @@ void YamlValue::fail(const std::string& message) const { throw error(message); }
 
 void YamlValue::fail_range(const std::string& condition, const std::string& got) const {
   // "tag 7: size must be > 0, got -0.5" reads better than "tag 7: size: must be ...".
-  throw input_error(source_, line_, (label_.empty() ? "value" : label_) + " must be " + condition +
-                                        ", got " + got);
+  throw input_error(source_, line_,
+                    (label_.empty() ? "value" : label_) + " must be " + condition + ", got " + got);
 }
 
 void YamlValue::expect_map() const {
@@ -197,7 +203,8 @@ std::optional<YamlValue> YamlValue::find(const std::string& key) const {
     if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
     if (found)
       YamlValue(kv.first, source_, line_of(kv.first), label_, named_)
-          .fail("duplicate key '" + key + "' (first at line " + std::to_string(found->line()) + ")");
+          .fail("duplicate key '" + key + "' (first at line " + std::to_string(found->line()) +
+                ")");
     found = child(kv.first, kv.second);
   }
   return found;
@@ -302,15 +309,19 @@ YamlValue parse_yaml(const std::string& text, const std::string& source_name) {
   const std::vector<YAML::Mark>& roots = starts.roots();
   if (starts.stuck()) {
     const YAML::Mark& at = roots.back();
-    std::size_t begin = std::min(static_cast<std::size_t>(std::max(at.pos, 0)), text.size()), end = begin + 1;
-    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) ++end;  // UTF-8
-    throw input_error(source_name, at.line + 1, "YAML error: unexpected '" + text.substr(begin, end - begin) + "'");
+    std::size_t begin = std::min(static_cast<std::size_t>(std::max(at.pos, 0)), text.size()),
+                end = begin + 1;
+    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80)
+      ++end;  // UTF-8
+    throw input_error(source_name, at.line + 1,
+                      "YAML error: unexpected '" + text.substr(begin, end - begin) + "'");
   }
   // yaml-cpp gives no document at all for blank or comment-only text.
   if (roots.empty())
-    throw input_error(source_name, 0, text.find_first_not_of(" \t\r\n") == std::string::npos
-                                          ? "empty file"
-                                          : "empty file (nothing but comments)");
+    throw input_error(source_name, 0,
+                      text.find_first_not_of(" \t\r\n") == std::string::npos
+                          ? "empty file"
+                          : "empty file (nothing but comments)");
   if (roots.size() > 1)
     throw input_error(source_name, roots[1].line + 1,
                       "unexpected second YAML document (a '---' line, or bad indentation)");
@@ -326,15 +337,16 @@ std::string read_text_file(const std::string& path, std::string_view kind) {
   if (!fs::exists(status)) throw input_error(path, 0, "no such file");
   if (fs::is_directory(status)) throw input_error(path, 0, "is a directory, not a file");
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                              std::fclose);
+                                                             std::fclose);
   if (!file) throw input_error(path, 0, "cannot open for reading");
   // One byte past the cap tells a file that is too long from one that just fits.
   std::string text;
   if (!read_up_to(file.get(), kMaxTextFileBytes + 1, text))
     throw input_error(path, 0, "read error");
   if (text.size() > kMaxTextFileBytes)
-    throw input_error(path, 0, "more than " + std::to_string(kMaxTextFileBytes >> 20) +
-                                   " MiB: not a " + std::string(kind) + " file");
+    throw input_error(path, 0,
+                      "more than " + std::to_string(kMaxTextFileBytes >> 20) + " MiB: not a " +
+                          std::string(kind) + " file");
   return text;
 }
 

@@ -14,7 +14,8 @@ learning::Checkpoint make_checkpoint(const Config& config, const AgentState& age
   c.step = static_cast<std::uint64_t>(step);
   c.episode = static_cast<std::uint64_t>(episode);
   c.policy = agent.policy;
-  if (agent.policy == "tabular") learning::pack_tabular(*agent.table, c);
+  if (agent.policy == "tabular")
+    learning::pack_tabular(*agent.table, c);
   else {
     learning::pack_mlp(agent.network->network(), c);
     c.replay = agent.network->replay().save();
@@ -30,9 +31,11 @@ learning::Checkpoint make_checkpoint(const Config& config, const AgentState& age
 void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& path,
                         const Config& config, AgentState& agent, bool require_same_config) {
   if (ckpt.policy != agent.policy)
-    throw InputError(path + ": a checkpoint of a '" + ckpt.policy + "' learner, not '" + agent.policy + "'");
+    throw InputError(path + ": a checkpoint of a '" + ckpt.policy + "' learner, not '" +
+                     agent.policy + "'");
   if (require_same_config && ckpt.config_hash != config_hash(config))
-    throw InputError(path + ": written with a different config; resume with the config it was trained with");
+    throw InputError(
+        path + ": written with a different config; resume with the config it was trained with");
   if (agent.policy == "tabular") {
     learning::unpack_tabular(ckpt, *agent.table);
   } else {
@@ -44,7 +47,8 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
       throw InputError(path + ": " + e.what());
     }
   }
-  if (agent.rng != nullptr && !ckpt.rng_state.empty()) learning::restore_rng(ckpt.rng_state, *agent.rng);
+  if (agent.rng != nullptr && !ckpt.rng_state.empty())
+    learning::restore_rng(ckpt.rng_state, *agent.rng);
 }
 
 }  // namespace sar::experiment

@@ -43,9 +43,9 @@ std::unique_ptr<agents::Policy> make_policy(const std::string& name, Learners& l
     return std::make_unique<agents::TabularPolicy>(*learners.table, config, learn);
   // The paper's random walk is the RL agent acting at τ = 1 (§IV.III).
   const bool random = name == "random";
-  return std::make_unique<agents::RlPolicy>(
-      *learners.network, world, config.learning,
-      random ? std::optional<double>(1.0) : std::nullopt, learn, random ? "random" : "rl");
+  return std::make_unique<agents::RlPolicy>(*learners.network, world, config.learning,
+                                            random ? std::optional<double>(1.0) : std::nullopt,
+                                            learn, random ? "random" : "rl");
 }
 
 AgentState Agent::state(std::mt19937_64* rng) {

@@ -46,7 +46,7 @@ std::unique_ptr<agents::Policy> make_policy(const std::string& name, Learners& l
 
 /// An agent built by name: its learner and the policy acting with it.
 struct Agent {
-  std::string name;                        ///< one of policy_names()
+  std::string name;  ///< one of policy_names()
   Learners learners;
   std::unique_ptr<agents::Policy> policy;
 

@@ -155,7 +155,8 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   // next one), and after the action the footprint is cleared and the coverage measured.
   const double started = robot_.time();
   try {
-    sensing_.step(choice.action, next_obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
+    sensing_.step(choice.action, next_obs_,
+                  [this](const sensors::SensorFrame& f) { map_frame(f); });
   } catch (const sim::PhysicsDiverged& e) {
     // Nothing of this step is learned from; the episode starts over from the world's start.
     ++physics_resets_;
@@ -191,8 +192,8 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   return record(step, tau, std::move(choice), reward, sim_seconds);
 }
 
-StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice,
-                                 const Reward& reward, double sim_seconds) const {
+StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, const Reward& reward,
+                                 double sim_seconds) const {
   StepRecord r;
   r.step = step;
   r.episode = episode_;

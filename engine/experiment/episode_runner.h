@@ -36,12 +36,12 @@ struct StepRecord {
   agents::Choice choice;  ///< what the policy chose, and what it computed to choose it
   double tau = 0.0;       ///< the temperature the runner was given
   Reward reward;
-  double coverage = 0.0;      ///< after the step
-  int victims = 0;            ///< valid pairs discovered so far this episode
-  Pose2 pose;                 ///< after the step
-  sim::Bumps bumps;           ///< during the step
-  int frames = 0;             ///< Kinect frames taken
-  double sim_seconds = 0.0;   ///< simulated time the action took (0 for a physics reset)
+  double coverage = 0.0;              ///< after the step
+  int victims = 0;                    ///< valid pairs discovered so far this episode
+  Pose2 pose;                         ///< after the step
+  sim::Bumps bumps;                   ///< during the step
+  int frames = 0;                     ///< Kinect frames taken
+  double sim_seconds = 0.0;           ///< simulated time the action took (0 for a physics reset)
   bool exploration_complete = false;  ///< coverage reached episode.coverage_complete
   /// The physics diverged during the action (physics_warning says how): the step was dropped, not
   /// learned from, and a new episode started; the fields after `tau` describe that new episode.

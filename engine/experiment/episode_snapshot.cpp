@@ -42,7 +42,8 @@ sensors::TagDetection read_tag(BinaryReader& in) {
   t.id = in.i32("tag id");
   t.pair = in.i32("tag pair");
   const int role = in.i32("tag role");
-  if (role != static_cast<int>(world::TagRole::Feature) && role != static_cast<int>(world::TagRole::Target))
+  if (role != static_cast<int>(world::TagRole::Feature) &&
+      role != static_cast<int>(world::TagRole::Target))
     in.fail("tag role " + std::to_string(role) + " out of range");
   t.role = static_cast<world::TagRole>(role);
   t.center_px.x() = in.f64("tag centre");
@@ -67,7 +68,8 @@ void write_observation(BinaryWriter& out, const sensors::Observation& obs) {
   out.f64(obs.pose.yaw);
   write_bumps(out, obs.bumps);
   const sensors::LaserScan& s = obs.scan;
-  for (double v : {s.angle_min, s.angle_max, s.angle_increment, s.range_min, s.range_max}) out.f64(v);
+  for (double v : {s.angle_min, s.angle_max, s.angle_increment, s.range_min, s.range_max})
+    out.f64(v);
   out.u(s.ranges.size(), 8);
   for (float r : s.ranges) out.u(std::bit_cast<std::uint32_t>(r), 4);
   out.doubles(s.bearings);
@@ -93,11 +95,12 @@ sensors::Observation read_observation(BinaryReader& in) {
   s.range_min = in.f64("scan range_min");
   s.range_max = in.f64("scan range_max");
   s.ranges.resize(in.count("scan ranges", 4));
-  for (float& r : s.ranges) r = std::bit_cast<float>(static_cast<std::uint32_t>(in.u(4, "scan ranges")));
+  for (float& r : s.ranges)
+    r = std::bit_cast<float>(static_cast<std::uint32_t>(in.u(4, "scan ranges")));
   s.bearings = in.doubles("scan bearings");
   if (s.bearings.size() != s.ranges.size())
-    in.fail(std::to_string(s.ranges.size()) + " scan ranges but " + std::to_string(s.bearings.size()) +
-            " bearings");
+    in.fail(std::to_string(s.ranges.size()) + " scan ranges but " +
+            std::to_string(s.bearings.size()) + " bearings");
   obs.sectors = in.doubles("scan sectors");
   obs.tags.resize(in.count("tags", kTagBytes));
   for (sensors::TagDetection& t : obs.tags) t = read_tag(in);

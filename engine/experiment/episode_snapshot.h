@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/sensors/observation.h"
 #include "engine/mapping/exploration_tracker.h"
+#include "engine/sensors/observation.h"
 #include "engine/sim/robot.h"
 
 namespace sar::experiment {
@@ -23,16 +23,16 @@ struct EpisodeSnapshot {
   std::string cells;                 ///< the cost-map's cells (Costmap::data())
   mapping::ExplorationStep grid;     ///< the exploration grid after the last step
   std::vector<int> discovered;       ///< valid pairs discovered this episode, in order
-  sensors::Observation observation;           ///< what the last step observed
+  sensors::Observation observation;  ///< what the last step observed
 };
 
-/// The snapshot's bytes. Field order: u32 episode; str sensors; robot q[3], u[3], time, drive command t0, t1,
-/// v0, v1, omega0, omega1, step size (f64 each); str noise; str cells; grid exploring[8],
-/// sensing[16], the two unknown areas and the two deltas (f64); [i32] discovered; the observation
-/// (pose x, y, yaw; u8 bumper bits; scan angle_min, angle_max, angle_increment, range_min,
-/// range_max; [f32] ranges; [f64] bearings; [f64] sectors; u64 tag count and each tag's fields;
-/// [i32] pairs; i32 frames). Every float and double is stored as its bits, so any bytes that
-/// decode encode back to themselves.
+/// The snapshot's bytes. Field order: u32 episode; str sensors; robot q[3], u[3], time, drive
+/// command t0, t1, v0, v1, omega0, omega1, step size (f64 each); str noise; str cells; grid
+/// exploring[8], sensing[16], the two unknown areas and the two deltas (f64); [i32] discovered; the
+/// observation (pose x, y, yaw; u8 bumper bits; scan angle_min, angle_max, angle_increment,
+/// range_min, range_max; [f32] ranges; [f64] bearings; [f64] sectors; u64 tag count and each tag's
+/// fields; [i32] pairs; i32 frames). Every float and double is stored as its bits, so any bytes
+/// that decode encode back to themselves.
 std::string encode_episode(const EpisodeSnapshot& snapshot);
 /// Parses encode_episode's bytes; throws sar::Error "<where>: corrupt episode: ..." for bytes that
 /// cannot be a snapshot (overruns, trailing bytes, a tag role or bumper bits out of range, ranges

@@ -13,11 +13,11 @@ namespace sar::experiment {
 
 /// What an evaluation episode measured.
 struct EvaluationMeasures {
-  long steps = 0;              ///< steps taken
-  long steps_to_explore = -1;  ///< first step with exploration complete, -1 never
-  long steps_to_victims = -1;  ///< first step with every valid pair discovered, -1 never
-  int bumped_steps = 0;        ///< steps during which a bumper was pressed
-  bool policy_done = false;    ///< it ended because the policy had nothing left to do
+  long steps = 0;                      ///< steps taken
+  long steps_to_explore = -1;          ///< first step with exploration complete, -1 never
+  long steps_to_victims = -1;          ///< first step with every valid pair discovered, -1 never
+  int bumped_steps = 0;                ///< steps during which a bumper was pressed
+  bool policy_done = false;            ///< it ended because the policy had nothing left to do
   std::vector<double> coverage_curve;  ///< coverage after each step
   std::vector<int> victims_curve;      ///< valid pairs discovered after each step
   std::vector<Pose2> trail;            ///< the start pose, then the pose after each step

@@ -12,8 +12,11 @@
 namespace sar::experiment {
 
 std::vector<Arm> paper_arms() {
-  return {{"rl-250", "rl", 250}, {"rl-500", "rl", 500}, {"rl-1000", "rl", 1000},
-          {"random", "random", 0}, {"frontier", "frontier", 0}};
+  return {{"rl-250", "rl", 250},
+          {"rl-500", "rl", 500},
+          {"rl-1000", "rl", 1000},
+          {"random", "random", 0},
+          {"frontier", "frontier", 0}};
 }
 
 Arm arm_named(const std::string& name) {
@@ -35,10 +38,11 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
 
   int training_resets = 0;
   if (arm.train_steps > 0) {
-    const std::unique_ptr<agents::Policy> trainee = make_policy("rl", learners, world, config, true);
+    const std::unique_ptr<agents::Policy> trainee =
+        make_policy("rl", learners, world, config, true);
     EpisodeRunner runner(world, config, sensors, *trainee, seed);
-    TrainingRun training(
-        runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, arm.train_steps));
+    TrainingRun training(runner, learning::TauSchedule(config.learning.tau_max,
+                                                       config.learning.tau_min, arm.train_steps));
     training.start();
     while (!training.finished()) {
       training.step();

@@ -34,14 +34,15 @@ struct RunResult {
   std::string arm;
   std::uint64_t seed = 0;
   long train_steps = 0;
-  long steps = 0;             ///< evaluation steps taken (it stops early once both goals are met)
-  long steps_to_explore = -1; ///< first step with coverage >= episode.coverage_complete, -1 never
-  long steps_to_victims = -1; ///< first step with every valid pair discovered, -1 never
-  double coverage = 0.0;      ///< at the end
-  int victims = 0;            ///< valid pairs discovered
+  long steps = 0;              ///< evaluation steps taken (it stops early once both goals are met)
+  long steps_to_explore = -1;  ///< first step with coverage >= episode.coverage_complete, -1 never
+  long steps_to_victims = -1;  ///< first step with every valid pair discovered, -1 never
+  double coverage = 0.0;       ///< at the end
+  int victims = 0;             ///< valid pairs discovered
   int valid_pairs = 0;
   int bumped_steps = 0;
-  int physics_resets = 0;     ///< steps whose physics diverged (training and evaluation), each an episode reset
+  int physics_resets =
+      0;  ///< steps whose physics diverged (training and evaluation), each an episode reset
   bool learning_during_eval = false;
   std::vector<double> coverage_curve;  ///< after each evaluation step (steps entries)
   std::vector<int> victims_curve;      ///< after each evaluation step
@@ -59,6 +60,7 @@ using RunProgress = std::function<void(long done, long total)>;
 /// The episode ends early when exploration is complete and every valid pair is discovered, or
 /// when the frontier agent has no frontier left. The sensors must belong to world.
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
-                  const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress = {});
+                  const Arm& arm, std::uint64_t seed, long max_steps,
+                  const RunProgress& progress = {});
 
 }  // namespace sar::experiment

@@ -12,7 +12,8 @@ Reward RewardModel::evaluate(sim::Action action, const sensors::Observation& bef
     r.collision = config_.bump;
   } else if (action == sim::Action::Forward) {
     const auto& s = before.sectors;
-    const double nearest = s.empty() ? config_.proximity_distance : *std::min_element(s.begin(), s.end());
+    const double nearest =
+        s.empty() ? config_.proximity_distance : *std::min_element(s.begin(), s.end());
     r.collision = nearest < config_.proximity_distance
                       ? config_.proximity_penalty * (1.0 - nearest / config_.proximity_distance)
                       : config_.forward;
@@ -20,8 +21,8 @@ Reward RewardModel::evaluate(sim::Action action, const sensors::Observation& bef
   // Rewarded for gains only: a step that moves the grid back over explored space (or toward the
   // world's edge) loses sensing-ring unknown area, and punishing that would punish every forward
   // move near a wall far more than the collision terms do. The state inputs keep the signed deltas.
-  r.exploration = config_.exploration * (std::max(0.0, grid.exploring_decrease) +
-                                         std::max(0.0, grid.sensing_increase));
+  r.exploration = config_.exploration *
+                  (std::max(0.0, grid.exploring_decrease) + std::max(0.0, grid.sensing_increase));
   r.victim = config_.victim * new_victims;
   return r;
 }

@@ -37,7 +37,9 @@ void StateEncoder::encode(const sensors::Observation& obs, const mapping::Explor
   s[i++] = obs.bumps.front ? 1.0 : 0.0;
   s[i++] = obs.bumps.right ? 1.0 : 0.0;
   for (int k = 0; k < 11; ++k) {
-    const double m = k < static_cast<int>(obs.sectors.size()) ? obs.sectors[static_cast<std::size_t>(k)] : range_max_;
+    const double m = k < static_cast<int>(obs.sectors.size())
+                         ? obs.sectors[static_cast<std::size_t>(k)]
+                         : range_max_;
     s[i++] = m / range_max_;
   }
   for (double f : grid.state.exploring) s[i++] = f;

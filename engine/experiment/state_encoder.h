@@ -17,8 +17,8 @@
 #include <Eigen/Core>
 
 #include "engine/config/config.h"
-#include "engine/sensors/observation.h"
 #include "engine/mapping/exploration_tracker.h"
+#include "engine/sensors/observation.h"
 #include "engine/world/world.h"
 
 namespace sar::experiment {
@@ -33,7 +33,8 @@ class StateEncoder {
   StateEncoder(const world::World& world, const Config& config);
 
   /// Fills state (resized to kStateSize once).
-  void encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid, Eigen::VectorXd& state) const;
+  void encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
+              Eigen::VectorXd& state) const;
 
  private:
   double range_max_;

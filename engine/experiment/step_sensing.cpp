@@ -31,10 +31,12 @@ void StepSensing::collect(sensors::Observation& out, const FrameSink& sink) {
   --pending_;
   ++out.frames;
   for (const auto& t : frame.tags) {
-    auto it = std::find_if(out.tags.begin(), out.tags.end(),
-                           [&](const auto& s) { return s.id == t.id; });
-    if (it == out.tags.end()) out.tags.push_back(t);
-    else *it = t;
+    auto it =
+        std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& s) { return s.id == t.id; });
+    if (it == out.tags.end())
+      out.tags.push_back(t);
+    else
+      *it = t;
   }
   for (int p : frame.pairs)
     if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
@@ -49,7 +51,8 @@ void StepSensing::finish(sensors::Observation& out, const FrameSink& sink) {
   out.pose = robot_.pose();
   out.scan = frames_[static_cast<std::size_t>(taken_ - 1)].scan;
   sensors::sector_means(out.scan, sectors_, out.sectors);
-  std::sort(out.tags.begin(), out.tags.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::sort(out.tags.begin(), out.tags.end(),
+            [](const auto& a, const auto& b) { return a.id < b.id; });
   std::sort(out.pairs.begin(), out.pairs.end());
 }
 

@@ -91,7 +91,7 @@ TauSchedule::TauSchedule(double tau_max, double tau_min, long total_steps)
     : tau_max_(tau_max), tau_min_(tau_min), total_steps_(total_steps) {
   if (!(tau_min > 0.0) || !(tau_max >= tau_min) || !std::isfinite(tau_max))
     throw LogicError("temperature schedule: need 0 < tau_min <= tau_max, got tau_max " +
-                std::to_string(tau_max) + ", tau_min " + std::to_string(tau_min));
+                     std::to_string(tau_max) + ", tau_min " + std::to_string(tau_min));
 }
 
 double TauSchedule::at(long step) const {

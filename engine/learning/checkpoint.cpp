@@ -44,8 +44,9 @@ std::string inconsistency(const Checkpoint& c) {
       r.victims.size() != n)
     return "the replay arrays do not hold " + std::to_string(n) + " transitions of " +
            std::to_string(width) + " inputs";
-  if (n > 0 && r.cursor >= n) return "replay cursor " + std::to_string(r.cursor) + " past its " +
-                                     std::to_string(n) + " transitions";
+  if (n > 0 && r.cursor >= n)
+    return "replay cursor " + std::to_string(r.cursor) + " past its " + std::to_string(n) +
+           " transitions";
   const std::int64_t expected = Mlp::parameter_count_for(c.layers);
   if (expected < 0) return "layer sizes " + describe_layers(c.layers) + " are not a network";
   if (static_cast<std::uint64_t>(expected) != c.parameters.size())
@@ -106,8 +107,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   if (n < kVersionEnd) throw truncated(kVersionEnd);
   const auto version = static_cast<std::uint32_t>(read_le(bytes, kMagic.size(), 4));
   if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
-    throw error("checkpoint format version " + std::to_string(version) + ", this sar reads versions " +
-                std::to_string(kOldestCheckpointVersion) + " to " + std::to_string(kCheckpointVersion));
+    throw error("checkpoint format version " + std::to_string(version) +
+                ", this sar reads versions " + std::to_string(kOldestCheckpointVersion) + " to " +
+                std::to_string(kCheckpointVersion));
   if (n < kSizeEnd) throw truncated(kSizeEnd);
   const std::uint64_t declared = read_le(bytes, kVersionEnd, 8);
   if (n < declared) throw truncated(declared);
@@ -169,8 +171,9 @@ Checkpoint load_checkpoint(const std::string& path) {
   std::fclose(file);
   if (!ok) throw input_error(path, 0, "cannot read checkpoint: read error");
   if (bytes.size() > kMaxCheckpointBytes)
-    throw input_error(path, 0, "more than " + std::to_string(kMaxCheckpointBytes >> 30) +
-                                   " GiB: not a sar checkpoint");
+    throw input_error(
+        path, 0,
+        "more than " + std::to_string(kMaxCheckpointBytes >> 30) + " GiB: not a sar checkpoint");
   return decode_checkpoint(bytes, path);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Checkpoint: everything a training run needs to resume, in one versioned, checksummed binary file.
+/// Checkpoint: everything a training run needs to resume, in one versioned, checksummed binary
+/// file.
 
 #include <cstddef>
 #include <cstdint>
@@ -20,23 +21,24 @@ namespace sar::learning {
 ///   [f64] replay states, [f64] replay next states, [i32] replay actions, [f64] replay rewards,
 ///   [f64] replay victim targets, u64 replay cursor, str replay rng_state, str episode state,
 ///   u32 CRC-32 of every byte before it;
-/// where str and [T] are a u64 count followed by that many bytes / values (engine/core/binary_io.h).
-/// Version 2 files (no episode) are still read, as checkpoints without an episode.
+/// where str and [T] are a u64 count followed by that many bytes / values
+/// (engine/core/binary_io.h). Version 2 files (no episode) are still read, as checkpoints without
+/// an episode.
 struct Checkpoint {
-  std::uint64_t config_hash = 0;     ///< hash of the run's config, to refuse a mismatched resume
-  std::uint64_t step = 0;            ///< training steps done
-  std::uint64_t episode = 0;         ///< episodes started
-  std::vector<int> layers;           ///< network layer sizes, empty for a tabular learner
-  std::vector<double> parameters;    ///< Mlp::parameters()
-  std::vector<double> momentum;      ///< Mlp::momentum(), same length as parameters
-  std::vector<double> tabular;       ///< TabularQ::table(), empty for a network learner
-  std::string rng_state;             ///< the action-selection generator (rng_state())
-  double tau_max = 0.0;              ///< temperature schedule
-  double tau_min = 0.0;              ///< ...
-  std::int64_t schedule_steps = 0;   ///< ... steps it decays over
-  std::string policy;                ///< learner name ("nn", "tabular", ...)
-  ReplayState replay;                ///< the network learner's replay buffer (empty without one)
-  std::string episode_state;         ///< the episode in progress (encode_episode), or ""
+  std::uint64_t config_hash = 0;    ///< hash of the run's config, to refuse a mismatched resume
+  std::uint64_t step = 0;           ///< training steps done
+  std::uint64_t episode = 0;        ///< episodes started
+  std::vector<int> layers;          ///< network layer sizes, empty for a tabular learner
+  std::vector<double> parameters;   ///< Mlp::parameters()
+  std::vector<double> momentum;     ///< Mlp::momentum(), same length as parameters
+  std::vector<double> tabular;      ///< TabularQ::table(), empty for a network learner
+  std::string rng_state;            ///< the action-selection generator (rng_state())
+  double tau_max = 0.0;             ///< temperature schedule
+  double tau_min = 0.0;             ///< ...
+  std::int64_t schedule_steps = 0;  ///< ... steps it decays over
+  std::string policy;               ///< learner name ("nn", "tabular", ...)
+  ReplayState replay;               ///< the network learner's replay buffer (empty without one)
+  std::string episode_state;        ///< the episode in progress (encode_episode), or ""
 };
 
 /// The format version this build writes and reads.

@@ -37,7 +37,7 @@ Mlp::Mlp(std::vector<int> layers, std::uint64_t seed) : layers_(std::move(layers
   const std::int64_t count = parameter_count_for(layers_);
   if (count < 0)
     throw LogicError("network layer sizes " + describe_layers(layers_) +
-                ": need at least an input and an output layer, all sizes positive");
+                     ": need at least an input and an output layer, all sizes positive");
   parameters_.resize(count);
   momentum_ = Eigen::VectorXd::Zero(count);
   gradient_ = Eigen::VectorXd::Zero(count);
@@ -118,15 +118,17 @@ double Mlp::error(const Eigen::VectorXd& x, const Eigen::VectorXd& target) {
 
 void Mlp::set_parameters(const Eigen::VectorXd& values) {
   if (values.size() != parameters_.size())
-    throw LogicError("network " + describe_layers(layers_) + " has " + std::to_string(parameters_.size()) +
-                " parameters, got " + std::to_string(values.size()));
+    throw LogicError("network " + describe_layers(layers_) + " has " +
+                     std::to_string(parameters_.size()) + " parameters, got " +
+                     std::to_string(values.size()));
   parameters_ = values;
 }
 
 void Mlp::set_momentum(const Eigen::VectorXd& values) {
   if (values.size() != momentum_.size())
-    throw LogicError("network " + describe_layers(layers_) + " has " + std::to_string(momentum_.size()) +
-                " momentum entries, got " + std::to_string(values.size()));
+    throw LogicError("network " + describe_layers(layers_) + " has " +
+                     std::to_string(momentum_.size()) + " momentum entries, got " +
+                     std::to_string(values.size()));
   momentum_ = values;
 }
 

@@ -35,7 +35,8 @@ class Mlp {
 
   /// Output for input x; the reference stays valid (and is overwritten) until the next call.
   const Eigen::VectorXd& forward(const Eigen::VectorXd& x);
-  /// One back-propagation step on E = mean((y − t)²): Δw ← −learning_rate·∂E/∂w + momentum·Δw, w += Δw.
+  /// One back-propagation step on E = mean((y − t)²): Δw ← −learning_rate·∂E/∂w + momentum·Δw, w +=
+  /// Δw.
   void train(const Eigen::VectorXd& x, const Eigen::VectorXd& target, double learning_rate,
              double momentum);
   /// ∂E/∂w for E = mean((forward(x) − target)²), flat, in the layout of parameters().
@@ -62,12 +63,12 @@ class Mlp {
   Eigen::Index weight_offset(std::size_t l) const { return offsets_[l - 1]; }
 
   std::vector<int> layers_;
-  std::vector<Eigen::Index> offsets_;        ///< start of each layer's weights in parameters_
+  std::vector<Eigen::Index> offsets_;  ///< start of each layer's weights in parameters_
   Eigen::VectorXd parameters_;
   Eigen::VectorXd momentum_;
-  Eigen::VectorXd gradient_;                 ///< scratch for train()
-  std::vector<Eigen::VectorXd> activations_; ///< a_0 = input, ..., a_L = output
-  std::vector<Eigen::VectorXd> deltas_;      ///< ∂E/∂z per layer (index 0 unused)
+  Eigen::VectorXd gradient_;                  ///< scratch for train()
+  std::vector<Eigen::VectorXd> activations_;  ///< a_0 = input, ..., a_L = output
+  std::vector<Eigen::VectorXd> deltas_;       ///< ∂E/∂z per layer (index 0 unused)
 };
 
 /// Layer sizes as written in messages: "44-26-8".

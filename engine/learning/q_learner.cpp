@@ -13,7 +13,7 @@ namespace {
 std::vector<int> network_layers(const LearningConfig& config, int inputs, int outputs) {
   if (outputs < 2)
     throw LogicError("Q-network: need at least one motion output and the victim output, got " +
-                std::to_string(outputs) + " outputs");
+                     std::to_string(outputs) + " outputs");
   std::vector<int> layers{inputs};
   layers.insert(layers.end(), config.hidden.begin(), config.hidden.end());
   layers.push_back(outputs);

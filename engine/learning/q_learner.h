@@ -71,12 +71,12 @@ class QLearner {
  private:
   LearningConfig config_;
   /// One eq. 2 target and one back-propagation step.
-  QUpdate train_on(const Eigen::VectorXd& s, int action, double reward, const Eigen::VectorXd& s_next,
-                   std::optional<double> victim_target);
+  QUpdate train_on(const Eigen::VectorXd& s, int action, double reward,
+                   const Eigen::VectorXd& s_next, std::optional<double> victim_target);
 
   Mlp network_;
   ReplayBuffer replay_;
-  Eigen::VectorXd target_;  ///< scratch: the training target
+  Eigen::VectorXd target_;      ///< scratch: the training target
   Eigen::VectorXd s_, s_next_;  ///< scratch: a replayed transition's states
 };
 

@@ -30,7 +30,8 @@ void ReplayBuffer::add(const Eigen::VectorXd& s, int action, double reward,
   }
   const auto slot = static_cast<std::size_t>(cursor_);
   std::copy(s.data(), s.data() + n, states_.begin() + static_cast<std::ptrdiff_t>(slot * n));
-  std::copy(s_next.data(), s_next.data() + n, next_states_.begin() + static_cast<std::ptrdiff_t>(slot * n));
+  std::copy(s_next.data(), s_next.data() + n,
+            next_states_.begin() + static_cast<std::ptrdiff_t>(slot * n));
   actions_[slot] = action;
   rewards_[slot] = reward;
   victims_[slot] = victim;
@@ -57,13 +58,15 @@ void ReplayBuffer::restore(const ReplayState& s) {
   const std::size_t n = s.actions.size();
   const auto width = static_cast<std::size_t>(inputs_);
   if (n > static_cast<std::size_t>(capacity_))
-    throw InputError("checkpoint: " + std::to_string(n) + " replay transitions, more than learning.replay_capacity (" +
-                std::to_string(capacity_) + ")");
+    throw InputError("checkpoint: " + std::to_string(n) +
+                     " replay transitions, more than learning.replay_capacity (" +
+                     std::to_string(capacity_) + ")");
   if (s.states.size() != n * width || s.next_states.size() != n * width || s.rewards.size() != n ||
       s.victims.size() != n)
     throw InputError("checkpoint: the replay buffer's arrays do not hold " + std::to_string(n) +
-                " transitions of " + std::to_string(inputs_) + " inputs");
-  if (n > 0 && s.cursor >= n) throw InputError("checkpoint: replay cursor past the stored transitions");
+                     " transitions of " + std::to_string(inputs_) + " inputs");
+  if (n > 0 && s.cursor >= n)
+    throw InputError("checkpoint: replay cursor past the stored transitions");
   std::mt19937_64 rng;
   if (!s.rng_state.empty()) restore_rng(s.rng_state, rng);
   states_ = s.states;

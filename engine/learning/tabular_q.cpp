@@ -52,8 +52,8 @@ int TabularQ::greedy(int s) const {
 
 void TabularQ::set_table(const std::vector<double>& values) {
   if (values.size() != table_.size())
-    throw InputError("tabular Q: the table has " + std::to_string(table_.size()) + " entries, got " +
-                std::to_string(values.size()));
+    throw InputError("tabular Q: the table has " + std::to_string(table_.size()) +
+                     " entries, got " + std::to_string(values.size()));
   std::copy(values.begin(), values.end(), table_.begin());
 }
 

@@ -19,8 +19,8 @@ namespace {
 /// which is every cell the segment passes through, with no data-dependent branch. Row boundaries
 /// run in 32.32 fixed point (exact to ~1e-8 cell over a 5 m ray) and are clamped to [ib0, ib1],
 /// so rounding cannot leave the segment's cell range or the grid.
-void clear_segment(std::uint8_t* cells, std::ptrdiff_t sa, std::ptrdiff_t sb, double a0,
-                   double b0, double da, double db, int ia0, int ib0, int ia1, int ib1) {
+void clear_segment(std::uint8_t* cells, std::ptrdiff_t sa, std::ptrdiff_t sb, double a0, double b0,
+                   double da, double db, int ia0, int ib0, int ia1, int ib1) {
   const int lo = std::min(ib0, ib1);
   const int hi = std::max(ib0, ib1);
   const int step = ia1 >= ia0 ? 1 : -1;
@@ -68,7 +68,8 @@ void Costmap::set(int x, int y, std::uint8_t value) {
   cells_[static_cast<std::size_t>(geometry_.index(x, y))] = value;
 }
 
-void Costmap::update(const Eigen::Vector2d& origin, double heading, const sensors::LaserScan& scan) {
+void Costmap::update(const Eigen::Vector2d& origin, double heading,
+                     const sensors::LaserScan& scan) {
   assert(scan.ranges.size() == scan.bearings.size());
   assert(std::isfinite(heading));
   marks_.clear();
@@ -91,7 +92,7 @@ void Costmap::update(const Eigen::Vector2d& origin, double heading, const sensor
   for (std::size_t i = 0; i < n; ++i) {
     const double r = static_cast<double>(scan.ranges[i]);
     if (std::isnan(r) || r < 0.0) continue;  // -inf: blocked nearer than range_min, unmeasured
-    const bool hit = r <= scan.range_max;  // false for +inf
+    const bool hit = r <= scan.range_max;    // false for +inf
     const double length = (hit ? r : scan.range_max) * inv;
     if (!(length >= 0.0)) continue;
     const Eigen::Vector2d& b = bearing_dirs_[i];
@@ -140,19 +141,18 @@ void Costmap::clear_footprint(const Eigen::Vector2d& centre, double radius) {
       if ((cell_to_world(x, y) - centre).squaredNorm() <= r2) set(x, y, kFree);
 }
 
-void Costmap::reset() {
-  std::fill(cells_.begin(), cells_.end(), kUnknown);
-}
+void Costmap::reset() { std::fill(cells_.begin(), cells_.end(), kUnknown); }
 
 void Costmap::assign(std::string_view cells) {
   if (cells.size() != cells_.size())
     throw InputError("costmap: " + std::to_string(cells.size()) + " cells, this map has " +
-                std::to_string(cells_.size()) + " (" + std::to_string(width()) + " x " +
-                std::to_string(height()) + ")");
+                     std::to_string(cells_.size()) + " (" + std::to_string(width()) + " x " +
+                     std::to_string(height()) + ")");
   for (char c : cells) {  // all checked before any changes
     const auto v = static_cast<std::uint8_t>(c);
     if (v != kFree && v != kLethal && v != kUnknown)
-      throw InputError("costmap: cell value " + std::to_string(v) + " is not free (0), lethal (254) or unknown (255)");
+      throw InputError("costmap: cell value " + std::to_string(v) +
+                       " is not free (0), lethal (254) or unknown (255)");
   }
   std::copy(cells.begin(), cells.end(), reinterpret_cast<char*>(cells_.data()));
 }

@@ -107,9 +107,9 @@ class Costmap {
   GridGeometry geometry_;
   Eigen::AlignedBox2d bounds_;
   std::vector<std::uint8_t> cells_;
-  std::vector<int> marks_;  // hit cells of the update in progress, marked after all clearing
-  std::vector<double> bearings_;              // the bearings bearing_dirs_ were made from
-  std::vector<Eigen::Vector2d> bearing_dirs_; // (cos, sin) of each bearing
+  std::vector<int> marks_;        // hit cells of the update in progress, marked after all clearing
+  std::vector<double> bearings_;  // the bearings bearing_dirs_ were made from
+  std::vector<Eigen::Vector2d> bearing_dirs_;  // (cos, sin) of each bearing
 };
 
 }  // namespace sar::mapping

@@ -23,13 +23,15 @@ std::pair<int, int> intersect(std::pair<int, int> r, std::pair<int, int> limit) 
 ExplorationGrid::ExplorationGrid(const MappingConfig& config) : cell_size_(config.grid_cell_size) {
   if (config.grid_cells != kCells)
     throw InputError("mapping.grid_cells must be " + std::to_string(kCells) +
-                " (the state vector holds 8 exploring and 16 sensing cells), got " +
-                std::to_string(config.grid_cells));
+                     " (the state vector holds 8 exploring and 16 sensing cells), got " +
+                     std::to_string(config.grid_cells));
   if (!(cell_size_ > 0.0) || !std::isfinite(cell_size_))
-    throw InputError("mapping.grid_cell_size must be a positive number, got " + std::to_string(cell_size_));
+    throw InputError("mapping.grid_cell_size must be a positive number, got " +
+                     std::to_string(cell_size_));
 }
 
-Eigen::AlignedBox2d ExplorationGrid::cell_box(const Eigen::Vector2d& robot, GridCellRef cell) const {
+Eigen::AlignedBox2d ExplorationGrid::cell_box(const Eigen::Vector2d& robot,
+                                              GridCellRef cell) const {
   const double half = 0.5 * kCells * cell_size_;
   const Eigen::Vector2d lo(robot.x() - half + cell.col * cell_size_,
                            robot.y() + half - (cell.row + 1) * cell_size_);

@@ -39,20 +39,33 @@ struct GridCellRef {
 };
 
 /// The exploring ring's cells in input order (state indices 14–21).
-inline constexpr std::array<GridCellRef, 8> kExploringRing{{
-    {1, 1}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {3, 1}, {3, 2}, {3, 3}}};
+inline constexpr std::array<GridCellRef, 8> kExploringRing{
+    {{1, 1}, {1, 2}, {1, 3}, {2, 1}, {2, 3}, {3, 1}, {3, 2}, {3, 3}}};
 
 /// The sensing ring's cells in input order (state indices 22–37).
-inline constexpr std::array<GridCellRef, 16> kSensingRing{{
-    {0, 0}, {0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 0}, {1, 4}, {2, 0},
-    {2, 4}, {3, 0}, {3, 4}, {4, 0}, {4, 1}, {4, 2}, {4, 3}, {4, 4}}};
+inline constexpr std::array<GridCellRef, 16> kSensingRing{{{0, 0},
+                                                           {0, 1},
+                                                           {0, 2},
+                                                           {0, 3},
+                                                           {0, 4},
+                                                           {1, 0},
+                                                           {1, 4},
+                                                           {2, 0},
+                                                           {2, 4},
+                                                           {3, 0},
+                                                           {3, 4},
+                                                           {4, 0},
+                                                           {4, 1},
+                                                           {4, 2},
+                                                           {4, 3},
+                                                           {4, 4}}};
 
 /// The exploration grid read from a costmap at one robot position.
 struct ExplorationGridState {
-  std::array<double, 8> exploring{};   ///< unexplored fraction per exploring-ring cell, 0–1
-  std::array<double, 16> sensing{};    ///< unexplored fraction per sensing-ring cell, 0–1
-  double exploring_unknown_area = 0.0; ///< unknown area in the exploring ring, m²
-  double sensing_unknown_area = 0.0;   ///< unknown area in the sensing ring, m²
+  std::array<double, 8> exploring{};    ///< unexplored fraction per exploring-ring cell, 0–1
+  std::array<double, 16> sensing{};     ///< unexplored fraction per sensing-ring cell, 0–1
+  double exploring_unknown_area = 0.0;  ///< unknown area in the exploring ring, m²
+  double sensing_unknown_area = 0.0;    ///< unknown area in the sensing ring, m²
 };
 
 /// Reads the exploration grid's inputs off a costmap.
@@ -66,7 +79,8 @@ class ExplorationGrid {
                                const Eigen::Vector2d& robot) const;
   /// The same on raw costmap cells laid out by geometry (Costmap::data() or a copy of it).
   ExplorationGridState compute(const GridGeometry& geometry, const std::uint8_t* cells,
-                               const Eigen::AlignedBox2d& bounds, const Eigen::Vector2d& robot) const;
+                               const Eigen::AlignedBox2d& bounds,
+                               const Eigen::Vector2d& robot) const;
   /// The world rectangle of grid cell (row, col) for a robot at robot.
   Eigen::AlignedBox2d cell_box(const Eigen::Vector2d& robot, GridCellRef cell) const;
   /// Side of one grid cell, m.

@@ -30,7 +30,8 @@ struct GridGeometry {
   /// covers the box (an extent within 1e-9 cells of a whole number is taken as that number).
   static GridGeometry spanning(const Eigen::AlignedBox2d& box, double resolution) {
     if (!(resolution > 0.0) || !std::isfinite(resolution))
-      throw LogicError("grid: resolution must be a positive number, got " + std::to_string(resolution));
+      throw LogicError("grid: resolution must be a positive number, got " +
+                       std::to_string(resolution));
     if (box.isEmpty() || !box.min().allFinite() || !box.max().allFinite())
       throw LogicError("grid: the box to span is empty or not finite");
     const Eigen::Vector2d cells = box.sizes() / resolution;
@@ -58,17 +59,20 @@ struct GridGeometry {
   Eigen::Vector2d cell_center(int x, int y) const {
     return origin + resolution * Eigen::Vector2d(x + 0.5, y + 0.5);
   }
-  /// Half-open range [first, last) of the columns whose centres have lo <= x < hi, clamped to the grid.
+  /// Half-open range [first, last) of the columns whose centres have lo <= x < hi, clamped to the
+  /// grid.
   std::pair<int, int> columns_between(double lo, double hi) const {
     return centres_between(lo - origin.x(), hi - origin.x(), width);
   }
-  /// Half-open range [first, last) of the rows whose centres have lo <= y < hi, clamped to the grid.
+  /// Half-open range [first, last) of the rows whose centres have lo <= y < hi, clamped to the
+  /// grid.
   std::pair<int, int> rows_between(double lo, double hi) const {
     return centres_between(lo - origin.y(), hi - origin.y(), height);
   }
   /// True when the two grids have the same cells.
   bool operator==(const GridGeometry& o) const {
-    return origin == o.origin && resolution == o.resolution && width == o.width && height == o.height;
+    return origin == o.origin && resolution == o.resolution && width == o.width &&
+           height == o.height;
   }
 
  private:

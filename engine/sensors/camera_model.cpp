@@ -24,9 +24,7 @@ CameraModel CameraModel::from_config(const KinectConfig& k, int width, int heigh
 Eigen::Isometry3d CameraModel::world_from_optical(const Pose2& base) const {
   // Columns: optical x (right) = -base y, optical y (down) = -z, optical z (forward) = base x.
   Eigen::Matrix3d base_from_optical;
-  base_from_optical << 0, 0, 1,
-                      -1, 0, 0,
-                       0, -1, 0;
+  base_from_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   const Eigen::Matrix3d world_from_base =
       Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

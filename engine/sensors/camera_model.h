@@ -24,9 +24,10 @@ struct Intrinsics {
 /// The Kinect on the robot: intrinsics plus where the optical centre sits on the base.
 struct CameraModel {
   Intrinsics intrinsics;
-  Eigen::Vector3d mount{-0.087, 0.0, 0.297};  ///< optical centre in the base frame (x fwd, y left, z up)
-  double depth_min = 0.45;                    ///< m
-  double depth_max = 5.0;                     ///< m
+  Eigen::Vector3d mount{-0.087, 0.0,
+                        0.297};  ///< optical centre in the base frame (x fwd, y left, z up)
+  double depth_min = 0.45;       ///< m
+  double depth_max = 5.0;        ///< m
 
   /// The Kinect of the config; width/height > 0 re-size the image keeping the field of view.
   static CameraModel from_config(const KinectConfig& k, int width = 0, int height = 0);

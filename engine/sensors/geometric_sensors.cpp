@@ -10,7 +10,10 @@ namespace sar::sensors {
 
 GeometricSensors::GeometricSensors(const world::World& world, const CameraModel& camera,
                                    const Config& config, std::uint64_t noise_seed)
-    : world_(world), camera_(camera), scan_config_(config.scan), scan_(camera, config.scan),
+    : world_(world),
+      camera_(camera),
+      scan_config_(config.scan),
+      scan_(camera, config.scan),
       caster_(world) {
   visibility_.min_side_px = min_side_px_for(config.detector);
   visibility_.distance_band = 0.0;
@@ -73,13 +76,15 @@ void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>&
     const auto printed = tag.corners();  // TL, TR, BR, BL
     const int order[4] = {3, 2, 1, 0};
     for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector3d c = tag.center + 0.8 * (printed[static_cast<std::size_t>(order[k])] - tag.center);
+      const Eigen::Vector3d c =
+          tag.center + 0.8 * (printed[static_cast<std::size_t>(order[k])] - tag.center);
       d.corners_px[static_cast<std::size_t>(k)] = *camera_.project(pose, c);
     }
     d.decision_margin = std::numeric_limits<double>::quiet_NaN();
     out.push_back(d);
   }
-  std::sort(out.begin(), out.end(), [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
+  std::sort(out.begin(), out.end(),
+            [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
 }
 
 }  // namespace sar::sensors

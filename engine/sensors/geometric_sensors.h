@@ -25,7 +25,9 @@ class GeometricSensors : public Sensors {
   void capture(const Pose2& pose, SensorFrame& frame) override;
   const char* name() const override { return "geometric"; }
   std::string random_state() const override { return noise_state(noise_); }
-  void restore_random_state(const std::string& state) override { restore_noise_state(noise_, state); }
+  void restore_random_state(const std::string& state) override {
+    restore_noise_state(noise_, state);
+  }
 
   /// The visibility thresholds in use (detector-matched minimum size, no borderline bands).
   const TagVisibilityParams& visibility() const { return visibility_; }

@@ -40,7 +40,7 @@ std::string noise_state(const std::optional<KinectNoise>& noise) {
 void restore_noise_state(std::optional<KinectNoise>& noise, const std::string& state) {
   if (noise.has_value() != !state.empty())
     throw InputError(noise ? "Kinect noise: kinect.noise is on here, but no noise state was saved"
-                      : "Kinect noise: a noise state was saved, but kinect.noise is off here");
+                           : "Kinect noise: a noise state was saved, but kinect.noise is off here");
   if (noise) noise->restore(state);
 }
 

@@ -14,7 +14,8 @@ ScanGeometry::ScanGeometry(const CameraModel& camera, const ScanConfig& scan)
   rows_ = std::min(scan.scan_height, k.height);
   first_row_ = std::clamp(static_cast<int>(k.cy - rows_ / 2.0), 0, k.height - rows_);
   bearings_.resize(static_cast<std::size_t>(width_));
-  for (int i = 0; i < width_; ++i) bearings_[static_cast<std::size_t>(i)] = -std::atan((column(i) - k.cx) / k.fx);
+  for (int i = 0; i < width_; ++i)
+    bearings_[static_cast<std::size_t>(i)] = -std::atan((column(i) - k.cx) / k.fx);
 }
 
 void ScanGeometry::init(LaserScan& scan) const {
@@ -41,8 +42,10 @@ void ScanGeometry::from_depth(const RgbdFrame& frame, LaserScan& scan) const {
       const float z = frame.depth_at(u, v);
       if (std::isnan(z)) continue;
       const double r = static_cast<double>(z) * stretch;  // -inf stays -inf
-      if (r < lo) near = true;
-      else if (r <= hi && r < best) best = r;
+      if (r < lo)
+        near = true;
+      else if (r <= hi && r < best)
+        best = r;
     }
     if (near && std::isinf(best)) best = -std::numeric_limits<double>::infinity();
     scan.ranges[static_cast<std::size_t>(i)] = static_cast<float>(best);

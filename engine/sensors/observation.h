@@ -14,13 +14,13 @@ namespace sar::sensors {
 
 /// The observation of one step (or of an episode's first frame).
 struct Observation {
-  Pose2 pose;                     ///< base pose at the end of the step
-  sim::Bumps bumps;               ///< arcs pressed during the step
-  LaserScan scan;                 ///< the last frame's scan
-  std::vector<double> sectors;    ///< its sector means (config.scan.sectors)
-  std::vector<TagDetection> tags; ///< tags seen in any frame of the step (latest sighting)
-  std::vector<int> pairs;         ///< pairs with both tags in one frame, ascending
-  int frames = 0;                 ///< Kinect frames taken during the step
+  Pose2 pose;                      ///< base pose at the end of the step
+  sim::Bumps bumps;                ///< arcs pressed during the step
+  LaserScan scan;                  ///< the last frame's scan
+  std::vector<double> sectors;     ///< its sector means (config.scan.sectors)
+  std::vector<TagDetection> tags;  ///< tags seen in any frame of the step (latest sighting)
+  std::vector<int> pairs;          ///< pairs with both tags in one frame, ascending
+  int frames = 0;                  ///< Kinect frames taken during the step
 };
 
 }  // namespace sar::sensors

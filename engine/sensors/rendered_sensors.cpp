@@ -10,7 +10,10 @@ namespace sar::sensors {
 RenderedSensors::RenderedSensors(RgbdSource& source, const world::World& world,
                                  const CameraModel& camera, const Config& config,
                                  std::uint64_t noise_seed)
-    : source_(source), world_(world), camera_(camera), scan_(camera, config.scan),
+    : source_(source),
+      world_(world),
+      camera_(camera),
+      scan_(camera, config.scan),
       detector_(config.detector) {
   if (config.kinect.noise) noise_.emplace(noise_seed);
 }

@@ -33,7 +33,9 @@ class RenderedSensors : public Sensors {
   void collect(SensorFrame& frame) override;
   const char* name() const override { return "rendered"; }
   std::string random_state() const override { return noise_state(noise_); }
-  void restore_random_state(const std::string& state) override { restore_noise_state(noise_, state); }
+  void restore_random_state(const std::string& state) override {
+    restore_noise_state(noise_, state);
+  }
 
   /// The frame last collected (after noise), whole, for display and PNG output. Completes it from
   /// the source on first use (drawing it again when the source has drawn another frame since),

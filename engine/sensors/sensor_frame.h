@@ -15,10 +15,10 @@ namespace sar::sensors {
 
 /// The sensing results of one Kinect frame.
 struct SensorFrame {
-  Pose2 pose;                        ///< base pose the frame was taken from
-  LaserScan scan;                    ///< depth -> scan
-  std::vector<TagDetection> tags;    ///< world tags seen, ascending id
-  std::vector<int> pairs;            ///< pairs with both tags in this frame, ascending
+  Pose2 pose;                      ///< base pose the frame was taken from
+  LaserScan scan;                  ///< depth -> scan
+  std::vector<TagDetection> tags;  ///< world tags seen, ascending id
+  std::vector<int> pairs;          ///< pairs with both tags in this frame, ascending
 };
 
 /// A sensor backend. Implementations reuse the frame's buffers between calls.
@@ -44,7 +44,8 @@ class Sensors {
   virtual std::string random_state() const { return {}; }
   /// Continues from random_state(); throws sar::Error when it does not fit this backend.
   virtual void restore_random_state(const std::string& state) {
-    if (!state.empty()) throw InputError("sensors: a random state was saved, but this backend has none");
+    if (!state.empty())
+      throw InputError("sensors: a random state was saved, but this backend has none");
   }
 
   /// Starts a frame from a base at pose. By default it only remembers the pose.

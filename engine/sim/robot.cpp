@@ -88,7 +88,8 @@ std::string one_line(const char* what) {
     if (space && (text.empty() || text.back() == ' ')) continue;
     text.push_back(space ? ' ' : *c);
   }
-  static const std::regex preamble(R"(SimTK Exception thrown at [^ ]+:[0-9]+: |Error detected by Simbody method )");
+  static const std::regex preamble(
+      R"(SimTK Exception thrown at [^ ]+:[0-9]+: |Error detected by Simbody method )");
   text = std::regex_replace(text, preamble, "");
   while (!text.empty() && text.back() == ' ') text.pop_back();
   if (text.size() > 240) text = text.substr(0, 237) + "...";
@@ -138,13 +139,15 @@ struct Robot::Impl {
     if (!q.isFinite() || !u.isFinite() || !std::isfinite(s.getTime()))
       std::snprintf(why, sizeof why, "the state is not finite");
     else if (std::hypot(u[1], u[2]) > kMaxSpeed || std::abs(u[0]) > kMaxRate)
-      std::snprintf(why, sizeof why, "the base moves at %.3g m/s, %.3g rad/s", std::hypot(u[1], u[2]), u[0]);
+      std::snprintf(why, sizeof why, "the base moves at %.3g m/s, %.3g rad/s",
+                    std::hypot(u[1], u[2]), u[0]);
     else if (q[1] < bounds[0] || q[1] > bounds[2] || q[2] < bounds[1] || q[2] > bounds[3])
       std::snprintf(why, sizeof why, "the base centre (%.3f, %.3f) left the world", q[1], q[2]);
     else
       for (const Rect2& r : obstacles)
         if (disc_rect_penetration(r, q[1], q[2], 0.0).hit) {
-          std::snprintf(why, sizeof why, "the base centre (%.3f, %.3f) is inside an obstacle", q[1], q[2]);
+          std::snprintf(why, sizeof why, "the base centre (%.3f, %.3f) is inside an obstacle", q[1],
+                        q[2]);
           break;
         }
     if (why[0] != '\0') diverged(why);
@@ -176,9 +179,9 @@ struct Robot::Impl {
   const ObstacleContact* contact = nullptr;
   SimTK::State initial;
   std::unique_ptr<SimTK::RungeKutta3Integrator> integrator;
-  double first_step = 0.0;  // s, the integrator's first step after initialize() without a hint
-  std::vector<Rect2> obstacles;      // footprints, for the tunnelling check
-  double bounds[4] = {0, 0, 0, 0};   // the world's box: min x, min y, max x, max y
+  double first_step = 0.0;       // s, the integrator's first step after initialize() without a hint
+  std::vector<Rect2> obstacles;  // footprints, for the tunnelling check
+  double bounds[4] = {0, 0, 0, 0};                // the world's box: min x, min y, max x, max y
   double path = 0.0, last_x = 0.0, last_y = 0.0;  // path length of the base centre
 };
 
@@ -260,7 +263,8 @@ void Robot::restore(const RobotState& r) {
   for (double v : {r.q[0], r.q[1], r.q[2], r.u[0], r.u[1], r.u[2], r.time, c.t0, c.t1, c.v0, c.v1,
                    c.omega0, c.omega1, r.step_size})
     if (!std::isfinite(v)) throw InputError("robot state: a non-finite number");
-  if (!(r.step_size > 0.0)) throw InputError("robot state: the integrator step size must be positive");
+  if (!(r.step_size > 0.0))
+    throw InputError("robot state: the integrator step size must be positive");
   if (r.time < 0.0) throw InputError("robot state: negative time");
   Impl& m = *impl_;
   SimTK::State s = m.initial;
@@ -372,7 +376,8 @@ ActionResult Robot::execute(Action action, const SensorCallback& on_sensor) {
     while (m.time() < t_next - kEps) {
       m.step_towards(std::min(t_next, next_sensor));
       const Bumps b = m.bumps();
-      result.bumped |= Bumps{b.left && !ignored.left, b.front && !ignored.front, b.right && !ignored.right};
+      result.bumped |=
+          Bumps{b.left && !ignored.left, b.front && !ignored.front, b.right && !ignored.right};
       if (!settling && newly_pressed(b, ignored)) {
         settling = true;
         settle_start = m.time();

@@ -19,12 +19,12 @@ namespace sar::sim {
 /// What executing one action did.
 struct ActionResult {
   Action action = Action::Forward;
-  double distance = 0.0;  ///< m travelled by the base centre (path length)
-  double turned = 0.0;    ///< rad, signed yaw change (left positive)
-  double sim_time = 0.0;  ///< s of simulated time the action took
-  Bumps bumped;           ///< arcs pressed at any moment of the action
-  bool timed_out = false; ///< the controller gave up before reaching the target
-  Pose2 end_pose;         ///< where the base came to rest
+  double distance = 0.0;   ///< m travelled by the base centre (path length)
+  double turned = 0.0;     ///< rad, signed yaw change (left positive)
+  double sim_time = 0.0;   ///< s of simulated time the action took
+  Bumps bumped;            ///< arcs pressed at any moment of the action
+  bool timed_out = false;  ///< the controller gave up before reaching the target
+  Pose2 end_pose;          ///< where the base came to rest
 };
 
 /// Everything that decides how the robot moves on from a moment between actions: the Simbody

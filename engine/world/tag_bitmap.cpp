@@ -26,7 +26,7 @@ int tag36h11_count() { return static_cast<int>(family()->ncodes); }
 TagBitmap tag36h11_bitmap(int id) {
   if (id < 0 || id >= tag36h11_count())
     throw InputError("tag id " + std::to_string(id) + " is not a tag36h11 id (0.." +
-                std::to_string(tag36h11_count() - 1) + ")");
+                     std::to_string(tag36h11_count() - 1) + ")");
   image_u8_t* img = apriltag_to_image(family(), static_cast<uint32_t>(id));
   TagBitmap bmp;
   bmp.size = img->width;

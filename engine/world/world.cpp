@@ -35,8 +35,11 @@ FaceFrame Obstacle::face(Face f) const {
   Eigen::Vector2d n_local{1.0, 0.0};
   double depth = 0.5 * size.x(), half_width = 0.5 * size.y();
   switch (f) {
-    case Face::PosX: break;
-    case Face::NegX: n_local = {-1.0, 0.0}; break;
+    case Face::PosX:
+      break;
+    case Face::NegX:
+      n_local = {-1.0, 0.0};
+      break;
     case Face::PosY:
       n_local = {0.0, 1.0};
       std::swap(depth, half_width);
@@ -68,7 +71,8 @@ const Tag* World::find_tag(int id) const {
 }
 
 int World::valid_pair_count() const {
-  return static_cast<int>(std::count_if(pairs.begin(), pairs.end(), [](const TagPair& p) { return p.valid; }));
+  return static_cast<int>(
+      std::count_if(pairs.begin(), pairs.end(), [](const TagPair& p) { return p.valid; }));
 }
 
 bool World::blocked(const Eigen::Vector2d& p, double margin) const {
@@ -78,10 +82,14 @@ bool World::blocked(const Eigen::Vector2d& p, double margin) const {
 
 const char* face_name(Face f) {
   switch (f) {
-    case Face::PosX: return "+x";
-    case Face::NegX: return "-x";
-    case Face::PosY: return "+y";
-    case Face::NegY: return "-y";
+    case Face::PosX:
+      return "+x";
+    case Face::NegX:
+      return "-x";
+    case Face::PosY:
+      return "+y";
+    case Face::NegY:
+      return "-y";
   }
   return "?";
 }

@@ -1,5 +1,6 @@
 #pragma once
-/// World: the static scene of one search-and-rescue map (walls, boxes, AprilTags, tag pairs, start).
+/// World: the static scene of one search-and-rescue map (walls, boxes, AprilTags, tag pairs,
+/// start).
 
 #include <array>
 #include <optional>
@@ -31,10 +32,10 @@ struct FaceFrame {
 struct Obstacle {
   std::string name;
   ObstacleKind kind = ObstacleKind::Wall;
-  Eigen::Vector2d center{0.0, 0.0};  ///< metres, world frame
-  Eigen::Vector2d size{1.0, 1.0};    ///< full extents along the obstacle's local x and y
-  double yaw = 0.0;                  ///< radians
-  double height = 1.0;               ///< metres
+  Eigen::Vector2d center{0.0, 0.0};            ///< metres, world frame
+  Eigen::Vector2d size{1.0, 1.0};              ///< full extents along the obstacle's local x and y
+  double yaw = 0.0;                            ///< radians
+  double height = 1.0;                         ///< metres
   Eigen::Vector3f color{0.88f, 0.86f, 0.80f};  ///< RGB in [0, 1] (default: light wall paint)
 
   /// The four floor corners, counter-clockwise.
@@ -51,11 +52,11 @@ enum class TagRole { Feature, Target };
 /// A printed tag36h11 AprilTag stuck upright on one face of an obstacle.
 struct Tag {
   int id = 0;
-  double size = 0.5;        ///< printed square including the white ring (10 cells), metres
-  std::string surface;      ///< name of the obstacle it is on
-  Face face = Face::PosX;   ///< which face of that obstacle
-  double offset = 0.0;      ///< along the face, to the right as seen from the front, metres
-  double z = 0.35;          ///< height of the tag's centre above the floor, metres
+  double size = 0.5;       ///< printed square including the white ring (10 cells), metres
+  std::string surface;     ///< name of the obstacle it is on
+  Face face = Face::PosX;  ///< which face of that obstacle
+  double offset = 0.0;     ///< along the face, to the right as seen from the front, metres
+  double z = 0.35;         ///< height of the tag's centre above the floor, metres
 
   // Derived by the loader:
   Eigen::Vector3d center{0, 0, 0};  ///< world position of the tag's centre (1 mm proud of the face)

@@ -18,7 +18,8 @@ constexpr double kFitSlack = 1e-9;     // a tag that exactly fills its face stil
 using Numbers = std::vector<double>;
 
 /// Calls an item by its id or name when that is readable ("tag 7"), else by its place ("tags[3]").
-YamlValue name_item(const YamlValue& raw, const std::string& kind, const std::string& key, bool quote) {
+YamlValue name_item(const YamlValue& raw, const std::string& kind, const std::string& key,
+                    bool quote) {
   if (raw.is_map()) {
     try {
       if (const auto v = raw.find(key)) {
@@ -78,7 +79,8 @@ Tag read_tag(const YamlValue& item, const World& world, const std::map<std::stri
   const YamlValue id = item.at("id");
   t.id = id.as_int();
   if (t.id < 0 || t.id >= tag36h11_count())
-    id.fail(std::to_string(t.id) + " is not a tag36h11 id (0.." + std::to_string(tag36h11_count() - 1) + ")");
+    id.fail(std::to_string(t.id) + " is not a tag36h11 id (0.." +
+            std::to_string(tag36h11_count() - 1) + ")");
   const YamlValue on = item.at("on");
   t.surface = on.as_string();
   const auto found = by_name.find(t.surface);
@@ -138,8 +140,9 @@ void check_no_overlap(const std::vector<YamlValue>& items, const World& world, s
     if (a.surface != b.surface || a.face != b.face) continue;
     const double reach = 0.5 * (a.size + b.size) - kFitSlack;
     if (std::abs(a.offset - b.offset) < reach && std::abs(a.z - b.z) < reach)
-      items[j].fail("overlaps tag " + std::to_string(a.id) + " (line " + std::to_string(items[i].line()) +
-                    ") on face '" + a.surface + "' " + face_name(a.face));
+      items[j].fail("overlaps tag " + std::to_string(a.id) + " (line " +
+                    std::to_string(items[i].line()) + ") on face '" + a.surface + "' " +
+                    face_name(a.face));
   }
 }
 
@@ -153,16 +156,17 @@ void read_pairs(const YamlValue& root, World& world) {
     p.feature_id = item.at("feature").as_int();
     p.target_id = item.at("target").as_int();
     p.valid = item.at("valid").as_bool();
-    for (const auto& [role, id] : {std::pair{"feature", p.feature_id}, std::pair{"target", p.target_id}}) {
-      if (!world.find_tag(id))
-        item.at(role).fail("tag " + std::to_string(id) + " does not exist");
+    for (const auto& [role, id] :
+         {std::pair{"feature", p.feature_id}, std::pair{"target", p.target_id}}) {
+      if (!world.find_tag(id)) item.at(role).fail("tag " + std::to_string(id) + " does not exist");
     }
     if (p.feature_id == p.target_id)
       item.fail("feature and target are the same tag (" + std::to_string(p.feature_id) + ")");
     for (const int id : {p.feature_id, p.target_id}) {
       if (const auto it = paired.find(id); it != paired.end())
-        item.fail("tag " + std::to_string(id) + " is already in pair " + std::to_string(it->second.first) +
-                  " (line " + std::to_string(it->second.second) + ")");
+        item.fail("tag " + std::to_string(id) + " is already in pair " +
+                  std::to_string(it->second.first) + " (line " + std::to_string(it->second.second) +
+                  ")");
       paired[id] = {index, item.line()};
     }
     for (Tag& t : world.tags) {
@@ -181,7 +185,8 @@ void read_bounds_and_start(const YamlValue& root, World& world, double robot_rad
     if (!(lo[0] < hi[0] && lo[1] < hi[1]))
       b->fail("min " + point_text(lo[0], lo[1]) + " must be below max " + point_text(hi[0], hi[1]) +
               " in x and y");
-    world.bounds = Eigen::AlignedBox2d(Eigen::Vector2d(lo[0], lo[1]), Eigen::Vector2d(hi[0], hi[1]));
+    world.bounds =
+        Eigen::AlignedBox2d(Eigen::Vector2d(lo[0], lo[1]), Eigen::Vector2d(hi[0], hi[1]));
   } else {
     world.bounds.setEmpty();
     for (const Obstacle& o : world.obstacles)
@@ -194,9 +199,9 @@ void read_bounds_and_start(const YamlValue& root, World& world, double robot_rad
   const Eigen::Vector2d p = world.start.position();
   const Eigen::AlignedBox2d& bb = world.bounds;
   if (!bb.contains(p))
-    s.fail(point_text(p.x(), p.y()) + " is outside the world bounds [" + format_number(bb.min().x()) + ", " +
-           format_number(bb.max().x()) + "] x [" + format_number(bb.min().y()) + ", " +
-           format_number(bb.max().y()) + "]");
+    s.fail(point_text(p.x(), p.y()) + " is outside the world bounds [" +
+           format_number(bb.min().x()) + ", " + format_number(bb.max().x()) + "] x [" +
+           format_number(bb.min().y()) + ", " + format_number(bb.max().y()) + "]");
   for (const Obstacle& o : world.obstacles)
     if (o.contains(p, robot_radius))
       s.fail(point_text(p.x(), p.y()) + " is inside '" + o.name + "' grown by the robot radius " +
@@ -205,7 +210,8 @@ void read_bounds_and_start(const YamlValue& root, World& world, double robot_rad
 
 World parse(const std::string& text, const std::string& source, double robot_radius) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys({"name", "walls", "boxes", "tag_size", "tag_z", "tags", "pairs", "start", "bounds"});
+  root.expect_keys(
+      {"name", "walls", "boxes", "tag_size", "tag_z", "tags", "pairs", "start", "bounds"});
   World world;
   world.source = source;
   world.name = root.at("name").as_string();
@@ -213,11 +219,15 @@ World parse(const std::string& text, const std::string& source, double robot_rad
 
   std::map<std::string, int> by_name;
   std::vector<int> obstacle_lines;
-  for (const auto& [key, kind] : {std::pair{"walls", ObstacleKind::Wall}, std::pair{"boxes", ObstacleKind::Box}}) {
+  for (const auto& [key, kind] :
+       {std::pair{"walls", ObstacleKind::Wall}, std::pair{"boxes", ObstacleKind::Box}}) {
     for (const YamlValue& raw : root.items_of(key)) {
-      const YamlValue item = name_item(raw, kind == ObstacleKind::Wall ? "wall" : "box", "name", true);
+      const YamlValue item =
+          name_item(raw, kind == ObstacleKind::Wall ? "wall" : "box", "name", true);
       Obstacle o = read_obstacle(item, kind);
-      if (const auto [it, fresh] = by_name.emplace(o.name, static_cast<int>(world.obstacles.size())); !fresh)
+      if (const auto [it, fresh] =
+              by_name.emplace(o.name, static_cast<int>(world.obstacles.size()));
+          !fresh)
         item.fail("duplicate obstacle name (first at line " +
                   std::to_string(obstacle_lines[static_cast<std::size_t>(it->second)]) + ")");
       world.obstacles.push_back(std::move(o));
@@ -248,9 +258,11 @@ World parse(const std::string& text, const std::string& source, double robot_rad
 
 }  // namespace
 
-World parse_world(const std::string& yaml_text, const std::string& source_name, double robot_radius) {
+World parse_world(const std::string& yaml_text, const std::string& source_name,
+                  double robot_radius) {
   if (!std::isfinite(robot_radius) || robot_radius < 0.0)
-    throw LogicError("parse_world: robot radius must be finite and >= 0, got " + format_number(robot_radius));
+    throw LogicError("parse_world: robot radius must be finite and >= 0, got " +
+                     format_number(robot_radius));
   try {
     return parse(yaml_text, source_name, robot_radius);
   } catch (const YAML::Exception& e) {

@@ -23,7 +23,10 @@ void BM_RenderAndReadback(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.depth.data());
   }
 }
-BENCHMARK(BM_RenderAndReadback)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_RenderAndReadback)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// What the rendered sensors read back: the grey image and the scan band of depth.
 void BM_RenderAndSensingReadback(benchmark::State& state) {
@@ -37,7 +40,10 @@ void BM_RenderAndSensingReadback(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.grey.data());
   }
 }
-BENCHMARK(BM_RenderAndSensingReadback)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_RenderAndSensingReadback)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// A whole rendered frame (render, read-back, scan, detection) with two frames in flight, as a
 /// step takes them: llvmpipe draws the next frame while the detector reads this one.
@@ -55,7 +61,10 @@ void BM_RenderedFramePipelined(benchmark::State& state) {
   }
   sensors.collect(frame);
 }
-BENCHMARK(BM_RenderedFramePipelined)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_RenderedFramePipelined)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_DepthToScan(benchmark::State& state) {
   test::GlScene& g = test::gl_scene();
@@ -100,7 +109,8 @@ void BM_TagDetection(benchmark::State& state) {
     detector.detect(frames[i++ % frames.size()], g.camera, g.world, tags);
     found += tags.size();
   }
-  state.counters["tags_per_frame"] = benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
+  state.counters["tags_per_frame"] =
+      benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
 }
 BENCHMARK(BM_TagDetection)->Unit(benchmark::kMillisecond);
 

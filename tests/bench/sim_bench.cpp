@@ -10,8 +10,8 @@ namespace {
 
 struct SimScene {
   Config config = load_config(std::string(SAR_SOURCE_DIR) + "/assets/config/paper.yaml");
-  world::World world =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml", config.robot.radius);
+  world::World world = world::load_world(
+      std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml", config.robot.radius);
 };
 
 const SimScene& sim_scene() {

@@ -26,8 +26,10 @@ void run_steps(benchmark::State& state, sensors::Sensors& sensors) {
   for (auto _ : state) {
     frames += experiment::training_step(runner, ++step, g.config.learning.tau_max).frames;
   }
-  state.counters["frames_per_step"] = benchmark::Counter(static_cast<double>(frames) / static_cast<double>(step));
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(step), benchmark::Counter::kIsRate);
+  state.counters["frames_per_step"] =
+      benchmark::Counter(static_cast<double>(frames) / static_cast<double>(step));
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(step), benchmark::Counter::kIsRate);
 }
 
 void BM_StepGeometric(benchmark::State& state) {

@@ -44,8 +44,10 @@ void decode_and_use(const std::string& bytes) {
     return;  // bad input, reported the way the loader promises
   }
   const std::string again = learning::encode_checkpoint(c);
-  if (bytes[8] == 2) require(learning::encode_checkpoint(learning::decode_checkpoint(again, "again")) == again);
-  else require(again == bytes);
+  if (bytes[8] == 2)
+    require(learning::encode_checkpoint(learning::decode_checkpoint(again, "again")) == again);
+  else
+    require(again == bytes);
   try {
     if (!c.layers.empty()) static_cast<void>(learning::unpack_mlp(c));
     std::mt19937_64 rng;
@@ -54,8 +56,8 @@ void decode_and_use(const std::string& bytes) {
     // A well-formed file with contents this build refuses (an rng state that is not one).
   }
   try {
-    require(sar::experiment::encode_episode(sar::experiment::decode_episode(c.episode_state, "fuzz.ckpt")) ==
-            c.episode_state);
+    require(sar::experiment::encode_episode(
+                sar::experiment::decode_episode(c.episode_state, "fuzz.ckpt")) == c.episode_state);
   } catch (const sar::Error&) {
     // An episode that is not one (an empty one included).
   }

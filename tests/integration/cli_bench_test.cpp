@@ -26,7 +26,8 @@ std::string run_sar(const std::string& args, int& status) {
 
 void expect_breakdown(const nlohmann::json& b, bool rendered) {
   double sum = 0.0;
-  for (const char* k : {"physics", "render_readback", "tag_detection", "scan_costmap", "learning", "other"}) {
+  for (const char* k :
+       {"physics", "render_readback", "tag_detection", "scan_costmap", "learning", "other"}) {
     ASSERT_TRUE(b[k].is_number()) << k;
     EXPECT_GE(b[k].get<double>(), 0.0) << k;
     sum += b[k].get<double>();
@@ -47,7 +48,8 @@ TEST(CliBench, JsonHasBothBackendsTheFloorAndTheMachine) {
   ASSERT_EQ(status, 0);
   const nlohmann::json j = nlohmann::json::parse(out);
   const auto& r = j["rendered"];
-  for (const char* k : {"steps_per_s", "floor_steps_per_s", "overlapped_floor_steps_per_s", "frames_per_step", "sim_speed"})
+  for (const char* k : {"steps_per_s", "floor_steps_per_s", "overlapped_floor_steps_per_s",
+                        "frames_per_step", "sim_speed"})
     ASSERT_TRUE(r[k].is_number()) << k;
   EXPECT_GT(r["floor_steps_per_s"].get<double>(), 0.0);
   EXPECT_GE(r["frames_per_step"].get<double>(), 1.0);  // at least the frame at the end of an action
@@ -56,7 +58,8 @@ TEST(CliBench, JsonHasBothBackendsTheFloorAndTheMachine) {
   ASSERT_TRUE(g["steps_per_s"].is_number());
   EXPECT_FALSE(g.contains("floor_steps_per_s"));
   expect_breakdown(g["breakdown_ms"], false);
-  for (const char* k : {"cpu", "gl_renderer", "build_type", "compiler"}) EXPECT_TRUE(j["machine"][k].is_string()) << k;
+  for (const char* k : {"cpu", "gl_renderer", "build_type", "compiler"})
+    EXPECT_TRUE(j["machine"][k].is_string()) << k;
   EXPECT_GE(j["machine"]["cores"].get<int>(), 1);
 }
 

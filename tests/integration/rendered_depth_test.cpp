@@ -1,8 +1,8 @@
 // The rendered Kinect depth agrees with exact ray casting of the world's geometry: the GL
 // projection, the mount, the read-back orientation and the linear depth are all right.
 #include <algorithm>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <vector>
 
@@ -49,12 +49,14 @@ TEST(RenderedDepth, MatchesRayCastGeometryFromManyPoses) {
         ++samples;
         if (std::isnan(want) != std::isnan(got)) {
           // Only a hit right at the 5 m limit may fall either side of it.
-          if (std::abs((std::isnan(want) ? got : want) - g.camera.depth_max) < 0.03) ++agree_validity;
+          if (std::abs((std::isnan(want) ? got : want) - g.camera.depth_max) < 0.03)
+            ++agree_validity;
           continue;
         }
         if (std::isinf(want) || std::isinf(got)) {
           // Too near (-inf) on one side only is a hit right at depth_min.
-          if (want == got || std::abs((std::isinf(want) ? got : want) - g.camera.depth_min) < 0.03) ++agree_validity;
+          if (want == got || std::abs((std::isinf(want) ? got : want) - g.camera.depth_min) < 0.03)
+            ++agree_validity;
           continue;
         }
         ++agree_validity;

@@ -18,7 +18,8 @@ void expect_same(const sensors::SensorFrame& a, const sensors::SensorFrame& b) {
   EXPECT_EQ(a.pose.yaw, b.pose.yaw);
   ASSERT_EQ(a.scan.ranges.size(), b.scan.ranges.size());
   for (std::size_t i = 0; i < a.scan.ranges.size(); ++i)
-    ASSERT_TRUE(a.scan.ranges[i] == b.scan.ranges[i] || (std::isnan(a.scan.ranges[i]) && std::isnan(b.scan.ranges[i])))
+    ASSERT_TRUE(a.scan.ranges[i] == b.scan.ranges[i] ||
+                (std::isnan(a.scan.ranges[i]) && std::isnan(b.scan.ranges[i])))
         << "beam " << i;
   ASSERT_EQ(a.tags.size(), b.tags.size());
   for (std::size_t i = 0; i < a.tags.size(); ++i) {
@@ -32,7 +33,8 @@ void expect_same(const sensors::SensorFrame& a, const sensors::SensorFrame& b) {
 /// Poses with tags in view among others, in a fixed order.
 std::vector<Pose2> poses() {
   GlScene& g = gl_scene();
-  std::vector<Pose2> p = {{-2.0, 3.3, 1.5707963267948966}, {3.0, 2.0, 0.0}, {3.0, 0.0, 3.141592653589793}};
+  std::vector<Pose2> p = {
+      {-2.0, 3.3, 1.5707963267948966}, {3.0, 2.0, 0.0}, {3.0, 0.0, 3.141592653589793}};
   for (const Pose2& q : free_poses(g.world, 9, g.config.robot.radius + 0.05, 3)) p.push_back(q);
   return p;
 }
@@ -101,7 +103,9 @@ TEST(RenderedSensors, LastFrameIsTheWholeFrameLastCollected) {
   EXPECT_EQ(last.rgb, whole.rgb);
   ASSERT_EQ(last.depth.size(), whole.depth.size());
   for (std::size_t i = 0; i < whole.depth.size(); ++i)
-    ASSERT_TRUE(last.depth[i] == whole.depth[i] || (std::isnan(last.depth[i]) && std::isnan(whole.depth[i]))) << i;
+    ASSERT_TRUE(last.depth[i] == whole.depth[i] ||
+                (std::isnan(last.depth[i]) && std::isnan(whole.depth[i])))
+        << i;
 }
 
 TEST(GeometricSensors, SubmitAndCollectEqualCapture) {

@@ -44,7 +44,8 @@ Sighting look(const Pose2& pose) {
   g.kinect->capture(pose, f);
   sensors::TagVisibilityParams params;
   params.min_side_px = sensors::min_side_px_for(g.config.detector);
-  return {detector.detect(f, g.camera, g.world), sensors::visible_tags(g.world, g.camera, pose, params),
+  return {detector.detect(f, g.camera, g.world),
+          sensors::visible_tags(g.world, g.camera, pose, params),
           sensors::borderline_tags(g.world, g.camera, pose, params)};
 }
 
@@ -92,10 +93,11 @@ TEST(RenderedTagDetection, AgreesWithGeometryFromManyPoses) {
       EXPECT_TRUE(got_set.count(id)) << "tag " << id << " is in view but not detected from ("
                                      << pose.x << ", " << pose.y << ", " << pose.yaw << ")";
     for (int id : got) {
-      const bool allowed = std::binary_search(s.visible.begin(), s.visible.end(), id) ||
-                           std::find(s.borderline.begin(), s.borderline.end(), id) != s.borderline.end();
-      EXPECT_TRUE(allowed) << "tag " << id << " detected but geometry says hidden from ("
-                           << pose.x << ", " << pose.y << ", " << pose.yaw << ")";
+      const bool allowed =
+          std::binary_search(s.visible.begin(), s.visible.end(), id) ||
+          std::find(s.borderline.begin(), s.borderline.end(), id) != s.borderline.end();
+      EXPECT_TRUE(allowed) << "tag " << id << " detected but geometry says hidden from (" << pose.x
+                           << ", " << pose.y << ", " << pose.yaw << ")";
     }
     visible_total += static_cast<int>(s.visible.size());
     borderline_total += static_cast<int>(s.borderline.size());
@@ -104,8 +106,8 @@ TEST(RenderedTagDetection, AgreesWithGeometryFromManyPoses) {
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   // Enough sightings that the sweep means something.
   EXPECT_GT(visible_total, 60);
-  std::cout << "120 poses: " << visible_total << " visible, " << borderline_total
-            << " borderline, " << detected_total << " detected\n";
+  std::cout << "120 poses: " << visible_total << " visible, " << borderline_total << " borderline, "
+            << detected_total << " detected\n";
 }
 
 TEST(RenderedTagDetection, CornersLandWhereTheCameraModelProjectsThem) {

@@ -38,7 +38,8 @@ TEST(SensorBackends, RenderedScanMatchesRayCastGeometry) {
     for (std::size_t i = 0; i < f.scan.ranges.size(); i += 5) {
       if (!std::isfinite(f.scan.ranges[i])) continue;
       const double b = f.scan.bearings[i];
-      const auto hit = caster.cast(cam.translation().head<2>(), std::cos(b) * forward + std::sin(b) * left, 10.0);
+      const auto hit = caster.cast(cam.translation().head<2>(),
+                                   std::cos(b) * forward + std::sin(b) * left, 10.0);
       ASSERT_TRUE(hit.has_value());
       errors.push_back(std::abs(static_cast<double>(f.scan.ranges[i]) - hit->distance));
     }
@@ -67,13 +68,16 @@ TEST(SensorBackends, AgreeOnScansAndTagsFromManyPoses) {
       ++beams;
       const float ra = a.scan.ranges[i], rb = b.scan.ranges[i];
       const bool fa = std::isfinite(ra), fb = std::isfinite(rb);
-      if (fa && fb) diffs.push_back(std::abs(static_cast<double>(ra - rb)));
-      else if (fa != fb || (ra < 0.0f) != (rb < 0.0f)) ++validity_mismatch;  // +inf vs -inf too
+      if (fa && fb)
+        diffs.push_back(std::abs(static_cast<double>(ra - rb)));
+      else if (fa != fb || (ra < 0.0f) != (rb < 0.0f))
+        ++validity_mismatch;  // +inf vs -inf too
     }
-    if (ids(a) == ids(b)) ++same_tags;
+    if (ids(a) == ids(b))
+      ++same_tags;
     else
-      std::cout << "tags differ at (" << pose.x << ", " << pose.y << ", " << pose.yaw << "): rendered "
-                << a.tags.size() << ", geometric " << b.tags.size() << "\n";
+      std::cout << "tags differ at (" << pose.x << ", " << pose.y << ", " << pose.yaw
+                << "): rendered " << a.tags.size() << ", geometric " << b.tags.size() << "\n";
     if (!a.tags.empty()) ++tagged_poses;
     EXPECT_EQ(a.pairs.size() <= a.tags.size() / 2, true);
   }
@@ -81,8 +85,9 @@ TEST(SensorBackends, AgreeOnScansAndTagsFromManyPoses) {
   std::sort(diffs.begin(), diffs.end());
   const double median = diffs[diffs.size() / 2];
   std::cout << poses << " poses: scan median difference " << 1000 * median << " mm, "
-            << validity_mismatch << " of " << beams << " beams valid in one backend only; identical tag sets on "
-            << same_tags << " (" << tagged_poses << " with tags)\n";
+            << validity_mismatch << " of " << beams
+            << " beams valid in one backend only; identical tag sets on " << same_tags << " ("
+            << tagged_poses << " with tags)\n";
   EXPECT_LE(median, 0.03);
   EXPECT_LE(validity_mismatch, beams / 100);
   EXPECT_GE(same_tags, poses * 9 / 10);

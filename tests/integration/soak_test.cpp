@@ -52,9 +52,9 @@ int open_files() {
 int gl_objects() {
   int n = 0;
   for (GLuint name = 1; name <= 4096; ++name)
-    n += (glIsTexture(name) ? 1 : 0) + (glIsBuffer(name) ? 1 : 0) + (glIsFramebuffer(name) ? 1 : 0) +
-         (glIsRenderbuffer(name) ? 1 : 0) + (glIsVertexArray(name) ? 1 : 0) + (glIsProgram(name) ? 1 : 0) +
-         (glIsShader(name) ? 1 : 0);
+    n += (glIsTexture(name) ? 1 : 0) + (glIsBuffer(name) ? 1 : 0) +
+         (glIsFramebuffer(name) ? 1 : 0) + (glIsRenderbuffer(name) ? 1 : 0) +
+         (glIsVertexArray(name) ? 1 : 0) + (glIsProgram(name) ? 1 : 0) + (glIsShader(name) ? 1 : 0);
   return n;
 }
 
@@ -65,12 +65,14 @@ struct Sample {
 };
 
 /// Trains for `steps` steps and samples the resources once `warm_up` steps are done and at the end.
-std::pair<Sample, Sample> soak(sensors::Sensors& sensors, const Config& config, long warm_up, long steps) {
+std::pair<Sample, Sample> soak(sensors::Sensors& sensors, const Config& config, long warm_up,
+                               long steps) {
   GlScene& g = gl_scene();
   learning::QLearner q(config.learning, 7);
   agents::RlPolicy policy(q, g.world, config.learning, std::nullopt, true);
   experiment::EpisodeRunner runner(g.world, config, sensors, policy, 7);
-  experiment::TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, steps));
+  experiment::TrainingRun run(
+      runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, steps));
   run.start();
   Sample at_warm_up{};
   while (!run.finished()) {
@@ -81,8 +83,8 @@ std::pair<Sample, Sample> soak(sensors::Sensors& sensors, const Config& config, 
   const Sample end{rss_kb(), open_files(), gl_objects()};
   std::cout << "[ soak ] " << sensors.name() << ": " << steps << " steps, " << episodes
             << " episodes; after " << warm_up << " steps RSS " << at_warm_up.rss_kb << " kB, "
-            << at_warm_up.files << " files, " << at_warm_up.gl << " GL objects; at the end " << end.rss_kb
-            << " kB, " << end.files << " files, " << end.gl << " GL objects\n";
+            << at_warm_up.files << " files, " << at_warm_up.gl << " GL objects; at the end "
+            << end.rss_kb << " kB, " << end.files << " files, " << end.gl << " GL objects\n";
   return {at_warm_up, end};
 }
 

@@ -20,15 +20,17 @@ namespace {
 /// (tau decays over 150 steps in every run, so that a shorter run is the same run cut short.)
 /// The config is a frozen copy of paper.yaml (tests/gui/golden_config.yaml): tuning the defaults
 /// does not move the golden; a change of what the simulation or the UI does, does.
-const std::string kBase = "gui --headless --sensors geometric --seed 1 --tau-decay 150 --width 1280 --height 800"
-                          " --config " SAR_SOURCE_DIR "/tests/gui/golden_config.yaml";
+const std::string kBase =
+    "gui --headless --sensors geometric --seed 1 --tau-decay 150 --width 1280 --height 800"
+    " --config " SAR_SOURCE_DIR "/tests/gui/golden_config.yaml";
 const std::string kRun = kBase + " --steps 150";
 
 /// Runs sar gui headless with extra arguments into test-output/<name>.png; returns the image.
 image::Image headless_panel(const std::string& args, const std::string& name, int* status) {
   const std::string out = test_output_dir() + "/" + name + ".png";
   std::remove(out.c_str());
-  const std::string cmd = std::string(SAR_BINARY) + " " + args + " --screenshot " + out + " 2>/dev/null";
+  const std::string cmd =
+      std::string(SAR_BINARY) + " " + args + " --screenshot " + out + " 2>/dev/null";
   const int st = std::system(cmd.c_str());
   *status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   if (*status != 0) return {};
@@ -61,7 +63,8 @@ TEST(GuiHeadless, OneStepLessFailsTheGolden) {
   int status = -1;
   const image::Image img = headless_panel(kBase + " --steps 149", "gui_headless.149", &status);
   ASSERT_EQ(status, 0);
-  const image::Image golden = image::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/gui_headless.png");
+  const image::Image golden =
+      image::read_png_rgba(std::string(SAR_GOLDEN_DIR) + "/gui_headless.png");
   const ImageDiff d = compare_images(img, golden, GoldenTolerance{}.channel);
   ASSERT_TRUE(d.same_size);
   EXPECT_GT(d.fraction, GoldenTolerance{}.max_fraction) << d.differing << " pixels differ";
@@ -71,9 +74,9 @@ TEST(GuiHeadless, RenderedSensorsShowTheSensorFrame) {
   // The default backend: the worker thread renders the Kinect in its own EGL context while the
   // UI draws in another; a smaller UI still lays out.
   int status = -1;
-  const image::Image img =
-      headless_panel("gui --headless --sensors rendered --seed 1 --steps 3 --width 960 --height 600",
-                     "gui_headless.rendered", &status);
+  const image::Image img = headless_panel(
+      "gui --headless --sensors rendered --seed 1 --steps 3 --width 960 --height 600",
+      "gui_headless.rendered", &status);
   ASSERT_EQ(status, 0);
   EXPECT_EQ(img.width, 960);
   EXPECT_EQ(img.height, 600);

@@ -47,8 +47,8 @@ TEST_P(RenderGolden, KinectDepthMatchesGolden) {
   GlScene& g = gl_scene();
   sensors::RgbdFrame f;
   g.kinect->capture(GetParam().pose, f);
-  const image::Image img = render::colorize_depth(f.depth, f.width, f.height, g.camera.depth_min,
-                                                   g.camera.depth_max);
+  const image::Image img =
+      render::colorize_depth(f.depth, f.width, f.height, g.camera.depth_min, g.camera.depth_max);
   EXPECT_TRUE(matches_golden(img, "depth_" + GetParam().name));
 }
 

@@ -22,8 +22,9 @@ inline std::vector<std::pair<std::string, std::string>> fuzz_inputs(const std::s
   for (const auto& entry : fs::directory_iterator(root)) {
     if (!entry.is_regular_file() || entry.path().filename().string().starts_with('.')) continue;
     std::ifstream in(entry.path(), std::ios::binary);
-    out.emplace_back(entry.path().filename().string(),
-                     std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    out.emplace_back(
+        entry.path().filename().string(),
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
   }
   std::sort(out.begin(), out.end());
   return out;

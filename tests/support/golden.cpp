@@ -17,8 +17,9 @@ bool update_requested() {
 
 image::Image to_rgba(const image::Image& img) {
   if (img.channels == 4) return img;
-  image::Image out{img.width, img.height, 4,
-                    std::vector<std::uint8_t>(static_cast<std::size_t>(img.width) * img.height * 4, 255)};
+  image::Image out{
+      img.width, img.height, 4,
+      std::vector<std::uint8_t>(static_cast<std::size_t>(img.width) * img.height * 4, 255)};
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
       for (int c = 0; c < 3; ++c)
@@ -60,7 +61,7 @@ ImageDiff compare_images(const image::Image& a0, const image::Image& b0, int tol
 image::Image diff_image(const image::Image& a0, const image::Image& b0, int tolerance) {
   const image::Image a = to_rgba(a0), b = to_rgba(b0);
   image::Image out{a.width, a.height, 3,
-                    std::vector<std::uint8_t>(static_cast<std::size_t>(a.width) * a.height * 3)};
+                   std::vector<std::uint8_t>(static_cast<std::size_t>(a.width) * a.height * 3)};
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
       std::uint8_t* p = &out.pixels[(static_cast<std::size_t>(y) * a.width + x) * 3];
@@ -99,9 +100,9 @@ image::Image diff_image(const image::Image& a0, const image::Image& b0, int tole
         << expected.width << "x" << expected.height;
   } else {
     image::write_png(diff_path, diff_image(actual, expected, tol.channel));
-    msg << name << ": " << d.differing << " pixels (" << 100.0 * d.fraction << " %) differ by more than "
-        << tol.channel << " (max " << d.max_delta << "); allowed " << 100.0 * tol.max_fraction
-        << " %; see " << diff_path;
+    msg << name << ": " << d.differing << " pixels (" << 100.0 * d.fraction
+        << " %) differ by more than " << tol.channel << " (max " << d.max_delta << "); allowed "
+        << 100.0 * tol.max_fraction << " %; see " << diff_path;
   }
   msg << "; actual image: " << actual_path;
   return ::testing::AssertionFailure() << msg.str();

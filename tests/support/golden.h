@@ -12,9 +12,9 @@ namespace sar::test {
 /// How two images differ.
 struct ImageDiff {
   bool same_size = false;
-  long differing = 0;       ///< pixels where some channel differs by more than the tolerance
-  double fraction = 1.0;    ///< differing / pixel count
-  int max_delta = 255;      ///< largest channel difference anywhere
+  long differing = 0;     ///< pixels where some channel differs by more than the tolerance
+  double fraction = 1.0;  ///< differing / pixel count
+  int max_delta = 255;    ///< largest channel difference anywhere
 };
 
 /// Compares RGB(A) images channel by channel (alpha ignored); a pixel differs when any channel

@@ -27,16 +27,20 @@ TEST(TabularPolicy, ItsStateIsTheBumpersAndWhichThirdsAreNear) {
   const Config config;  // proximity 2.5 m
   TabularPolicy p(table, config, true);
   EXPECT_EQ(p.state_of(thirds(4, 4, 4)), 0);
-  EXPECT_EQ(p.state_of(thirds(1, 4, 4)), learning::TabularQ::state_index(false, false, false, false, false, true));
-  EXPECT_EQ(p.state_of(thirds(4, 1, 4)), learning::TabularQ::state_index(false, false, false, false, true, false));
+  EXPECT_EQ(p.state_of(thirds(1, 4, 4)),
+            learning::TabularQ::state_index(false, false, false, false, false, true));
+  EXPECT_EQ(p.state_of(thirds(4, 1, 4)),
+            learning::TabularQ::state_index(false, false, false, false, true, false));
   sensors::Observation bumped = thirds(4, 4, 1);
   bumped.bumps.front = true;
-  EXPECT_EQ(p.state_of(bumped), learning::TabularQ::state_index(false, true, false, true, false, false));
+  EXPECT_EQ(p.state_of(bumped),
+            learning::TabularQ::state_index(false, true, false, true, false, false));
 }
 
 TEST(TabularPolicy, ChoosesAmongTheThreeTableActionsAndShowsTheRow) {
   learning::TabularQ table;
-  table.set_table(std::vector<double>(learning::TabularQ::kStates * learning::TabularQ::kActions, 0.0));
+  table.set_table(
+      std::vector<double>(learning::TabularQ::kStates * learning::TabularQ::kActions, 0.0));
   TabularPolicy p(table, Config{}, true);
   const Eigen::VectorXd s = Eigen::VectorXd::Zero(44);
   const sensors::Observation obs = thirds(4, 4, 4);

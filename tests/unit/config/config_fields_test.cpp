@@ -17,8 +17,7 @@
 namespace sar {
 namespace {
 
-const std::string kEveryField =
-    std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
+const std::string kEveryField = std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
 
 std::string path_of(std::string_view section, std::string_view key) {
   return std::string(section) + "." + std::string(key);
@@ -35,8 +34,7 @@ void for_each_field(F&& f) {
 /// True when the field holds the same value in a and b.
 template <class Table, class Field>
 bool same_value(const Table& table, const Field& field, const Config& a, const Config& b) {
-  return std::visit([&](auto m) { return a.*table.member.*m == b.*table.member.*m; },
-                    field.member);
+  return std::visit([&](auto m) { return a.*table.member.*m == b.*table.member.*m; }, field.member);
 }
 
 TEST(ConfigFields, EachSectionTableListsEveryMemberOfItsStructOnce) {

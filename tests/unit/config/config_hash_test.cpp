@@ -11,14 +11,11 @@ namespace sar {
 namespace {
 
 const std::string kConfigDir = std::string(SAR_SOURCE_DIR) + "/assets/config";
-const std::string kEveryField =
-    std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
+const std::string kEveryField = std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
 
 // The values below were computed by canonical_text as it was before the field table
 // (engine/config/config_fields.h) replaced its hand-written list: existing checkpoints hold them.
-TEST(ConfigHash, OfTheDefaultsIsPinned) {
-  EXPECT_EQ(config_hash(Config{}), 0x9E6B5CEE89E3081DULL);
-}
+TEST(ConfigHash, OfTheDefaultsIsPinned) { EXPECT_EQ(config_hash(Config{}), 0x9E6B5CEE89E3081DULL); }
 
 TEST(ConfigHash, OfPaperYamlIsPinned) {
   EXPECT_EQ(config_hash(load_config(kConfigDir + "/paper.yaml")), 0x9E6B5CEE89E3081DULL);

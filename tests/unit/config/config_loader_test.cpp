@@ -104,20 +104,26 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
   // The same field list expect_same() compares: paper.yaml leaves none to the defaults.
   const std::map<std::string, std::set<std::string>> fields = {
       {"robot", {"radius", "base_height", "mass", "forward_speed", "turn_rate"}},
-      {"kinect", {"width", "height", "horizontal_fov_deg", "mount_x", "mount_y", "mount_z", "depth_min", "depth_max", "noise"}},
+      {"kinect",
+       {"width", "height", "horizontal_fov_deg", "mount_x", "mount_y", "mount_z", "depth_min",
+        "depth_max", "noise"}},
       {"scan", {"scan_height", "range_min", "range_max", "sectors"}},
       {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
-      {"learning", {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min", "forward_weight",
-                    "replay", "replay_capacity", "tabular_proximity"}},
+      {"learning",
+       {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min",
+        "forward_weight", "replay", "replay_capacity", "tabular_proximity"}},
       {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
       {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
-      {"sim", {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
-               "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
-               "contact_friction", "traction"}},
-      {"rewards", {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"}},
-      {"frontier", {"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance", "clearance_cost",
-                    "lookahead", "heading_tolerance", "target_radius", "no_progress_steps", "bump_limit",
-                    "blacklist_radius"}},
+      {"sim",
+       {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
+        "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
+        "contact_friction", "traction"}},
+      {"rewards",
+       {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"}},
+      {"frontier",
+       {"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance",
+        "clearance_cost", "lookahead", "heading_tolerance", "target_radius", "no_progress_steps",
+        "bump_limit", "blacklist_radius"}},
   };
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
@@ -127,8 +133,8 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
 }
 
 TEST(ConfigLoader, StartsFromTheDefaultsAndOverridesWhatTheFileGives) {
-  const Config c = parse_config("learning:\n  gamma: 0.5\n  hidden: [64, 32]\nkinect: {noise: true, width: 320}\n",
-                                "c.yaml");
+  const Config c = parse_config(
+      "learning:\n  gamma: 0.5\n  hidden: [64, 32]\nkinect: {noise: true, width: 320}\n", "c.yaml");
   EXPECT_EQ(c.source, "c.yaml");
   EXPECT_DOUBLE_EQ(c.learning.gamma, 0.5);
   EXPECT_EQ(c.learning.hidden, (std::vector<int>{64, 32}));
@@ -146,7 +152,8 @@ TEST(ConfigLoader, RejectsAFileOfOnlyComments) {
 }
 
 TEST(ConfigLoader, RejectsAMissingFileNamingThePath) {
-  const auto path = (std::filesystem::path(testing::TempDir()) / "sar_config_nowhere.yaml").string();
+  const auto path =
+      (std::filesystem::path(testing::TempDir()) / "sar_config_nowhere.yaml").string();
   try {
     load_config(path);
     FAIL() << "no error";
@@ -176,25 +183,30 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
-            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, learning, episode, mapping, sim, rewards, frontier)");
+            "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, "
+            "learning, episode, mapping, sim, rewards, frontier)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {
   EXPECT_EQ(error_of("kinect:\n  width: 640\n  fov: 57\n"),
-            "c.yaml:3: kinect: unknown key 'fov' (expected one of: width, height, horizontal_fov_deg, mount_x, "
+            "c.yaml:3: kinect: unknown key 'fov' (expected one of: width, height, "
+            "horizontal_fov_deg, mount_x, "
             "mount_y, mount_z, depth_min, depth_max, noise)");
 }
 
 TEST(ConfigLoader, RejectsADuplicateKey) {
-  EXPECT_EQ(error_of("scan:\n  sectors: 11\n  sectors: 12\n"), "c.yaml:3: scan: duplicate key 'sectors' (first at line 2)");
+  EXPECT_EQ(error_of("scan:\n  sectors: 11\n  sectors: 12\n"),
+            "c.yaml:3: scan: duplicate key 'sectors' (first at line 2)");
 }
 
 TEST(ConfigLoader, RejectsAGammaOfOneOrMore) {
-  EXPECT_EQ(error_of("learning:\n  gamma: 1.5\n"), "c.yaml:2: learning.gamma must be in [0, 1), got 1.5");
+  EXPECT_EQ(error_of("learning:\n  gamma: 1.5\n"),
+            "c.yaml:2: learning.gamma must be in [0, 1), got 1.5");
 }
 
 TEST(ConfigLoader, RejectsANegativeOrFractionalReplayCount) {
-  EXPECT_EQ(error_of("learning:\n  replay: -1\n"), "c.yaml:2: learning.replay must be in [0, 1000], got -1");
+  EXPECT_EQ(error_of("learning:\n  replay: -1\n"),
+            "c.yaml:2: learning.replay must be in [0, 1000], got -1");
   EXPECT_NE(error_of("learning:\n  replay: 2.5\n").find("learning.replay"), std::string::npos);
   EXPECT_EQ(error_of("learning:\n  replay_capacity: 0\n"),
             "c.yaml:2: learning.replay_capacity must be in [1, 100000], got 0");
@@ -203,7 +215,8 @@ TEST(ConfigLoader, RejectsANegativeOrFractionalReplayCount) {
 TEST(ConfigLoader, RejectsTauMinAboveTauMax) {
   EXPECT_EQ(error_of("learning:\n  tau_max: 0.1\n  tau_min: 0.2\n"),
             "c.yaml:3: learning.tau_min (0.2) must be <= learning.tau_max (0.1)");
-  EXPECT_EQ(error_of("learning:\n  tau_max: 0.005\n"), "c.yaml:2: learning.tau_min (0.01) must be <= learning.tau_max (0.005)");
+  EXPECT_EQ(error_of("learning:\n  tau_max: 0.005\n"),
+            "c.yaml:2: learning.tau_min (0.01) must be <= learning.tau_max (0.005)");
   EXPECT_EQ(error_of("learning:\n  tau_min: 0\n"), "c.yaml:2: learning.tau_min must be > 0, got 0");
 }
 
@@ -218,12 +231,15 @@ TEST(ConfigLoader, RejectsAFieldOfViewOutsideZeroTo180) {
 }
 
 TEST(ConfigLoader, RejectsADepthRangeThatIsEmpty) {
-  EXPECT_EQ(error_of("kinect:\n  depth_min: 6\n"), "c.yaml:2: kinect.depth_min (6) must be < kinect.depth_max (5)");
+  EXPECT_EQ(error_of("kinect:\n  depth_min: 6\n"),
+            "c.yaml:2: kinect.depth_min (6) must be < kinect.depth_max (5)");
 }
 
 TEST(ConfigLoader, RejectsImageSizesOutside16To8192) {
-  EXPECT_EQ(error_of("kinect:\n  width: 8\n"), "c.yaml:2: kinect.width must be in [16, 8192], got 8");
-  EXPECT_EQ(error_of("kinect:\n  height: 640.5\n"), "c.yaml:2: kinect.height: expected an integer, got '640.5'");
+  EXPECT_EQ(error_of("kinect:\n  width: 8\n"),
+            "c.yaml:2: kinect.width must be in [16, 8192], got 8");
+  EXPECT_EQ(error_of("kinect:\n  height: 640.5\n"),
+            "c.yaml:2: kinect.height: expected an integer, got '640.5'");
 }
 
 TEST(ConfigLoader, RejectsAScanTallerThanTheImage) {
@@ -233,16 +249,21 @@ TEST(ConfigLoader, RejectsAScanTallerThanTheImage) {
 }
 
 TEST(ConfigLoader, RejectsBadHiddenLayers) {
-  EXPECT_EQ(error_of("learning:\n  hidden: []\n"), "c.yaml:2: learning.hidden: must list at least one hidden layer size");
-  EXPECT_EQ(error_of("learning:\n  hidden: [26, 0]\n"), "c.yaml:2: learning.hidden[1] must be in [1, 4096], got 0");
-  EXPECT_EQ(error_of("learning:\n  hidden: 26\n"), "c.yaml:2: learning.hidden: expected a sequence, got '26'");
+  EXPECT_EQ(error_of("learning:\n  hidden: []\n"),
+            "c.yaml:2: learning.hidden: must list at least one hidden layer size");
+  EXPECT_EQ(error_of("learning:\n  hidden: [26, 0]\n"),
+            "c.yaml:2: learning.hidden[1] must be in [1, 4096], got 0");
+  EXPECT_EQ(error_of("learning:\n  hidden: 26\n"),
+            "c.yaml:2: learning.hidden: expected a sequence, got '26'");
 }
 
 TEST(ConfigLoader, RejectsOtherOutOfRangeValues) {
-  EXPECT_EQ(error_of("learning: {alpha_rl: 0}\n"), "c.yaml:1: learning.alpha_rl must be in (0, 1], got 0");
+  EXPECT_EQ(error_of("learning: {alpha_rl: 0}\n"),
+            "c.yaml:1: learning.alpha_rl must be in (0, 1], got 0");
   EXPECT_EQ(error_of("episode: {coverage_complete: 1.01}\n"),
             "c.yaml:1: episode.coverage_complete must be in (0, 1], got 1.01");
-  EXPECT_EQ(error_of("detector: {decimate: 0.5}\n"), "c.yaml:1: detector.decimate must be >= 1, got 0.5");
+  EXPECT_EQ(error_of("detector: {decimate: 0.5}\n"),
+            "c.yaml:1: detector.decimate must be >= 1, got 0.5");
   EXPECT_EQ(error_of("scan: {sectors: 0}\n"), "c.yaml:1: scan.sectors must be >= 1, got 0");
   EXPECT_EQ(error_of("robot: {radius: -0.1}\n"), "c.yaml:1: robot.radius must be > 0, got -0.1");
   EXPECT_EQ(error_of("mapping: {grid_cells: 4}\n"),
@@ -253,39 +274,51 @@ TEST(ConfigLoader, RejectsPhysicsValuesThatHangOrBreakSimbody) {
   // Each measured on this Simbody: a sensor or control period of 1e-9 s never ends an action; a
   // dissipation of 1e18 makes RK3 throw StepFailed; a stiffness of 20 lets the base drive into
   // the wall before the bumper trips; a friction of 1e5 makes one turn at a wall take 15 s.
-  EXPECT_EQ(error_of("sim: {sensor_period: 1.0e-9}\n"), "c.yaml:1: sim.sensor_period must be in [0.001, 60], got 1e-09");
+  EXPECT_EQ(error_of("sim: {sensor_period: 1.0e-9}\n"),
+            "c.yaml:1: sim.sensor_period must be in [0.001, 60], got 1e-09");
   EXPECT_EQ(error_of("sim: {control_period: 1.0e-9, max_step: 1.0e-9}\n"),
             "c.yaml:1: sim.max_step must be in [1e-04, 0.05], got 1e-09");
-  EXPECT_EQ(error_of("sim: {accuracy: 1.0e-14}\n"), "c.yaml:1: sim.accuracy must be in [1e-08, 0.1], got 1e-14");
+  EXPECT_EQ(error_of("sim: {accuracy: 1.0e-14}\n"),
+            "c.yaml:1: sim.accuracy must be in [1e-08, 0.1], got 1e-14");
   EXPECT_EQ(error_of("sim: {contact_dissipation: 1.0e18}\n"),
             "c.yaml:1: sim.contact_dissipation must be in [0, 100], got 1e+18");
-  EXPECT_EQ(error_of("sim: {contact_stiffness: 20}\n"), "c.yaml:1: sim.contact_stiffness must be in [1000, 10000000000], got 20");
-  EXPECT_EQ(error_of("sim: {contact_friction: 1.0e5}\n"), "c.yaml:1: sim.contact_friction must be in [0, 10], got 100000");
-  EXPECT_EQ(error_of("sim: {timeout_factor: 1.0e300}\n"), "c.yaml:1: sim.timeout_factor must be in [1, 100], got 1e+300");
+  EXPECT_EQ(error_of("sim: {contact_stiffness: 20}\n"),
+            "c.yaml:1: sim.contact_stiffness must be in [1000, 10000000000], got 20");
+  EXPECT_EQ(error_of("sim: {contact_friction: 1.0e5}\n"),
+            "c.yaml:1: sim.contact_friction must be in [0, 10], got 100000");
+  EXPECT_EQ(error_of("sim: {timeout_factor: 1.0e300}\n"),
+            "c.yaml:1: sim.timeout_factor must be in [1, 100], got 1e+300");
 }
 
 TEST(ConfigLoader, RejectsBadFrontierValues) {
-  EXPECT_EQ(error_of("frontier:\n  min_cluster_size: 0\n"), "c.yaml:2: frontier.min_cluster_size must be >= 1, got 0");
+  EXPECT_EQ(error_of("frontier:\n  min_cluster_size: 0\n"),
+            "c.yaml:2: frontier.min_cluster_size must be >= 1, got 0");
   EXPECT_EQ(error_of("frontier: {inflation_margin: -0.01}\n"),
             "c.yaml:1: frontier.inflation_margin must be >= 0, got -0.01");
-  EXPECT_EQ(error_of("frontier: {heading_tolerance: 2}\n"), "c.yaml:1: frontier.heading_tolerance must be in (0, 1.5], got 2");
+  EXPECT_EQ(error_of("frontier: {heading_tolerance: 2}\n"),
+            "c.yaml:1: frontier.heading_tolerance must be in (0, 1.5], got 2");
   EXPECT_EQ(error_of("frontier: {no_progress_steps: 2.5}\n"),
             "c.yaml:1: frontier.no_progress_steps: expected an integer, got '2.5'");
   EXPECT_EQ(error_of("frontier:\n  lookahead: 1\n  rule: nearest\n"),
-            "c.yaml:3: frontier: unknown key 'rule' (expected one of: min_cluster_size, size_weight, inflation_margin, "
-            "clearance_distance, clearance_cost, lookahead, heading_tolerance, target_radius, no_progress_steps, "
+            "c.yaml:3: frontier: unknown key 'rule' (expected one of: min_cluster_size, "
+            "size_weight, inflation_margin, "
+            "clearance_distance, clearance_cost, lookahead, heading_tolerance, target_radius, "
+            "no_progress_steps, "
             "bump_limit, blacklist_radius)");
 }
 
 TEST(ConfigLoader, RejectsWrongTypes) {
-  EXPECT_EQ(error_of("kinect: {noise: 1}\n"), "c.yaml:1: kinect.noise: expected true or false, got '1'");
+  EXPECT_EQ(error_of("kinect: {noise: 1}\n"),
+            "c.yaml:1: kinect.noise: expected true or false, got '1'");
   EXPECT_EQ(error_of("robot: [1, 2]\n"), "c.yaml:1: robot: expected a mapping, got a sequence");
   EXPECT_EQ(error_of("robot:\n"), "c.yaml:1: robot: expected a mapping, got null");
-  EXPECT_EQ(error_of("robot: {mass: .nan}\n"), "c.yaml:1: robot.mass must be a finite number, got '.nan'");
+  EXPECT_EQ(error_of("robot: {mass: .nan}\n"),
+            "c.yaml:1: robot.mass must be a finite number, got '.nan'");
 }
 
 TEST(ConfigLoader, RejectsYamlSyntaxErrors) {
-  EXPECT_EQ(error_of("robot:\n  radius: [0.1\n"), "c.yaml:3: YAML error: end of sequence flow not found");
+  EXPECT_EQ(error_of("robot:\n  radius: [0.1\n"),
+            "c.yaml:3: YAML error: end of sequence flow not found");
 }
 
 TEST(ConfigLoader, InputsKeptFromFuzzingLoadOrFailWithALocatedError) {

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 /// A fresh, empty directory for one test.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("sar_atomic_file_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("sar_atomic_file_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -74,14 +74,19 @@ TEST(YamlReader, ReadLeavesTheDefaultWhenTheKeyIsAbsent) {
 }
 
 TEST(YamlReader, RejectsUnknownKeysListingTheExpectedOnes) {
-  EXPECT_EQ(error_of([] { doc("a: 1\nfoo: 2\n").expect_keys({"a", "b", "c"}); }),
+  EXPECT_EQ(error_of([] {
+              doc("a: 1\nfoo: 2\n").expect_keys({"a", "b", "c"});
+            }),
             "t.yaml:2: unknown key 'foo' (expected one of: a, b, c)");
 }
 
 TEST(YamlReader, RejectsDuplicateKeys) {
-  EXPECT_EQ(error_of([] { doc("a: 1\nb: 2\na: 3\n").expect_keys({"a", "b"}); }),
+  EXPECT_EQ(error_of([] {
+              doc("a: 1\nb: 2\na: 3\n").expect_keys({"a", "b"});
+            }),
             "t.yaml:3: duplicate key 'a' (first at line 1)");
-  EXPECT_EQ(error_of([] { doc("a: 1\na: 3\n").find("a"); }), "t.yaml:2: duplicate key 'a' (first at line 1)");
+  EXPECT_EQ(error_of([] { doc("a: 1\na: 3\n").find("a"); }),
+            "t.yaml:2: duplicate key 'a' (first at line 1)");
 }
 
 TEST(YamlReader, RejectsNonScalarKeys) {
@@ -96,43 +101,63 @@ TEST(YamlReader, ReportsAMissingKeyAtItsMapping) {
 
 TEST(YamlReader, RejectsWrongTypes) {
   const YamlValue d = doc("seq: [1]\nmap: {a: 1}\nword: abc\nq: \"1.5\"\nf: 1.5\nyes: yes\nnul:\n");
-  EXPECT_EQ(error_of([&] { d.at("seq").as_number(); }), "t.yaml:1: seq: expected a number, got a sequence");
-  EXPECT_EQ(error_of([&] { d.at("map").items(); }), "t.yaml:2: map: expected a sequence, got a mapping");
-  EXPECT_EQ(error_of([&] { d.at("word").as_number(); }), "t.yaml:3: word: expected a number, got 'abc'");
-  EXPECT_EQ(error_of([&] { d.at("q").as_number(); }), "t.yaml:4: q: expected a number, got the string \"1.5\"");
+  EXPECT_EQ(error_of([&] { d.at("seq").as_number(); }),
+            "t.yaml:1: seq: expected a number, got a sequence");
+  EXPECT_EQ(error_of([&] { d.at("map").items(); }),
+            "t.yaml:2: map: expected a sequence, got a mapping");
+  EXPECT_EQ(error_of([&] { d.at("word").as_number(); }),
+            "t.yaml:3: word: expected a number, got 'abc'");
+  EXPECT_EQ(error_of([&] { d.at("q").as_number(); }),
+            "t.yaml:4: q: expected a number, got the string \"1.5\"");
   EXPECT_EQ(error_of([&] { d.at("f").as_int(); }), "t.yaml:5: f: expected an integer, got '1.5'");
-  EXPECT_EQ(error_of([&] { d.at("yes").as_bool(); }), "t.yaml:6: yes: expected true or false, got 'yes'");
-  EXPECT_EQ(error_of([&] { d.at("nul").as_string(); }), "t.yaml:7: nul: expected a string, got null");
-  EXPECT_EQ(error_of([&] { d.at("word").at("x"); }), "t.yaml:3: word: expected a mapping, got 'abc'");
+  EXPECT_EQ(error_of([&] { d.at("yes").as_bool(); }),
+            "t.yaml:6: yes: expected true or false, got 'yes'");
+  EXPECT_EQ(error_of([&] { d.at("nul").as_string(); }),
+            "t.yaml:7: nul: expected a string, got null");
+  EXPECT_EQ(error_of([&] { d.at("word").at("x"); }),
+            "t.yaml:3: word: expected a mapping, got 'abc'");
 }
 
 TEST(YamlReader, RejectsNaNInfinityAndOverflow) {
   const YamlValue d = doc("a: .nan\nb: .inf\nc: -.Inf\nd: 1e999\ne: 99999999999\n");
-  EXPECT_EQ(error_of([&] { d.at("a").as_number(); }), "t.yaml:1: a must be a finite number, got '.nan'");
-  EXPECT_EQ(error_of([&] { d.at("b").as_number(); }), "t.yaml:2: b must be a finite number, got '.inf'");
-  EXPECT_EQ(error_of([&] { d.at("c").as_number(); }), "t.yaml:3: c must be a finite number, got '-.Inf'");
-  EXPECT_EQ(error_of([&] { d.at("d").as_number(); }), "t.yaml:4: d: expected a number, got '1e999'");
-  EXPECT_EQ(error_of([&] { d.at("e").as_int(); }), "t.yaml:5: e: expected an integer, got '99999999999'");
+  EXPECT_EQ(error_of([&] { d.at("a").as_number(); }),
+            "t.yaml:1: a must be a finite number, got '.nan'");
+  EXPECT_EQ(error_of([&] { d.at("b").as_number(); }),
+            "t.yaml:2: b must be a finite number, got '.inf'");
+  EXPECT_EQ(error_of([&] { d.at("c").as_number(); }),
+            "t.yaml:3: c must be a finite number, got '-.Inf'");
+  EXPECT_EQ(error_of([&] { d.at("d").as_number(); }),
+            "t.yaml:4: d: expected a number, got '1e999'");
+  EXPECT_EQ(error_of([&] { d.at("e").as_int(); }),
+            "t.yaml:5: e: expected an integer, got '99999999999'");
 }
 
 TEST(YamlReader, ChecksRanges) {
   const YamlValue d = doc("g: 1.5\nn: 0\nl: [0.5, -1]\n");
-  EXPECT_EQ(error_of([&] { d.at("g").as_number(Range{0.0, 1.0, false, true}); }), "t.yaml:1: g must be in [0, 1), got 1.5");
-  EXPECT_EQ(error_of([&] { d.at("n").as_int(Range::at_least(1)); }), "t.yaml:2: n must be >= 1, got 0");
-  EXPECT_EQ(error_of([&] { d.at("l").as_numbers(2, Range::closed(0, 1)); }), "t.yaml:3: l[1] must be in [0, 1], got -1");
-  EXPECT_EQ(error_of([&] { d.at("l").as_numbers(3); }), "t.yaml:3: l: expected a list of 3 numbers, got 2 items");
+  EXPECT_EQ(error_of([&] {
+              d.at("g").as_number(Range{0.0, 1.0, false, true});
+            }),
+            "t.yaml:1: g must be in [0, 1), got 1.5");
+  EXPECT_EQ(error_of([&] { d.at("n").as_int(Range::at_least(1)); }),
+            "t.yaml:2: n must be >= 1, got 0");
+  EXPECT_EQ(error_of([&] { d.at("l").as_numbers(2, Range::closed(0, 1)); }),
+            "t.yaml:3: l[1] must be in [0, 1], got -1");
+  EXPECT_EQ(error_of([&] { d.at("l").as_numbers(3); }),
+            "t.yaml:3: l: expected a list of 3 numbers, got 2 items");
 }
 
 TEST(YamlReader, NamedValuesPrefixTheirChildren) {
   const YamlValue item = doc("tags:\n  - {id: 7, size: -1}\n").at("tags").items()[0].named("tag 7");
-  EXPECT_EQ(error_of([&] { item.at("size").as_number(Range::positive()); }), "t.yaml:2: tag 7: size must be > 0, got -1");
+  EXPECT_EQ(error_of([&] { item.at("size").as_number(Range::positive()); }),
+            "t.yaml:2: tag 7: size must be > 0, got -1");
   EXPECT_EQ(error_of([&] { item.fail("off its surface"); }), "t.yaml:2: tag 7: off its surface");
 }
 
 TEST(YamlReader, RejectsEmptyAndCommentOnlyText) {
   EXPECT_EQ(error_of([] { doc(""); }), "t.yaml: empty file");
   EXPECT_EQ(error_of([] { doc("  \n\n"); }), "t.yaml: empty file");
-  EXPECT_EQ(error_of([] { doc("# just\n# comments\n"); }), "t.yaml: empty file (nothing but comments)");
+  EXPECT_EQ(error_of([] { doc("# just\n# comments\n"); }),
+            "t.yaml: empty file (nothing but comments)");
 }
 
 TEST(YamlReader, PassesAnExplicitlyEmptyDocumentOnAsNull) {
@@ -142,13 +167,16 @@ TEST(YamlReader, PassesAnExplicitlyEmptyDocumentOnAsNull) {
 }
 
 TEST(YamlReader, RejectsBinaryAndInvalidUtf8) {
-  EXPECT_EQ(error_of([] { doc(std::string("a: 1\nb: \0", 10)); }), "t.yaml:2: not a text file (binary byte at offset 8)");
-  EXPECT_EQ(error_of([] { doc("a: \xff\xfe"); }), "t.yaml:1: not a text file (binary byte at offset 3)");
+  EXPECT_EQ(error_of([] { doc(std::string("a: 1\nb: \0", 10)); }),
+            "t.yaml:2: not a text file (binary byte at offset 8)");
+  EXPECT_EQ(error_of([] { doc("a: \xff\xfe"); }),
+            "t.yaml:1: not a text file (binary byte at offset 3)");
   EXPECT_NO_THROW(doc("name: caf\xc3\xa9\n"));
 }
 
 TEST(YamlReader, RejectsSyntaxErrorsWithTheirLine) {
-  EXPECT_EQ(error_of([] { doc("a: 1\nb: [1, 2\nc: 3\n"); }), "t.yaml:3: YAML error: end of sequence flow not found");
+  EXPECT_EQ(error_of([] { doc("a: 1\nb: [1, 2\nc: 3\n"); }),
+            "t.yaml:3: YAML error: end of sequence flow not found");
   EXPECT_EQ(error_of([] { doc("a: b: c\n"); }), "t.yaml:1: YAML error: illegal map value");
 }
 
@@ -160,7 +188,8 @@ TEST(YamlReader, RejectsASecondDocument) {
 TEST(YamlReader, RejectsAStrayCommaInsteadOfLoopingForever) {
   // yaml-cpp 0.7's LoadAll() loops forever on these, allocating as it goes (found by config_fuzz).
   EXPECT_EQ(error_of([] { doc(","); }), "t.yaml:1: YAML error: unexpected ','");
-  EXPECT_EQ(error_of([] { doc("# a comment\n,\nboot: 1\n"); }), "t.yaml:2: YAML error: unexpected ','");
+  EXPECT_EQ(error_of([] { doc("# a comment\n,\nboot: 1\n"); }),
+            "t.yaml:2: YAML error: unexpected ','");
   EXPECT_EQ(error_of([] { doc("[a], b\n"); }), "t.yaml:1: YAML error: unexpected ','");
 }
 
@@ -181,7 +210,8 @@ TEST(YamlReader, ReadsTextFilesAndNamesMissingOnes) {
   std::ofstream(path) << "a: 1\n";
   EXPECT_EQ(read_text_file(path), "a: 1\n");
   EXPECT_EQ(error_of([&] { read_text_file(path + ".missing"); }), path + ".missing: no such file");
-  EXPECT_EQ(error_of([&] { read_text_file(dir.string()); }), dir.string() + ": is a directory, not a file");
+  EXPECT_EQ(error_of([&] { read_text_file(dir.string()); }),
+            dir.string() + ": is a directory, not a file");
 }
 
 TEST(YamlReader, RefusesAnEndlessFileAfterReadingOneByteMoreThanTheCap) {

@@ -14,8 +14,8 @@ namespace {
 
 learning::Checkpoint checkpoint_of(test::Episode& e, long step) {
   const learning::TauSchedule schedule(0.8, 0.01, 100);
-  return make_checkpoint(e.config, e.agent.state(&e.runner.rng()), schedule, step, e.runner.episode(),
-                         e.runner);
+  return make_checkpoint(e.config, e.agent.state(&e.runner.rng()), schedule, step,
+                         e.runner.episode(), e.runner);
 }
 
 TEST(AgentCheckpoint, TheNetworkAndTheGeneratorComeBackAsTheyWere) {
@@ -30,7 +30,8 @@ TEST(AgentCheckpoint, TheNetworkAndTheGeneratorComeBackAsTheyWere) {
   test::Episode b("rl", 99);
   AgentState st = b.agent.state(&b.runner.rng());
   restore_checkpoint(c, "a.ckpt", b.config, st, true);
-  EXPECT_EQ(b.agent.learners.network->network().parameters(), a.agent.learners.network->network().parameters());
+  EXPECT_EQ(b.agent.learners.network->network().parameters(),
+            a.agent.learners.network->network().parameters());
   EXPECT_EQ(b.runner.rng()(), a.runner.rng()());
 }
 
@@ -40,7 +41,8 @@ TEST(AgentCheckpoint, ACheckpointOfAnotherLearnerOrConfigIsRefusedNamingTheFile)
   const learning::Checkpoint c = checkpoint_of(rl, 0);
   test::Episode table("tabular", 1);
   AgentState st = table.agent.state(nullptr);
-  EXPECT_EQ(sar::test::error_message_of([&] { restore_checkpoint(c, "r.ckpt", table.config, st, false); }, "tabular"),
+  EXPECT_EQ(sar::test::error_message_of(
+                [&] { restore_checkpoint(c, "r.ckpt", table.config, st, false); }, "tabular"),
             "r.ckpt: a checkpoint of a 'rl' learner, not 'tabular'");
 
   Config other;

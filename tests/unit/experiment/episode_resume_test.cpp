@@ -24,8 +24,10 @@ namespace sar::experiment {
 namespace {
 
 const world::World& world_named(const std::string& name) {
-  static const world::World paper = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  static const world::World two = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/two_rooms.yaml");
+  static const world::World paper =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  static const world::World two =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/two_rooms.yaml");
   return name == "two_rooms" ? two : paper;
 }
 
@@ -39,10 +41,11 @@ Config noisy_config() {
 /// Every field of a step record, as hex floats: equal strings mean bit-identical steps.
 std::string describe(const StepRecord& r) {
   char s[512];
-  std::snprintf(s, sizeof s, "%ld %d %d %a %a %a %a %a %a %a %d %a %a %a %d%d%d %d %d", r.step, r.episode,
-                static_cast<int>(r.choice.action), r.tau, r.reward.collision, r.reward.exploration, r.reward.victim,
-                r.choice.q, r.choice.victim_output, r.coverage, r.victims, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left,
-                r.bumps.front, r.bumps.right, r.frames, r.exploration_complete ? 1 : 0);
+  std::snprintf(s, sizeof s, "%ld %d %d %a %a %a %a %a %a %a %d %a %a %a %d%d%d %d %d", r.step,
+                r.episode, static_cast<int>(r.choice.action), r.tau, r.reward.collision,
+                r.reward.exploration, r.reward.victim, r.choice.q, r.choice.victim_output,
+                r.coverage, r.victims, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left, r.bumps.front,
+                r.bumps.right, r.frames, r.exploration_complete ? 1 : 0);
   return s;
 }
 
@@ -56,13 +59,18 @@ class TrainingRun {
         table_(config_.learning),
         sensors_(world_, sensors::CameraModel::from_config(config_.kinect), config_, seed),
         policy_name_(policy) {
-    if (policy == "tabular") policy_ = std::make_unique<agents::TabularPolicy>(table_, config_, true);
-    else policy_ = std::make_unique<agents::RlPolicy>(network_, world_, config_.learning, std::nullopt, true);
+    if (policy == "tabular")
+      policy_ = std::make_unique<agents::TabularPolicy>(table_, config_, true);
+    else
+      policy_ = std::make_unique<agents::RlPolicy>(network_, world_, config_.learning, std::nullopt,
+                                                   true);
     runner_ = std::make_unique<EpisodeRunner>(world_, config_, sensors_, *policy_, seed);
   }
 
-  /// Steps first..last of a `total`-step schedule, resetting the episode when exploration is complete.
-  std::vector<std::string> steps(long first, long last, long total, std::vector<long>* completions = nullptr) {
+  /// Steps first..last of a `total`-step schedule, resetting the episode when exploration is
+  /// complete.
+  std::vector<std::string> steps(long first, long last, long total,
+                                 std::vector<long>* completions = nullptr) {
     const learning::TauSchedule tau(config_.learning.tau_max, config_.learning.tau_min, total);
     std::vector<std::string> out;
     for (long step = first; step <= last; ++step) {
@@ -76,7 +84,8 @@ class TrainingRun {
   /// The checkpoint's bytes after `step` steps, episode included, as `sar train` writes them.
   std::string checkpoint(long step, long total) {
     const learning::TauSchedule tau(config_.learning.tau_max, config_.learning.tau_min, total);
-    return learning::encode_checkpoint(make_checkpoint(config_, agent(), tau, step, runner_->episode(), *runner_));
+    return learning::encode_checkpoint(
+        make_checkpoint(config_, agent(), tau, step, runner_->episode(), *runner_));
   }
 
   /// Continues from checkpoint() bytes, as `sar train --resume` does.
@@ -143,7 +152,8 @@ TEST(EpisodeResume, AResumeRightAfterAnEpisodeEndedContinuesTheNewEpisode) {
   probe.runner().reset_episode();
   std::vector<long> completions;
   probe.steps(1, 400, 400, &completions);
-  ASSERT_FALSE(completions.empty()) << "no episode completed exploration in 400 steps: the test shows nothing";
+  ASSERT_FALSE(completions.empty())
+      << "no episode completed exploration in 400 steps: the test shows nothing";
   const long k = completions.front();
   expect_resume_matches("rl", 2, k, std::min(400L, k + 60));
 }
@@ -162,9 +172,13 @@ TEST(EpisodeResume, AnEpisodeOfAnotherWorldIsRefusedAndChangesNothing) {
     other.runner().restore(decode_episode(c.episode_state, "run.ckpt"), "run.ckpt");
     ADD_FAILURE() << "an episode of another world was accepted";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("run.ckpt: the saved episode does not fit this world and config: ", 0), 0U) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  "run.ckpt: the saved episode does not fit this world and config: ", 0),
+              0U)
+        << e.what();
   }
-  EXPECT_TRUE(encode_episode(other.runner().snapshot()) == encode_episode(before)) << "the refused restore changed the runner";
+  EXPECT_TRUE(encode_episode(other.runner().snapshot()) == encode_episode(before))
+      << "the refused restore changed the runner";
 }
 
 TEST(EpisodeResume, ASnapshotOfOneRunnerRestoresExactlyIntoAnother) {

@@ -45,7 +45,8 @@ TEST(EpisodeRunner, AssessingTheStateDrawsNothing) {
   b.runner.reset_episode();
   for (int i = 0; i < 5; ++i) a.runner.assess(0.3);  // b does not assess
   for (long step = 1; step <= 10; ++step)
-    EXPECT_EQ(a.runner.step(step, 0.3).choice.action, b.runner.step(step, 0.3).choice.action) << step;
+    EXPECT_EQ(a.runner.step(step, 0.3).choice.action, b.runner.step(step, 0.3).choice.action)
+        << step;
   EXPECT_EQ(a.runner.observation().pose.x, b.runner.observation().pose.x);
 }
 

@@ -38,8 +38,9 @@ EpisodeSnapshot sample() {
   o.scan.angle_increment = 0.001;
   o.scan.range_min = 0.45;
   o.scan.range_max = 5.0;
-  o.scan.ranges = {1.25F, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
-                   std::numeric_limits<float>::quiet_NaN(), std::nextafter(2.0F, 3.0F)};
+  o.scan.ranges = {1.25F, std::numeric_limits<float>::infinity(),
+                   -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                   std::nextafter(2.0F, 3.0F)};
   o.scan.bearings = {0.5, 0.25, 0.0, -0.25, -0.5};
   o.sectors = {1.0, 2.0, 3.0};
   o.tags.resize(2);
@@ -96,13 +97,15 @@ TEST(EpisodeSnapshot, TrailingBytesAreAnError) {
 TEST(EpisodeSnapshot, FieldsOutOfRangeAreErrors) {
   EpisodeSnapshot e = sample();
   e.observation.scan.bearings.pop_back();
-  EXPECT_EQ(decode_error(encode_episode(e)), "run.ckpt: corrupt episode: 5 scan ranges but 4 bearings");
+  EXPECT_EQ(decode_error(encode_episode(e)),
+            "run.ckpt: corrupt episode: 5 scan ranges but 4 bearings");
   e = sample();
   e.observation.tags[1].role = static_cast<world::TagRole>(5);
   EXPECT_EQ(decode_error(encode_episode(e)), "run.ckpt: corrupt episode: tag role 5 out of range");
   e = sample();
   e.observation.pose.x = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(decode_error(encode_episode(e)), "run.ckpt: corrupt episode: the observation's pose is not finite");
+  EXPECT_EQ(decode_error(encode_episode(e)),
+            "run.ckpt: corrupt episode: the observation's pose is not finite");
   e = sample();
   e.observation.frames = -1;
   EXPECT_EQ(decode_error(encode_episode(e)), "run.ckpt: corrupt episode: a negative frame count");
@@ -113,7 +116,8 @@ TEST(EpisodeSnapshot, ACountLongerThanTheDataIsRejectedBeforeAllocating) {
   const std::size_t noise_at = 4 + 8 + 9 + 8 * 14;  // episode, sensors "geometric", robot
   for (int i = 0; i < 8; ++i) bytes[noise_at + i] = static_cast<char>(0xFF);
   const std::string message = decode_error(bytes);
-  EXPECT_NE(message.find("'sensor noise' claims 18446744073709551615 entries"), std::string::npos) << message;
+  EXPECT_NE(message.find("'sensor noise' claims 18446744073709551615 entries"), std::string::npos)
+      << message;
 }
 
 }  // namespace

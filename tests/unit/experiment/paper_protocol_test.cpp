@@ -13,9 +13,11 @@ namespace sar::experiment {
 namespace {
 
 struct PaperProtocol : ::testing::Test {
-  world::World world = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  world::World world =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   Config config;
-  sensors::GeometricSensors sensors{world, sensors::CameraModel::from_config(config.kinect), config, 1};
+  sensors::GeometricSensors sensors{world, sensors::CameraModel::from_config(config.kinect), config,
+                                    1};
 };
 
 TEST_F(PaperProtocol, TheArmsAreThePapersThreeTrainingLengthsTheRandomWalkAndFrontier) {
@@ -28,19 +30,20 @@ TEST_F(PaperProtocol, TheArmsAreThePapersThreeTrainingLengthsTheRandomWalkAndFro
 
 TEST_F(PaperProtocol, FrontierRunStopsWhenTheRoomIsExploredAndKeepsConsistentCurves) {
   long last_done = 0, last_total = 0;
-  const RunResult r = run_arm(world, config, sensors, arm_named("frontier"), 3, 1000,
-                              [&](long done, long total) {
-                                EXPECT_GE(done, last_done);
-                                last_done = done;
-                                last_total = total;
-                              });
+  const RunResult r =
+      run_arm(world, config, sensors, arm_named("frontier"), 3, 1000, [&](long done, long total) {
+        EXPECT_GE(done, last_done);
+        last_done = done;
+        last_total = total;
+      });
   EXPECT_GT(r.steps_to_explore, 0);
   EXPECT_LT(r.steps, 1000) << "the frontier agent runs out of frontiers long before the limit";
   EXPECT_EQ(static_cast<long>(r.coverage_curve.size()), r.steps);
   EXPECT_EQ(r.trail.size(), static_cast<std::size_t>(r.steps) + 1);
   EXPECT_DOUBLE_EQ(r.coverage_curve.back(), r.coverage);
   EXPECT_GE(r.coverage, config.episode.coverage_complete);
-  for (std::size_t i = 1; i < r.coverage_curve.size(); ++i) EXPECT_GE(r.coverage_curve[i], r.coverage_curve[i - 1]);
+  for (std::size_t i = 1; i < r.coverage_curve.size(); ++i)
+    EXPECT_GE(r.coverage_curve[i], r.coverage_curve[i - 1]);
   EXPECT_FALSE(r.learning_during_eval);
   EXPECT_EQ(last_done, last_total);
   EXPECT_GT(r.costmap.known_cells(), 0);
@@ -48,7 +51,8 @@ TEST_F(PaperProtocol, FrontierRunStopsWhenTheRoomIsExploredAndKeepsConsistentCur
 
 TEST_F(PaperProtocol, RlRunTrainsFirstAndIsReproducible) {
   const RunResult a = run_arm(world, config, sensors, {"rl-short", "rl", 60}, 5, 40);
-  sensors::GeometricSensors again(world, sensors::CameraModel::from_config(config.kinect), config, 1);
+  sensors::GeometricSensors again(world, sensors::CameraModel::from_config(config.kinect), config,
+                                  1);
   const RunResult b = run_arm(world, config, again, {"rl-short", "rl", 60}, 5, 40);
   EXPECT_EQ(a.train_steps, 60);
   EXPECT_EQ(a.steps, 40);

@@ -16,9 +16,11 @@ namespace sar::experiment {
 namespace {
 
 TEST(PhysicsReset, ADivergingStepIsACountedWarningAndAnEpisodeResetAndTheRunGoesOn) {
-  const world::World w = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  const world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   Config config;
-  config.sim.contact_dissipation = 1e18;  // Simbody cannot integrate a wall contact (RobotDivergence)
+  config.sim.contact_dissipation =
+      1e18;  // Simbody cannot integrate a wall contact (RobotDivergence)
   learning::QLearner q(config.learning, 3);
   agents::RlPolicy walk(q, w, config.learning, 1.0, true, "random");
   sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 3);
@@ -42,11 +44,14 @@ TEST(PhysicsReset, ADivergingStepIsACountedWarningAndAnEpisodeResetAndTheRunGoes
   EXPECT_EQ(reset->pose.x, w.start.x);
   EXPECT_EQ(reset->pose.y, w.start.y);
   EXPECT_EQ(runner.victims(), 0);
-  EXPECT_EQ(reset->physics_warning.rfind("physics diverged at t = ", 0), 0U) << reset->physics_warning;
+  EXPECT_EQ(reset->physics_warning.rfind("physics diverged at t = ", 0), 0U)
+      << reset->physics_warning;
   const std::string message = physics_reset_message(*reset, runner.physics_resets());
   std::printf("[ warning ] %s\n", message.c_str());
-  EXPECT_EQ(message.rfind("step " + std::to_string(reset->step) + ": physics diverged", 0), 0U) << message;
-  EXPECT_NE(message.find("episode 2 starts over at the start pose (1 physics reset so far)"), std::string::npos)
+  EXPECT_EQ(message.rfind("step " + std::to_string(reset->step) + ": physics diverged", 0), 0U)
+      << message;
+  EXPECT_NE(message.find("episode 2 starts over at the start pose (1 physics reset so far)"),
+            std::string::npos)
       << message;
 
   // The run goes on from the start pose.

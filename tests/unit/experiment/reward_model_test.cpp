@@ -24,7 +24,8 @@ TEST(RewardModel, ForwardIsRewardedInTheOpenAndPenalisedLinearlyNearAWall) {
   sensors::Observation o = open_space();
   EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, c.forward);
   o.sectors[5] = 0.4;
-  EXPECT_NEAR(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, -0.5 * 0.6, 1e-12);
+  EXPECT_NEAR(RewardModel(c).evaluate(sim::Action::Forward, o, o, {}, 0).collision, -0.5 * 0.6,
+              1e-12);
   EXPECT_DOUBLE_EQ(RewardModel(c).evaluate(sim::Action::R15, o, o, {}, 0).collision, 0.0);
 }
 

@@ -10,7 +10,8 @@ namespace sar::experiment {
 namespace {
 
 TEST(StateEncoder, PutsEveryInputAtItsDesignIndex) {
-  const world::World w = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  const world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   const Config config;
   const StateEncoder enc(w, config);
   sensors::Observation o;
@@ -34,7 +35,7 @@ TEST(StateEncoder, PutsEveryInputAtItsDesignIndex) {
   ASSERT_EQ(s.size(), 44);
   EXPECT_EQ(s[0], 0.0);
   EXPECT_EQ(s[2], 1.0);
-  EXPECT_DOUBLE_EQ(s[3], 1.0);   // 5 m / range_max
+  EXPECT_DOUBLE_EQ(s[3], 1.0);  // 5 m / range_max
   EXPECT_DOUBLE_EQ(s[4], 0.5);
   EXPECT_DOUBLE_EQ(s[14], 0.25);
   EXPECT_DOUBLE_EQ(s[21], 0.25);

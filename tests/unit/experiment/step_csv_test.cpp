@@ -18,6 +18,7 @@ std::string temp(const std::string& name) {
 
 TEST(StepCsv, WritesTheHeaderAndOneFixedFormatRowPerStep) {
   const std::string path = temp("steps.csv");
+  std::filesystem::remove(path);  // left by an earlier run
   {
     StepCsv csv(path);
     StepRecord r;

@@ -15,8 +15,8 @@ namespace {
 struct Sensing : ::testing::Test {
   Config config;
   sim::Robot robot{test::paper_room(), config};
-  sensors::GeometricSensors sensors{test::paper_room(), sensors::CameraModel::from_config(config.kinect),
-                                    config, 1};
+  sensors::GeometricSensors sensors{test::paper_room(),
+                                    sensors::CameraModel::from_config(config.kinect), config, 1};
   StepSensing sensing{robot, sensors, config};
   sensors::Observation obs;
   void SetUp() override { robot.reset(test::paper_room().start); }
@@ -37,7 +37,8 @@ TEST_F(Sensing, AForwardActionTakesAFrameEverySensorPeriodAndOneAtItsEnd) {
     last = d;
   }
   EXPECT_EQ(sensing.frames().back().pose.x, obs.pose.x);
-  EXPECT_EQ(obs.scan.ranges, sensing.frames().back().scan.ranges) << "the observation's scan is the last frame's";
+  EXPECT_EQ(obs.scan.ranges, sensing.frames().back().scan.ranges)
+      << "the observation's scan is the last frame's";
   EXPECT_EQ(obs.sectors.size(), static_cast<std::size_t>(config.scan.sectors));
 }
 

@@ -12,20 +12,21 @@
 #include "engine/agents/rl_policy.h"
 #include "engine/agents/tabular_policy.h"
 #include "engine/config/config.h"
+#include "engine/core/yaml_reader.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
 #include "engine/experiment/training_run.h"
-#include "tests/unit/experiment/episode_fixture.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
-#include "engine/core/yaml_reader.h"
+#include "tests/unit/experiment/episode_fixture.h"
 
 namespace sar::experiment {
 namespace {
 
 world::World paper_room(double start_yaw) {
-  world::World w = world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   w.start.yaw = start_yaw;
   return w;
 }
@@ -37,9 +38,11 @@ std::pair<int, int> tabular_bumps(std::uint64_t seed) {
   const Config config;
   learning::TabularQ table(config.learning);
   agents::TabularPolicy policy(table, config, true);
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                    seed);
   EpisodeRunner runner(w, config, sensors, policy, seed);
-  TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
+  TrainingRun run(runner,
+                  learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
   run.start();
   int first = 0, last = 0;
   while (!run.finished()) {
@@ -59,7 +62,8 @@ TEST(TrainingRun, TabularLearnerBumpsLessAtTheEndThanAtTheStart) {
     first += f;
     last += l;
   }
-  EXPECT_LT(last, first) << "bumps in the first 200 steps " << first << ", in the last 200 " << last;
+  EXPECT_LT(last, first) << "bumps in the first 200 steps " << first << ", in the last 200 "
+                         << last;
   EXPECT_GT(first, 0) << "the run never bumped: the test shows nothing";
 }
 
@@ -68,7 +72,8 @@ std::string train_log(std::uint64_t seed, const std::string& name) {
   const Config config;
   learning::QLearner q(config.learning, seed);
   agents::RlPolicy policy(q, w, config.learning, std::nullopt, true);
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                    seed);
   EpisodeRunner runner(w, config, sensors, policy, seed);
   const learning::TauSchedule tau(config.learning.tau_max, config.learning.tau_min, 150);
   const std::string path = (std::filesystem::path(testing::TempDir()) / name).string();
@@ -91,7 +96,8 @@ TEST(TrainingRun, SameSeedAndConfigGiveAByteIdenticalLog) {
 /// `sar eval` does it) of `policy`, which acts at temperature tau.
 double coverage_after(const world::World& w, const Config& config, agents::Policy& policy,
                       std::uint64_t seed, long steps, double tau) {
-  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                    seed);
   EpisodeRunner runner(w, config, sensors, policy, seed);
   runner.reset_episode();
   for (long step = 1; step <= steps; ++step) runner.step(step, tau);
@@ -110,25 +116,29 @@ TEST(TrainingRun, RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWal
     learning::QLearner trained(config.learning, seed);
     agents::RlPolicy rl(trained, w, config.learning, std::nullopt, true);
     {
-      sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, seed);
+      sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                        seed);
       EpisodeRunner runner(w, config, sensors, rl, seed);
-      TrainingRun run(runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
+      TrainingRun run(
+          runner, learning::TauSchedule(config.learning.tau_max, config.learning.tau_min, 1000));
       run.start();
       while (!run.finished()) run.step();
     }
-    const double rl_coverage = coverage_after(w, config, rl, seed + 100, 300, config.learning.tau_min);
+    const double rl_coverage =
+        coverage_after(w, config, rl, seed + 100, 300, config.learning.tau_min);
 
     learning::QLearner untrained(config.learning, seed);
     agents::RlPolicy random(untrained, w, config.learning, 1.0, true, "random");
     const double random_coverage = coverage_after(w, config, random, seed + 100, 300, 1.0);
-    std::cout << "[ coverage at step 300 ] seed " << seed << ": rl " << rl_coverage << ", random walk "
-              << random_coverage << "\n";
+    std::cout << "[ coverage at step 300 ] seed " << seed << ": rl " << rl_coverage
+              << ", random walk " << random_coverage << "\n";
     rl_sum += rl_coverage;
     random_sum += random_coverage;
     if (rl_coverage > random_coverage) ++rl_wins;
   }
   const double n = static_cast<double>(seeds.size());
-  EXPECT_GT(rl_sum / n, random_sum / n + 0.02) << "mean coverage: rl " << rl_sum / n << ", random " << random_sum / n;
+  EXPECT_GT(rl_sum / n, random_sum / n + 0.02)
+      << "mean coverage: rl " << rl_sum / n << ", random " << random_sum / n;
   EXPECT_GE(rl_wins, 4) << "the trained agent beat the random walk in " << rl_wins << " of 5 seeds";
 }
 

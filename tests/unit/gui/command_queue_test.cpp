@@ -37,8 +37,10 @@ TEST(CommandQueue, AWaitingWorkerWakesOnACommandAndOnAFrame) {
     const long frames = q.frames();
     std::thread ui([&] {
       std::this_thread::sleep_for(milliseconds(20));
-      if (round == 0) q.push(cmd::Step{});
-      else q.tick_frame();
+      if (round == 0)
+        q.push(cmd::Step{});
+      else
+        q.tick_frame();
     });
     const auto start = Clock::now();
     q.wait(milliseconds(60000), frames);

@@ -38,8 +38,8 @@ TEST(SimRun, AFrontierEvaluationEndsWhereSarEvalEndsIt) {
 
   // The same episode through the engine's protocol directly, as `sar eval --policy frontier`.
   agents::FrontierPolicy policy(scene.config);
-  sensors::GeometricSensors sensors(scene.world, sensors::CameraModel::from_config(scene.config.kinect),
-                                    scene.config, 3);
+  sensors::GeometricSensors sensors(
+      scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, 3);
   experiment::EpisodeRunner runner(scene.world, scene.config, sensors, policy, 3);
   experiment::EvaluationEpisode eval(runner, scene.config.episode.eval_max_steps);
   eval.start();
@@ -47,7 +47,8 @@ TEST(SimRun, AFrontierEvaluationEndsWhereSarEvalEndsIt) {
   EXPECT_EQ(steps, eval.measures().steps);
   EXPECT_EQ(run.pose().x, runner.observation().pose.x);
   EXPECT_EQ(run.pose().y, runner.observation().pose.y);
-  EXPECT_NE(run.evaluation_summary().find("done at step " + std::to_string(steps)), std::string::npos)
+  EXPECT_NE(run.evaluation_summary().find("done at step " + std::to_string(steps)),
+            std::string::npos)
       << run.evaluation_summary();
 }
 
@@ -105,7 +106,8 @@ TEST(SimRun, TrainingStartsANewEpisodeWhenExplorationCompletes) {
   long completed_at = -1;
   for (long i = 1; i <= 1500 && completed_at < 0; ++i)
     if (run.step().exploration_complete) completed_at = i;
-  ASSERT_GT(completed_at, 0) << "no episode completed exploration in 1500 steps: the test shows nothing";
+  ASSERT_GT(completed_at, 0)
+      << "no episode completed exploration in 1500 steps: the test shows nothing";
   EXPECT_EQ(run.episode(), 2);
   Snapshot s;
   run.fill(s);
@@ -155,7 +157,8 @@ TEST(SimRun, RenderedSensorsRenderOnTheWorkersOwnHeadlessContext) {
   ASSERT_TRUE(snap.has_frame);
   EXPECT_EQ(snap.frame.width, test::paper_scene().config.kinect.width);
   EXPECT_EQ(snap.frame.height, test::paper_scene().config.kinect.height);
-  EXPECT_EQ(snap.frame.rgb.size(), static_cast<std::size_t>(snap.frame.width * snap.frame.height * 3));
+  EXPECT_EQ(snap.frame.rgb.size(),
+            static_cast<std::size_t>(snap.frame.width * snap.frame.height * 3));
   run.set_sensors("geometric");  // the rendered context goes, the run goes on
   EXPECT_EQ(run.step().step, 2);
 }

@@ -40,7 +40,8 @@ TEST(SimWorker, RunsTheStepsAskedForAndThenPauses) {
   SimWorker worker(test::paper_scene(), geometric(), false, false, queue, out);
   queue.push(cmd::RunSteps{7});
   const long pushed = queue.pushed();
-  const Snapshot s = wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= pushed && !x.busy; });
+  const Snapshot s =
+      wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= pushed && !x.busy; });
   EXPECT_EQ(s.step, 7);
   EXPECT_FALSE(s.running);
   worker.stop();
@@ -55,7 +56,8 @@ TEST(SimWorker, AppliesCommandsInOrderBetweenSteps) {
   queue.push(cmd::Teleop{sim::Action::L60});
   queue.push(cmd::Teleop{sim::Action::Forward});
   const long pushed = queue.pushed();
-  const Snapshot s = wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= pushed && !x.busy; });
+  const Snapshot s =
+      wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= pushed && !x.busy; });
   EXPECT_EQ(s.mode, Mode::Teleop);
   EXPECT_EQ(s.step, 2);
   ASSERT_TRUE(s.last);
@@ -75,7 +77,8 @@ TEST(SimWorker, AFailedCommandComesBackAsItsOwnErrorType) {
   // A later notice clears it.
   queue.push(cmd::RunSteps{1});
   const long again = queue.pushed();
-  const Snapshot t = wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= again && !x.busy; });
+  const Snapshot t =
+      wait_for(out, [&](const Snapshot& x) { return x.applied_commands >= again && !x.busy; });
   EXPECT_EQ(t.step, 1);
 }
 

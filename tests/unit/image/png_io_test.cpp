@@ -44,7 +44,8 @@ TEST(PngIo, SixteenBitGreyRoundTripsExactly) {
 TEST(PngIo, WriteLeavesNoTemporaryFileBehind) {
   const std::string path = temp_path("clean.png");
   write_png(path, Image{2, 2, 1, {0, 64, 128, 255}});
-  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
@@ -58,7 +59,8 @@ TEST(PngIo, ReadingGarbageIsAnErrorNotACrash) {
 }
 
 TEST(PngIo, MismatchedBufferIsRejected) {
-  EXPECT_THROW(write_png(temp_path("bad.png"), Image{4, 4, 3, std::vector<std::uint8_t>(10)}), LogicError);
+  EXPECT_THROW(write_png(temp_path("bad.png"), Image{4, 4, 3, std::vector<std::uint8_t>(10)}),
+               LogicError);
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ TEST(Boltzmann, SmallTauPicksTheArgmax) {
     for (int a = 0; a < 7; ++a) EXPECT_EQ(p[a], a == 3 ? 1.0 : 0.0) << "tau " << tau << " a " << a;
   }
   std::mt19937_64 rng(1);
-  for (int i = 0; i < 1000; ++i) EXPECT_EQ(boltzmann_select(q, kPaperWeights.data(), 7, 1e-6, rng), 3);
+  for (int i = 0; i < 1000; ++i)
+    EXPECT_EQ(boltzmann_select(q, kPaperWeights.data(), 7, 1e-6, rng), 3);
 }
 
 TEST(Boltzmann, EqualQAtTauOneGivesProbabilitiesProportionalToTheWeights) {

@@ -51,7 +51,7 @@ Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
   ReplayBuffer replay(layers.front(), 2, 5);
   for (int i = 0; i < 3; ++i)
     replay.add(x * i, i, -0.5 * i, x * (i + 1), i == 1 ? std::optional<double>(1.0) : std::nullopt);
-  c.replay = replay.save();  // full, so the cursor (1) matters
+  c.replay = replay.save();                                 // full, so the cursor (1) matters
   c.episode_state = std::string("episode\0bytes\xff", 14);  // opaque to the checkpoint
   return c;
 }
@@ -59,7 +59,8 @@ Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
 /// Recomputes the trailing CRC-32 so that a deliberately edited file passes the checksum.
 void reseal(std::string& bytes) {
   const std::uint32_t crc = crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
-  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<char>((crc >> (8 * i)) & 0xFF);
+  for (int i = 0; i < 4; ++i)
+    bytes[bytes.size() - 4 + i] = static_cast<char>((crc >> (8 * i)) & 0xFF);
 }
 
 void put_u64(std::string& bytes, std::size_t at, std::uint64_t v) {
@@ -74,8 +75,9 @@ class CheckpointFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("sar_checkpoint_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("sar_checkpoint_test_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -99,13 +101,16 @@ TEST_F(CheckpointFile, RoundTripIsBitwiseExact) {
   EXPECT_EQ(r.layers, c.layers);
   ASSERT_EQ(r.parameters.size(), c.parameters.size());
   for (std::size_t i = 0; i < c.parameters.size(); ++i)
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.parameters[i]), std::bit_cast<std::uint64_t>(c.parameters[i]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.parameters[i]),
+              std::bit_cast<std::uint64_t>(c.parameters[i]));
   ASSERT_EQ(r.momentum.size(), c.momentum.size());
   for (std::size_t i = 0; i < c.momentum.size(); ++i)
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.momentum[i]), std::bit_cast<std::uint64_t>(c.momentum[i]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.momentum[i]),
+              std::bit_cast<std::uint64_t>(c.momentum[i]));
   ASSERT_EQ(r.tabular.size(), c.tabular.size());
   for (std::size_t i = 0; i < c.tabular.size(); ++i)
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.tabular[i]), std::bit_cast<std::uint64_t>(c.tabular[i]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(r.tabular[i]),
+              std::bit_cast<std::uint64_t>(c.tabular[i]));
   EXPECT_EQ(r.rng_state, c.rng_state);
   EXPECT_EQ(r.tau_max, c.tau_max);
   EXPECT_EQ(r.tau_min, c.tau_min);
@@ -190,9 +195,11 @@ TEST(Checkpoint, AnEndlessFileIsRefusedByItsHeaderWithoutReadingOn) {
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;
-  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 3");
+  EXPECT_EQ(load_error(bytes),
+            "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 3");
   bytes[8] = 1;
-  EXPECT_EQ(load_error(bytes), "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 3");
+  EXPECT_EQ(load_error(bytes),
+            "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 3");
 }
 
 TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
@@ -238,8 +245,12 @@ TEST(Checkpoint, AnArrayLongerThanTheFileIsRejected) {
   put_u64(bytes, parameters_at, std::uint64_t{1} << 60);
   reseal(bytes);
   const std::string message = load_error(bytes);
-  EXPECT_EQ(message.rfind("run.ckpt: corrupt checkpoint: 'parameters' claims 1152921504606846976 entries, "
-                          "more than the ", 0), 0U) << message;
+  EXPECT_EQ(message.rfind(
+                "run.ckpt: corrupt checkpoint: 'parameters' claims 1152921504606846976 entries, "
+                "more than the ",
+                0),
+            0U)
+      << message;
 }
 
 TEST(Checkpoint, LayerSizesThatDoNotMatchTheParameterCountAreRejected) {
@@ -271,7 +282,10 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
   Checkpoint c;
   c.layers = {44, 30, 8};
   const std::string message = test::error_message_of(
-      [&] { check_compatible(c, {44, 26, 8}, "runs/a.ckpt"); }, "mismatched layers");
+      [&] {
+        check_compatible(c, {44, 26, 8}, "runs/a.ckpt");
+      },
+      "mismatched layers");
   EXPECT_EQ(message, "runs/a.ckpt: layer sizes 44-30-8 do not match the config's 44-26-8");
   EXPECT_NO_THROW(check_compatible(c, {44, 30, 8}, "runs/a.ckpt"));
   Mlp other({44, 26, 8}, 0);
@@ -346,7 +360,8 @@ TEST(Checkpoint, TheFuzzSeedsAreWhatThisBuildWrites) {
   const auto files = test::fuzz_inputs("corpus/checkpoint");
   ASSERT_EQ(files.size(), fuzz_seeds().size());
   for (const auto& [name, c] : fuzz_seeds()) {
-    const auto file = std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == name; });
+    const auto file =
+        std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == name; });
     ASSERT_NE(file, files.end()) << name;
     EXPECT_EQ(file->second, encode_checkpoint(c))
         << dir / name << " is not what this build writes; rerun with SAR_UPDATE_FUZZ_SEEDS=1";
@@ -362,7 +377,8 @@ TEST(Checkpoint, InputsKeptFromFuzzingDecodeOrFailWithAnError) {
       EXPECT_EQ(encode_checkpoint(c), bytes) << name;
       // Its episode, as the fuzzer checks it: decodes and encodes back, or is a sar::Error.
       try {
-        EXPECT_EQ(experiment::encode_episode(experiment::decode_episode(c.episode_state, name)), c.episode_state)
+        EXPECT_EQ(experiment::encode_episode(experiment::decode_episode(c.episode_state, name)),
+                  c.episode_state)
             << name << ": the episode does not encode back to its bytes";
       } catch (const Error& e) {
         EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0U) << name << ": " << e.what();

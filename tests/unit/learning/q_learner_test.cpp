@@ -86,8 +86,8 @@ TEST(QLearner, UpdateIsOneTrainStepOnTheTargetVectorComputedByHand) {
   std::mt19937_64 rng(3);
   const Eigen::VectorXd s = random_state(rng);
   const Eigen::VectorXd s_next = random_state(rng);
-  for (const std::optional<double> victim : {std::optional<double>{}, std::optional<double>{1.0},
-                                             std::optional<double>{0.0}}) {
+  for (const std::optional<double> victim :
+       {std::optional<double>{}, std::optional<double>{1.0}, std::optional<double>{0.0}}) {
     Mlp reference = learner.network();
     const double max_next = reference.forward(s_next).head(7).maxCoeff();
     Eigen::VectorXd target = reference.forward(s);

@@ -49,7 +49,7 @@ TEST(ReplayBuffer, SaveAndRestoreContinueIdentically) {
   ReplayBuffer small(2, 2, 1);
   EXPECT_THROW(small.restore(a.save()), Error);  // 4 transitions do not fit in 2
   ReplayBuffer wide(3, 4, 1);
-  EXPECT_THROW(wide.restore(a.save()), Error);   // states of 2 inputs, not 3
+  EXPECT_THROW(wide.restore(a.save()), Error);  // states of 2 inputs, not 3
 }
 
 TEST(ReplayBuffer, CapacityZeroKeepsNothing) {

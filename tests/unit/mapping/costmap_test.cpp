@@ -108,7 +108,8 @@ TEST(Costmap, RandomBeamsClearExactlyTheCellsTheyCross) {
         }
       }
     }
-    ASSERT_FALSE(HasFailure()) << "origin " << o.transpose() << ", angle " << a << ", range " << range;
+    ASSERT_FALSE(HasFailure()) << "origin " << o.transpose() << ", angle " << a << ", range "
+                               << range;
   }
 }
 
@@ -165,8 +166,14 @@ TEST(Costmap, RaysThatLeaveTheMapStopAtItsEdge) {
   Costmap map = small_map();
   const double kPi = sar::kPi;
   map.update({2.6, 2.6}, 0.0,
-             beams({{0.0, 100.0f}, {kPi / 2, kNoReturn}, {kPi, 1e6f}, {-kPi / 2, 100.0f},
-                    {kPi / 4, 100.0f}, {-3 * kPi / 4, kNoReturn}, {0.3, 100.0f}, {2.0, 100.0f}},
+             beams({{0.0, 100.0f},
+                    {kPi / 2, kNoReturn},
+                    {kPi, 1e6f},
+                    {-kPi / 2, 100.0f},
+                    {kPi / 4, 100.0f},
+                    {-3 * kPi / 4, kNoReturn},
+                    {0.3, 100.0f},
+                    {2.0, 100.0f}},
                    100.0));
   EXPECT_EQ(map.count(kLethal), 0);
   for (int i = 0; i < map.width(); ++i) {
@@ -237,7 +244,7 @@ TEST(Costmap, WorldToCellRoundTrips) {
     }
   }
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-5.2, -5.2),
-                                  Eigen::Vector2d(3.1234, -4.987), Eigen::Vector2d(5.19, 5.19)}) {
+                                   Eigen::Vector2d(3.1234, -4.987), Eigen::Vector2d(5.19, 5.19)}) {
     const auto cell = map.world_to_cell(p);
     ASSERT_TRUE(cell) << p.transpose();
     const Eigen::Vector2d back = map.cell_to_world(cell->x(), cell->y());

@@ -92,7 +92,8 @@ TEST(ExplorationGrid, RingsAreOrderedRowMajorFromTheNorthWest) {
       test::fill(map, kGrid.cell_box(robot, {row, col}), Costmap::kFree);
       const ExplorationGridState s = kGrid.compute(map, kOpen, robot);
       for (int i = 0; i < 8; ++i)
-        EXPECT_EQ(s.exploring[static_cast<std::size_t>(i)], i == kExploringIndex[row][col] ? 0.0 : 1.0)
+        EXPECT_EQ(s.exploring[static_cast<std::size_t>(i)],
+                  i == kExploringIndex[row][col] ? 0.0 : 1.0)
             << "known cell (" << row << ", " << col << "), exploring " << i;
       for (int i = 0; i < 16; ++i)
         EXPECT_EQ(s.sensing[static_cast<std::size_t>(i)], i == kSensingIndex[row][col] ? 0.0 : 1.0)

@@ -49,8 +49,8 @@ TEST(ExplorationTracker, DeltasOnAHandWorkedExample) {
   EXPECT_DOUBLE_EQ(s0.state.exploring_unknown_area, 0.0);
   EXPECT_DOUBLE_EQ(s0.state.sensing_unknown_area, 20.0);
 
-  // Step 1: forward 2 m east, and the scans clear the east exploring cell x in [3, 5], y in [-1, 1].
-  // On the old map at (2, 0): exploring ring unknown = its column x in [3, 5], 3 cells (12 m²);
+  // Step 1: forward 2 m east, and the scans clear the east exploring cell x in [3, 5], y in [-1,
+  // 1]. On the old map at (2, 0): exploring ring unknown = its column x in [3, 5], 3 cells (12 m²);
   // sensing ring unknown = x in [3, 5] at rows 0 and 4, and all of x in [5, 7]: 7 cells (28 m²).
   test::fill(map, box(3.0, -1.0, 5.0, 1.0), Costmap::kFree);
   const ExplorationStep s1 = tracker.update(map, kOpen, {2.0, 0.0});

@@ -54,7 +54,8 @@ TEST(GroundTruth, PaperRoomFreeSpaceIsTheRoomLessTheBox) {
 }
 
 TEST(GroundTruth, StartOffTheGridGivesNoFreeSpace) {
-  const GroundTruth truth(test::paper_room(), GridGeometry::spanning(box(1.0, 1.0, 2.0, 2.0), 0.05));
+  const GroundTruth truth(test::paper_room(),
+                          GridGeometry::spanning(box(1.0, 1.0, 2.0, 2.0), 0.05));
   EXPECT_EQ(truth.free_cells(), 0);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Shared set-up of the mapping tests: the paper room, hand-made scans, exact ray-cast Kinect scans.
+/// Shared set-up of the mapping tests: the paper room, hand-made scans, exact ray-cast Kinect
+/// scans.
 
 #include <cmath>
 #include <limits>
@@ -72,8 +73,8 @@ inline void kinect_scan(const world::RayCaster& caster, const ScanOrigin& at,
     const auto hit = caster.cast(at.origin, Eigen::Vector2d(std::cos(a), std::sin(a)), range_max);
     const auto index = static_cast<std::size_t>(i);
     scan.bearings[index] = bearing;
-    scan.ranges[index] = hit && hit->distance >= range_min ? static_cast<float>(hit->distance)
-                                                           : kNoReturn;
+    scan.ranges[index] =
+        hit && hit->distance >= range_min ? static_cast<float>(hit->distance) : kNoReturn;
   }
   scan.angle_min = scan.bearings.front();
   scan.angle_max = scan.bearings.back();

@@ -23,8 +23,8 @@ TEST(DepthColormap, NearIsBlueAndFarIsRed) {
 }
 
 TEST(DepthColormap, MillimetresRoundAndInvalidIsZero) {
-  const auto mm = depth_to_millimetres({kNaN, 0.4504f, 1.2346f, 70.0f,
-                                        std::numeric_limits<float>::infinity()});
+  const auto mm =
+      depth_to_millimetres({kNaN, 0.4504f, 1.2346f, 70.0f, std::numeric_limits<float>::infinity()});
   EXPECT_EQ(mm, (std::vector<std::uint16_t>{0, 450, 1235, 65535, 0}));
 }
 

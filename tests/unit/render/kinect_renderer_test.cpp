@@ -18,10 +18,12 @@ namespace {
 bool same_depth(float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 /// Rows [first, first + rows) of two depth images agree exactly.
-void expect_same_rows(const sensors::RgbdFrame& a, const sensors::RgbdFrame& b, int first, int rows) {
+void expect_same_rows(const sensors::RgbdFrame& a, const sensors::RgbdFrame& b, int first,
+                      int rows) {
   for (int v = first; v < first + rows; ++v)
     for (int u = 0; u < a.width; ++u)
-      ASSERT_TRUE(same_depth(a.depth_at(u, v), b.depth_at(u, v))) << "pixel (" << u << ", " << v << ")";
+      ASSERT_TRUE(same_depth(a.depth_at(u, v), b.depth_at(u, v)))
+          << "pixel (" << u << ", " << v << ")";
 }
 
 std::vector<Pose2> poses() {

@@ -286,8 +286,8 @@ int paper_valid_pairs() {
 std::vector<double> found_curve(int n, const std::vector<int>& at) {
   std::vector<double> v(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t)
-    v[static_cast<std::size_t>(t)] = static_cast<double>(
-        std::count_if(at.begin(), at.end(), [t](int s) { return t + 1 >= s; }));
+    v[static_cast<std::size_t>(t)] =
+        static_cast<double>(std::count_if(at.begin(), at.end(), [t](int s) { return t + 1 >= s; }));
   return v;
 }
 

@@ -59,8 +59,7 @@ TEST(GeometricSensors, AWallSeenHeadOnHasOneDepthAcrossTheWholeScan) {
 TEST(GeometricSensors, AWallNearerThanTheMinimumIsTooNearAndOneBeyondTheMaximumIsNoReturn) {
   const SensorFrame near_wall = capture({-3.0, 4.7, kHalfPi});  // optical centre 0.39 m away
   ASSERT_LT(to_north_wall({-3.0, 4.7, kHalfPi}), 0.45);
-  for (const float r : near_wall.scan.ranges)
-    EXPECT_EQ(r, -std::numeric_limits<float>::infinity());
+  for (const float r : near_wall.scan.ranges) EXPECT_EQ(r, -std::numeric_limits<float>::infinity());
 
   // 9.5 m of open floor straight ahead (the outer beams reach the side walls).
   const SensorFrame far_wall = capture({-3.0, -4.4, kHalfPi});
@@ -99,8 +98,8 @@ TEST(GeometricSensors, ReportsExactlyTheVisibleTagsInIdOrderWhereTheCameraProjec
     const Eigen::Vector2d c = *camera().project(pose, tag->center);
     EXPECT_NEAR((d.center_px - c).norm(), 0.0, 1e-9) << "tag " << d.id;
     EXPECT_NEAR(d.distance, d.position_optical.norm(), 1e-12);
-    EXPECT_NEAR(d.distance,
-                (camera().world_from_optical(pose).translation() - tag->center).norm(), 1e-9);
+    EXPECT_NEAR(d.distance, (camera().world_from_optical(pose).translation() - tag->center).norm(),
+                1e-9);
     EXPECT_TRUE(std::isnan(d.decision_margin)) << "no detector behind a geometric tag";
     // The four corners surround the centre.
     double cx = 0, cy = 0;

@@ -36,7 +36,8 @@ TEST_F(ScanFixture, MetadataFollowsDepthimageToLaserscan) {
   // (int)(cy - scan_height / 2) = (int)(234.5): rows 234..243.
   EXPECT_EQ(geometry.first_row(), 234);
   EXPECT_EQ(geometry.rows(), 10);
-  for (std::size_t i = 1; i < scan.bearings.size(); ++i) EXPECT_GT(scan.bearings[i], scan.bearings[i - 1]);
+  for (std::size_t i = 1; i < scan.bearings.size(); ++i)
+    EXPECT_GT(scan.bearings[i], scan.bearings[i - 1]);
 }
 
 TEST_F(ScanFixture, AFlatWallGivesTheRangeInTheHorizontalPlane) {
@@ -84,8 +85,8 @@ TEST_F(ScanFixture, SectorsAverageFiniteRangesRightToLeftAndDefaultToRangeMax) {
   std::vector<double> s;
   sector_means(scan, 11, s);
   ASSERT_EQ(s.size(), 11u);
-  EXPECT_DOUBLE_EQ(s[0], 1.0);    // rightmost sector
-  EXPECT_DOUBLE_EQ(s[10], 5.0);   // leftmost: no returns -> range_max
+  EXPECT_DOUBLE_EQ(s[0], 1.0);   // rightmost sector
+  EXPECT_DOUBLE_EQ(s[10], 5.0);  // leftmost: no returns -> range_max
 }
 
 TEST_F(ScanFixture, TooNearBeamsCountAsRangeMinInTheirSector) {

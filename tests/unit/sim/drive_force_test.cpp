@@ -52,8 +52,7 @@ TEST(DriveForce, SaturatesBothWheelsTogetherAtTheirTraction) {
   const SimTK::SpatialVec f = b.force_on_base();
   const double force = b.params.mass * b.params.speed_gain * 2.0;
   const double torque = b.params.yaw_inertia * b.params.turn_gain * 3.0;
-  const double scale =
-      b.params.max_wheel_force / (0.5 * force + torque / b.params.wheel_base);
+  const double scale = b.params.max_wheel_force / (0.5 * force + torque / b.params.wheel_base);
   ASSERT_LT(scale, 1.0);
   EXPECT_NEAR(f[1][0], scale * force, 1e-9);
   EXPECT_NEAR(f[0][2], scale * torque, 1e-9);

@@ -125,11 +125,11 @@ TEST(ObstacleContact, BumperArcsAreFrontWithinThirtyDegreesThenLeftAndRightToOne
     double phi;
     bool left, front, right;
   };
-  for (const Case& c : {Case{0, false, true, false}, Case{29, false, true, false},
-                        Case{-29, false, true, false}, Case{31, true, false, false},
-                        Case{109, true, false, false}, Case{-31, false, false, true},
-                        Case{-109, false, false, true}, Case{111, false, false, false},
-                        Case{180, false, false, false}, Case{-111, false, false, false}}) {
+  for (const Case& c :
+       {Case{0, false, true, false}, Case{29, false, true, false}, Case{-29, false, true, false},
+        Case{31, true, false, false}, Case{109, true, false, false}, Case{-31, false, false, true},
+        Case{-109, false, false, true}, Case{111, false, false, false},
+        Case{180, false, false, false}, Case{-111, false, false, false}}) {
     const Bumps b = bumps_from_contacts(one_contact(yaw + deg(c.phi), 10.0), yaw, 1.0);
     EXPECT_EQ(b.left, c.left) << c.phi << " deg";
     EXPECT_EQ(b.front, c.front) << c.phi << " deg";

@@ -12,15 +12,13 @@ struct PlanarBase {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  SimTK::MobilizedBody::Planar base{
-      matter.updGround(),
-      SimTK::Body::Rigid(SimTK::MassProperties(6.0, SimTK::Vec3(0.0),
-                                               SimTK::Inertia(0.05, 0.05, 0.093)))};
+  SimTK::MobilizedBody::Planar base{matter.updGround(),
+                                    SimTK::Body::Rigid(SimTK::MassProperties(
+                                        6.0, SimTK::Vec3(0.0), SimTK::Inertia(0.05, 0.05, 0.093)))};
   SimTK::State state;
 
   /// Realizes the topology and puts the base at (x, y, yaw) with velocity (vx, vy, omega).
-  void start(double x, double y, double yaw, double vx = 0.0, double vy = 0.0,
-             double omega = 0.0) {
+  void start(double x, double y, double yaw, double vx = 0.0, double vy = 0.0, double omega = 0.0) {
     state = system.realizeTopology();
     system.realizeModel(state);
     base.setQ(state, SimTK::Vec3(yaw, x, y));  // Planar: rotation about z, then x, y

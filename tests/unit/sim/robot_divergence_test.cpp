@@ -1,5 +1,6 @@
 // sim::Robot when the physics diverges: Simbody's own failure and a base that tunnels into a wall
-// both come out as PhysicsDiverged (a sar error, not an abort), and reset() makes the robot good again.
+// both come out as PhysicsDiverged (a sar error, not an abort), and reset() makes the robot good
+// again.
 #include <cstdio>
 #include <string>
 

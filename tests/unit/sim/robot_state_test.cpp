@@ -34,17 +34,18 @@ std::vector<std::uint64_t> trace(Robot& robot, const std::vector<Action>& action
     });
     for (double v : {r.end_pose.x, r.end_pose.y, r.end_pose.yaw, r.sim_time, r.distance, r.turned})
       bits.push_back(bits_of(v));
-    bits.push_back((r.bumped.left ? 1U : 0U) | (r.bumped.front ? 2U : 0U) | (r.bumped.right ? 4U : 0U) |
-                   (r.timed_out ? 8U : 0U));
+    bits.push_back((r.bumped.left ? 1U : 0U) | (r.bumped.front ? 2U : 0U) |
+                   (r.bumped.right ? 4U : 0U) | (r.timed_out ? 8U : 0U));
   }
   return bits;
 }
 
-// Facing the east wall 1.1 m away: the third forward ends on the bumper, the turns start in contact.
+// Facing the east wall 1.1 m away: the third forward ends on the bumper, the turns start in
+// contact.
 const Pose2 kNearEastWall{3.7, 0.3, deg(10)};
 const std::vector<Action> kBefore{Action::Forward, Action::L30, Action::Forward, Action::Forward};
-const std::vector<Action> kAfter{Action::Forward, Action::R60, Action::Forward, Action::L90, Action::Forward,
-                                 Action::R30, Action::Forward};
+const std::vector<Action> kAfter{Action::Forward, Action::R60, Action::Forward, Action::L90,
+                                 Action::Forward, Action::R30, Action::Forward};
 
 TEST(RobotState, ARobotRestoredFromAStateMovesOnBitForBit) {
   Robot original(paper_room(), Config{});

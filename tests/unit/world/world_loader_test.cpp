@@ -27,7 +27,8 @@ std::string paper_text() { return read_text_file(kPaperRoom); }
 int line_of(const std::string& text, const std::string& needle) {
   const auto pos = text.find(needle);
   if (pos == std::string::npos) return 0;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
 /// The text with the whole line containing needle replaced by line (which must exist).
@@ -56,12 +57,14 @@ std::string load_error_of(const std::string& path) {
 
 ::testing::AssertionResult starts_with(const std::string& text, const std::string& prefix) {
   if (text.rfind(prefix, 0) == 0) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\n  message: " << text << "\n  expected prefix: " << prefix;
+  return ::testing::AssertionFailure()
+         << "\n  message: " << text << "\n  expected prefix: " << prefix;
 }
 
 ::testing::AssertionResult contains(const std::string& text, const std::string& part) {
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\n  message: " << text << "\n  expected to contain: " << part;
+  return ::testing::AssertionFailure()
+         << "\n  message: " << text << "\n  expected to contain: " << part;
 }
 
 /// A fresh directory for files a test writes.
@@ -98,7 +101,11 @@ TEST(WorldLoader, LoadsThePaperRoom) {
 
 TEST(WorldLoader, PaperRoomInnerWallFacesAreFiveMetresFromTheCentre) {
   const World w = load_world(kPaperRoom);
-  struct Expect { const char* wall; Face face; Eigen::Vector2d normal; };
+  struct Expect {
+    const char* wall;
+    Face face;
+    Eigen::Vector2d normal;
+  };
   for (const auto& e : {Expect{"north", Face::NegY, {0, -1}}, Expect{"south", Face::PosY, {0, 1}},
                         Expect{"east", Face::NegX, {-1, 0}}, Expect{"west", Face::PosX, {1, 0}}}) {
     const Obstacle* o = nullptr;
@@ -130,8 +137,10 @@ TEST(WorldLoader, PaperRoomTagsSitOnTheirFacesAtTagHeightFacingIntoTheRoom) {
     EXPECT_NEAR((t.right - f.right).norm(), 0.0, 1e-12);
     // Wall tags face the origin; box tags face away from it, out into the room.
     const double towards_origin = t.normal.dot(-c);
-    if (o->kind == ObstacleKind::Wall) EXPECT_GT(towards_origin, 0.0);
-    else EXPECT_LT(towards_origin, 0.0);
+    if (o->kind == ObstacleKind::Wall)
+      EXPECT_GT(towards_origin, 0.0);
+    else
+      EXPECT_LT(towards_origin, 0.0);
     EXPECT_FALSE(w.blocked(c + 0.01 * t.normal));
   }
 }
@@ -196,8 +205,8 @@ TEST(WorldLoader, ReadsExplicitBoundsOptionalKeysAndNoTags) {
 }
 
 TEST(WorldLoader, TagSizeAndHeightFallBackToTheFileDefaultsAndCanBeOverridden) {
-  const std::string text =
-      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.5, size: 0.3}");
+  const std::string text = replace_line(
+      paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.5, size: 0.3}");
   const World w = parse_world(text, kName);
   EXPECT_DOUBLE_EQ(w.find_tag(7)->size, 0.3);
   EXPECT_DOUBLE_EQ(w.find_tag(7)->center.z(), 0.5);
@@ -214,7 +223,10 @@ TEST(WorldLoader, RejectsAFileOfOnlyComments) {
 
 TEST(WorldLoader, RejectsBinaryGarbageNamingThePath) {
   const auto path = (temp_dir("binary") / "garbage.yaml").string();
-  std::ofstream(path, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10);
+  std::ofstream(path, std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\x02\x01\x01\0\0\0",
+      10);
   EXPECT_TRUE(starts_with(load_error_of(path), path + ":1: not a text file"));
 }
 
@@ -234,20 +246,24 @@ TEST(WorldLoader, RejectsADirectory) {
 
 TEST(WorldLoader, LoadWorldNamesThePathInLocatedErrors) {
   const auto path = (temp_dir("located") / "room.yaml").string();
-  std::ofstream(path) << replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 9}");
-  EXPECT_TRUE(contains(load_error_of(path), path + ":" + std::to_string(line_of(paper_text(), kTag7)) +
-                                              ": tag 7: off its surface"));
+  std::ofstream(path) << replace_line(paper_text(), kTag7,
+                                      "  - {id: 7, on: east, face: -x, offset: 9}");
+  EXPECT_TRUE(contains(
+      load_error_of(path),
+      path + ":" + std::to_string(line_of(paper_text(), kTag7)) + ": tag 7: off its surface"));
 }
 
 TEST(WorldLoader, RejectsTruncatedYaml) {
   const std::string text = paper_text();
   const std::string cut = text.substr(0, text.find(kTag7) + kTag7.size() - 2);  // "{id: 7, on: ea"
-  EXPECT_TRUE(starts_with(error_of(cut), at(text, kTag7) + "YAML error: end of map flow not found"));
+  EXPECT_TRUE(
+      starts_with(error_of(cut), at(text, kTag7) + "YAML error: end of map flow not found"));
 }
 
 TEST(WorldLoader, RejectsAYamlSyntaxError) {
   const std::string text = replace_line(paper_text(), "name: paper_room", "name: paper: room");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "name: paper: room") + "YAML error: illegal map value"));
+  EXPECT_TRUE(
+      starts_with(error_of(text), at(text, "name: paper: room") + "YAML error: illegal map value"));
 }
 
 TEST(WorldLoader, RejectsBadIndentation) {
@@ -256,43 +272,54 @@ TEST(WorldLoader, RejectsBadIndentation) {
 }
 
 TEST(WorldLoader, RejectsAStringWhereANumberBelongs) {
-  const std::string text = replace_line(paper_text(), "{name: north,",
-                                        "  - {name: north, center: [0.0, 5.1], size: [10.4, 0.2], height: tall}");
-  EXPECT_EQ(error_of(text), at(text, "{name: north,") + "wall 'north': height: expected a number, got 'tall'");
+  const std::string text =
+      replace_line(paper_text(), "{name: north,",
+                   "  - {name: north, center: [0.0, 5.1], size: [10.4, 0.2], height: tall}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{name: north,") + "wall 'north': height: expected a number, got 'tall'");
 }
 
 TEST(WorldLoader, RejectsAQuotedNumber) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: \"2.3\"}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, kTag7) + "tag 7: offset: expected a number, got the string"));
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: \"2.3\"}");
+  EXPECT_TRUE(starts_with(error_of(text),
+                          at(text, kTag7) + "tag 7: offset: expected a number, got the string"));
 }
 
 TEST(WorldLoader, RejectsAMappingWhereAListBelongs) {
   const std::string paper = paper_text();
-  const std::string text = paper.substr(0, paper.find("pairs:")) +
-                           "pairs: {feature: 0, target: 1, valid: true}\nstart: {x: -4.0, y: -4.0, yaw: 0.785398}\n";
+  const std::string text =
+      paper.substr(0, paper.find("pairs:")) +
+      "pairs: {feature: 0, target: 1, valid: true}\nstart: {x: -4.0, y: -4.0, yaw: 0.785398}\n";
   EXPECT_EQ(error_of(text), at(text, "pairs:") + "pairs: expected a sequence, got a mapping");
 }
 
 TEST(WorldLoader, RejectsAListOfTheWrongLength) {
-  const std::string text = replace_line(paper_text(), "{name: south,",
-                                        "  - {name: south, center: [0.0, -5.1, 0], size: [10.4, 0.2], height: 1.0}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "{name: south,") +
-                                         "wall 'south': center: expected a list of 2 numbers, got 3 items"));
+  const std::string text =
+      replace_line(paper_text(), "{name: south,",
+                   "  - {name: south, center: [0.0, -5.1, 0], size: [10.4, 0.2], height: 1.0}");
+  EXPECT_TRUE(starts_with(error_of(text),
+                          at(text, "{name: south,") +
+                              "wall 'south': center: expected a list of 2 numbers, got 3 items"));
 }
 
 TEST(WorldLoader, RejectsAnUnknownTopLevelKey) {
   const std::string text = replace_line(paper_text(), "tag_z: 0.35", "tag_z: 0.35\ncolour: red");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "colour: red") + "unknown key 'colour' (expected one of: name,"));
+  EXPECT_TRUE(starts_with(
+      error_of(text), at(text, "colour: red") + "unknown key 'colour' (expected one of: name,"));
 }
 
 TEST(WorldLoader, RejectsAnUnknownKeyInATag) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, rot: 1}");
-  EXPECT_EQ(error_of(text), at(text, kTag7) +
-                                "tag 7: unknown key 'rot' (expected one of: id, on, face, offset, z, size)");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, rot: 1}");
+  EXPECT_EQ(error_of(text),
+            at(text, kTag7) +
+                "tag 7: unknown key 'rot' (expected one of: id, on, face, offset, z, size)");
 }
 
 TEST(WorldLoader, RejectsADuplicateKey) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, face: +x}");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, face: +x}");
   EXPECT_TRUE(starts_with(error_of(text), at(text, kTag7) + "tag 7: duplicate key 'face'"));
 }
 
@@ -302,121 +329,156 @@ TEST(WorldLoader, RejectsAMissingRequiredKey) {
 }
 
 TEST(WorldLoader, RejectsDuplicateTagIds) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 6, on: east, face: -x, offset: 2.3}");
-  EXPECT_EQ(error_of(text), at(text, "{id: 6, on: east, face: -x, offset: 2.3}") + "tag 6: duplicate id (first at line " +
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 6, on: east, face: -x, offset: 2.3}");
+  EXPECT_EQ(error_of(text), at(text, "{id: 6, on: east, face: -x, offset: 2.3}") +
+                                "tag 6: duplicate id (first at line " +
                                 std::to_string(line_of(text, "{id: 6,")) + ")");
 }
 
 TEST(WorldLoader, RejectsATagIdOutsideTag36h11) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 587, on: east, face: -x, offset: 2.3}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "{id: 587,") + "tag 587: id: 587 is not a tag36h11 id (0..586)"));
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 587, on: east, face: -x, offset: 2.3}");
+  EXPECT_TRUE(starts_with(
+      error_of(text), at(text, "{id: 587,") + "tag 587: id: 587 is not a tag36h11 id (0..586)"));
 }
 
 TEST(WorldLoader, RejectsATagSlidOffTheEndOfItsFace) {
-  const std::string text = replace_line(paper_text(), "{id: 17,", "  - {id: 17, on: centre_box, face: +x, offset: 0.9}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "{id: 17,") + "tag 17: off its surface: |offset| + size/2 = 1.15 m"
-                                                                " exceeds the half width 1 m of face 'centre_box' +x"));
+  const std::string text =
+      replace_line(paper_text(), "{id: 17,", "  - {id: 17, on: centre_box, face: +x, offset: 0.9}");
+  EXPECT_TRUE(
+      starts_with(error_of(text), at(text, "{id: 17,") +
+                                      "tag 17: off its surface: |offset| + size/2 = 1.15 m"
+                                      " exceeds the half width 1 m of face 'centre_box' +x"));
 }
 
 TEST(WorldLoader, AcceptsATagThatExactlyReachesTheEndOfItsFace) {
-  const std::string text = replace_line(paper_text(), "{id: 17,", "  - {id: 17, on: centre_box, face: +x, offset: 0.75}");
+  const std::string text = replace_line(paper_text(), "{id: 17,",
+                                        "  - {id: 17, on: centre_box, face: +x, offset: 0.75}");
   EXPECT_NEAR(parse_world(text, kName).find_tag(17)->corners()[1].y(), 1.0, 1e-12);
 }
 
 TEST(WorldLoader, RejectsATagAboveTheTopOfItsObstacle) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.9}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, kTag7) + "tag 7: off its surface: its top edge"));
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.9}");
+  EXPECT_TRUE(
+      starts_with(error_of(text), at(text, kTag7) + "tag 7: off its surface: its top edge"));
 }
 
 TEST(WorldLoader, RejectsATagBelowTheFloor) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.1}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, kTag7) + "tag 7: off its surface: its bottom edge"));
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, z: 0.1}");
+  EXPECT_TRUE(
+      starts_with(error_of(text), at(text, kTag7) + "tag 7: off its surface: its bottom edge"));
 }
 
 TEST(WorldLoader, RejectsATagBuriedInTheNeighbouringWallAtACorner) {
   // The north wall runs 10.4 m, through the east wall's end: offset 4.9 fits the face but its
   // right edge (x = 5.15) is inside the east wall.
-  const std::string text = replace_line(paper_text(), "{id: 3,", "  - {id: 3, on: north, face: -y, offset: 4.9}");
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "{id: 3,") + "tag 3: buried in 'east': its top-right corner"));
+  const std::string text =
+      replace_line(paper_text(), "{id: 3,", "  - {id: 3, on: north, face: -y, offset: 4.9}");
+  EXPECT_TRUE(starts_with(error_of(text),
+                          at(text, "{id: 3,") + "tag 3: buried in 'east': its top-right corner"));
 }
 
 TEST(WorldLoader, RejectsOverlappingTagsOnOneFace) {
-  const std::string text = replace_line(paper_text(), "{id: 1,", "  - {id: 1, on: north, face: -y, offset: -2.0}");
+  const std::string text =
+      replace_line(paper_text(), "{id: 1,", "  - {id: 1, on: north, face: -y, offset: -2.0}");
   EXPECT_EQ(error_of(text), at(text, "{id: 1,") + "tag 1: overlaps tag 0 (line " +
                                 std::to_string(line_of(text, "{id: 0,")) + ") on face 'north' -y");
 }
 
 TEST(WorldLoader, RejectsAPairNamingAMissingTag) {
-  const std::string text = replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 42, valid: false}");
+  const std::string text =
+      replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 42, valid: false}");
   EXPECT_EQ(error_of(text), at(text, "{feature: 2,") + "pair 1: target: tag 42 does not exist");
 }
 
 TEST(WorldLoader, RejectsATagInTwoPairs) {
-  const std::string text = replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 1, valid: false}");
+  const std::string text =
+      replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 1, valid: false}");
   EXPECT_EQ(error_of(text), at(text, "{feature: 2,") + "pair 1: tag 1 is already in pair 0 (line " +
                                 std::to_string(line_of(text, "{feature: 0,")) + ")");
 }
 
 TEST(WorldLoader, RejectsAPairWhoseFeatureIsItsTarget) {
-  const std::string text = replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 2, valid: false}");
-  EXPECT_EQ(error_of(text), at(text, "{feature: 2,") + "pair 1: feature and target are the same tag (2)");
+  const std::string text =
+      replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 2, valid: false}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{feature: 2,") + "pair 1: feature and target are the same tag (2)");
 }
 
 TEST(WorldLoader, RejectsAPairValidityThatIsNotABoolean) {
-  const std::string text = replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 3, valid: yes}");
-  EXPECT_EQ(error_of(text), at(text, "{feature: 2,") + "pair 1: valid: expected true or false, got 'yes'");
+  const std::string text =
+      replace_line(paper_text(), "{feature: 2,", "  - {feature: 2, target: 3, valid: yes}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{feature: 2,") + "pair 1: valid: expected true or false, got 'yes'");
 }
 
 TEST(WorldLoader, RejectsNaN) {
-  const std::string text = replace_line(paper_text(), "{name: east,",
-                                        "  - {name: east, center: [5.1, 0.0], size: [0.2, 10.4], height: .nan}");
-  EXPECT_EQ(error_of(text), at(text, "{name: east,") + "wall 'east': height must be a finite number, got '.nan'");
+  const std::string text =
+      replace_line(paper_text(), "{name: east,",
+                   "  - {name: east, center: [5.1, 0.0], size: [0.2, 10.4], height: .nan}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{name: east,") + "wall 'east': height must be a finite number, got '.nan'");
 }
 
 TEST(WorldLoader, RejectsInfinity) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: -.inf}");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: -.inf}");
   EXPECT_EQ(error_of(text), at(text, kTag7) + "tag 7: offset must be a finite number, got '-.inf'");
 }
 
 TEST(WorldLoader, RejectsANegativeObstacleSize) {
-  const std::string text = replace_line(paper_text(), "{name: north,",
-                                        "  - {name: north, center: [0.0, 5.1], size: [-10.4, 0.2], height: 1.0}");
-  EXPECT_EQ(error_of(text), at(text, "{name: north,") + "wall 'north': size[0] must be > 0, got -10.4");
+  const std::string text =
+      replace_line(paper_text(), "{name: north,",
+                   "  - {name: north, center: [0.0, 5.1], size: [-10.4, 0.2], height: 1.0}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{name: north,") + "wall 'north': size[0] must be > 0, got -10.4");
 }
 
 TEST(WorldLoader, RejectsANonPositiveTagSize) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, size: 0}");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: -x, offset: 2.3, size: 0}");
   EXPECT_EQ(error_of(text), at(text, kTag7) + "tag 7: size must be > 0, got 0");
 }
 
 TEST(WorldLoader, RejectsADuplicateObstacleName) {
-  const std::string text = replace_line(paper_text(), "{name: west,",
-                                        "  - {name: east, center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}");
-  EXPECT_EQ(error_of(text), at(text, "{name: east, center: [-5.1") + "wall 'east': duplicate obstacle name (first at line " +
+  const std::string text =
+      replace_line(paper_text(), "{name: west,",
+                   "  - {name: east, center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}");
+  EXPECT_EQ(error_of(text), at(text, "{name: east, center: [-5.1") +
+                                "wall 'east': duplicate obstacle name (first at line " +
                                 std::to_string(line_of(text, "{name: east,")) + ")");
 }
 
 TEST(WorldLoader, RejectsAnEmptyObstacleName) {
-  const std::string text = replace_line(paper_text(), "{name: west,",
-                                        "  - {name: '', center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}");
+  const std::string text =
+      replace_line(paper_text(), "{name: west,",
+                   "  - {name: '', center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}");
   EXPECT_EQ(error_of(text), at(text, "{name: '',") + "walls[3].name: must not be empty");
 }
 
 TEST(WorldLoader, RejectsATagOnAMissingObstacle) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: eats, face: -x, offset: 2.3}");
-  EXPECT_EQ(error_of(text), at(text, "{id: 7,") +
-                                "tag 7: on: no obstacle named 'eats' (have: north, south, east, west, centre_box)");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: eats, face: -x, offset: 2.3}");
+  EXPECT_EQ(error_of(text),
+            at(text, "{id: 7,") +
+                "tag 7: on: no obstacle named 'eats' (have: north, south, east, west, centre_box)");
 }
 
 TEST(WorldLoader, RejectsABadFaceName) {
-  const std::string text = replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: west, offset: 2.3}");
-  EXPECT_EQ(error_of(text), at(text, kTag7) + "tag 7: face: expected one of +x, -x, +y, -y, got 'west'");
+  const std::string text =
+      replace_line(paper_text(), kTag7, "  - {id: 7, on: east, face: west, offset: 2.3}");
+  EXPECT_EQ(error_of(text),
+            at(text, kTag7) + "tag 7: face: expected one of +x, -x, +y, -y, got 'west'");
 }
 
 TEST(WorldLoader, RejectsAStartInsideTheBox) {
   const std::string text = replace_line(paper_text(), "start:", "start: {x: 0.5, y: -0.5, yaw: 0}");
-  EXPECT_EQ(error_of(text), at(text, "start:") +
-                                "start: (0.5, -0.5) is inside 'centre_box' grown by the robot radius 0.176 m");
+  EXPECT_EQ(error_of(text),
+            at(text, "start:") +
+                "start: (0.5, -0.5) is inside 'centre_box' grown by the robot radius 0.176 m");
 }
 
 TEST(WorldLoader, RejectsAStartCloserToTheBoxThanTheRobotRadius) {
@@ -427,17 +489,21 @@ TEST(WorldLoader, RejectsAStartCloserToTheBoxThanTheRobotRadius) {
 
 TEST(WorldLoader, RejectsAStartOutsideTheBounds) {
   const std::string text = replace_line(paper_text(), "start:", "start: {x: 9.0, y: 0, yaw: 0}");
-  EXPECT_EQ(error_of(text), at(text, "start:") + "start: (9, 0) is outside the world bounds [-5.2, 5.2] x [-5.2, 5.2]");
+  EXPECT_EQ(
+      error_of(text),
+      at(text, "start:") + "start: (9, 0) is outside the world bounds [-5.2, 5.2] x [-5.2, 5.2]");
 }
 
 TEST(WorldLoader, RejectsAStartOutsideExplicitBounds) {
   const std::string text = paper_text() + "bounds: {min: [-3, -3], max: [3, 3]}\n";
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "start:") + "start: (-4, -4) is outside the world bounds [-3, 3]"));
+  EXPECT_TRUE(starts_with(
+      error_of(text), at(text, "start:") + "start: (-4, -4) is outside the world bounds [-3, 3]"));
 }
 
 TEST(WorldLoader, RejectsInvertedBounds) {
   const std::string text = paper_text() + "bounds: {min: [6, -6], max: [-6, 6]}\n";
-  EXPECT_TRUE(starts_with(error_of(text), at(text, "bounds:") + "bounds: min (6, -6) must be below max"));
+  EXPECT_TRUE(
+      starts_with(error_of(text), at(text, "bounds:") + "bounds: min (6, -6) must be below max"));
 }
 
 TEST(WorldLoader, RejectsAWorldWithoutObstacles) {

@@ -30,7 +30,9 @@ Obstacle box(Eigen::Vector2d center, Eigen::Vector2d size, double yaw = 0.0) {
   return o;
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 TEST(Obstacle, CornersRunCounterClockwiseFromTheLocalMinimum) {
   const auto c = box({1.0, 2.0}, {4.0, 2.0}).corners();
