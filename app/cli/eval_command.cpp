@@ -109,7 +109,7 @@ void add_eval_command(CLI::App& app) {
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--policy", o->policy, "Policy")
-      ->check(CLI::IsMember({"rl", "random", "tabular", "frontier"}))
+      ->check(CLI::IsMember(experiment::policy_names()))
       ->capture_default_str();
   cmd->add_option("--load", o->load, "Checkpoint of a trained agent")->check(CLI::ExistingFile);
   cmd->add_option("--max-steps", o->max_steps, "Step limit (default: episode.eval_max_steps)")

@@ -27,7 +27,9 @@ struct Choice {
   static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
   sim::Action action = sim::Action::Forward;
-  int output = -1;               ///< index of the chosen output in values (-1: none)
+  /// The chosen output: its index in values for the learners; for the policies without values
+  /// the network output of the action (-1 when the action has none: the table's 90° turns).
+  int output = -1;
   double q = kNone;              ///< the chosen action's value (NaN when the policy has none)
   double victim_output = kNone;  ///< the network's victim output (NaN when the policy has none)
   double tau = kNone;            ///< the temperature the choice was drawn at (NaN: none)
