@@ -6,32 +6,23 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/scan_thirds.h"
+
 namespace sar::agents {
 namespace {
 
-/// An observation whose scan reads `right`, `front` and `left` metres in its three thirds.
-sensors::Observation thirds(double right, double front, double left) {
-  sensors::Observation o;
-  sensors::LaserScan& s = o.scan;
-  s.range_min = 0.45;
-  s.range_max = 5.0;
-  for (int i = 0; i < 30; ++i) {
-    s.ranges.push_back(static_cast<float>(i < 10 ? right : i < 20 ? front : left));
-    s.bearings.push_back(-0.5 + i / 30.0);
-  }
-  return o;
-}
+using test::scan_thirds;
 
 TEST(TabularPolicy, ItsStateIsTheBumpersAndWhichThirdsAreNear) {
   learning::TabularQ table;
   const Config config;  // proximity 2.5 m
   TabularPolicy p(table, config, true);
-  EXPECT_EQ(p.state_of(thirds(4, 4, 4)), 0);
-  EXPECT_EQ(p.state_of(thirds(1, 4, 4)),
+  EXPECT_EQ(p.state_of(scan_thirds(4, 4, 4)), 0);
+  EXPECT_EQ(p.state_of(scan_thirds(1, 4, 4)),
             learning::TabularQ::state_index(false, false, false, false, false, true));
-  EXPECT_EQ(p.state_of(thirds(4, 1, 4)),
+  EXPECT_EQ(p.state_of(scan_thirds(4, 1, 4)),
             learning::TabularQ::state_index(false, false, false, false, true, false));
-  sensors::Observation bumped = thirds(4, 4, 1);
+  sensors::Observation bumped = scan_thirds(4, 4, 1);
   bumped.bumps.front = true;
   EXPECT_EQ(p.state_of(bumped),
             learning::TabularQ::state_index(false, true, false, true, false, false));
@@ -43,7 +34,7 @@ TEST(TabularPolicy, ChoosesAmongTheThreeTableActionsAndShowsTheRow) {
       std::vector<double>(learning::TabularQ::kStates * learning::TabularQ::kActions, 0.0));
   TabularPolicy p(table, Config{}, true);
   const Eigen::VectorXd s = Eigen::VectorXd::Zero(44);
-  const sensors::Observation obs = thirds(4, 4, 4);
+  const sensors::Observation obs = scan_thirds(4, 4, 4);
   std::mt19937_64 rng(3);
   for (int i = 0; i < 30; ++i) {
     const Choice c = p.choose({s, obs, 0.5}, rng);
@@ -61,7 +52,7 @@ TEST(TabularPolicy, LearnsOnTheTableOnlyWhenLearningIsOn) {
     learning::TabularQ table;
     TabularPolicy p(table, Config{}, learn);
     const Eigen::VectorXd s = Eigen::VectorXd::Zero(44);
-    const sensors::Observation obs = thirds(4, 4, 4);
+    const sensors::Observation obs = scan_thirds(4, 4, 4);
     Choice c;
     c.output = learning::TabularQ::kForward;
     c.action = sim::Action::Forward;

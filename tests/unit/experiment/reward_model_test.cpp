@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/scan_thirds.h"
+
 namespace sar::experiment {
 namespace {
 
@@ -46,17 +48,7 @@ TEST(RewardModel, ExplorationRewardsGainsOnlyAndVictimsCountEach) {
 namespace sar::experiment {
 namespace {
 
-/// An observation whose 30-beam scan reads `right`, `front` and `left` metres in its thirds.
-sensors::Observation scan_thirds(double right, double front, double left) {
-  sensors::Observation o;
-  o.scan.range_min = 0.45;
-  o.scan.range_max = 5.0;
-  for (int i = 0; i < 30; ++i) {
-    o.scan.ranges.push_back(static_cast<float>(i < 10 ? right : i < 20 ? front : left));
-    o.scan.bearings.push_back(-0.5 + i / 30.0);
-  }
-  return o;
-}
+using test::scan_thirds;
 
 TEST(RewardModel, TheTabularLearnersRewardIsCollisionAvoidanceOnly) {
   const RewardConfig c;
