@@ -55,8 +55,6 @@ class SimRun {
   void set_schedule_steps(long steps);
   /// The action of the next teleop step.
   void set_teleop(sim::Action action) { agents_->teleop().set_next(action); }
-  /// The policy of the current mode.
-  const agents::Policy& policy() const { return policy_.current(); }
   /// Writes a checkpoint of the mode's learner; returns a notice.
   std::string save(const std::string& path);
   /// Restores whichever learner the checkpoint holds; returns a notice; throws sar::Error.

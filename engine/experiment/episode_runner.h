@@ -89,7 +89,6 @@ class EpisodeRunner {
   std::span<const sensors::SensorFrame> frames() const { return sensing_.frames(); }
   const agents::Policy& policy() const { return policy_; }
   sim::Robot& robot() { return robot_; }
-  const sim::Robot& robot() const { return robot_; }
   std::mt19937_64& rng() { return rng_; }
   /// Valid pairs discovered this episode, in order of discovery.
   const std::vector<int>& discovered() const { return discovered_; }

@@ -39,7 +39,6 @@ class EvaluationEpisode {
   bool done() const;
 
   const EvaluationMeasures& measures() const { return m_; }
-  long max_steps() const { return max_steps_; }
 
  private:
   EpisodeRunner& runner_;
