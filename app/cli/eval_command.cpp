@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/json_output.h"
 #include "app/cli/progress.h"
 #include "engine/core/error.h"
 #include "engine/experiment/agent_factory.h"
@@ -63,40 +64,51 @@ void run_eval(const EvalOptions& o) {
       progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
     if (csv) csv->write(r);
     char extra[80];
-    std::snprintf(extra, sizeof extra, "coverage %.2f  victims %d/%d", r.coverage, r.victims,
-                  scene.world.valid_pair_count());
+    std::snprintf(extra, sizeof extra, "coverage %.2f  pairs %d/%d", r.coverage,
+                  evaluation.measures().victims.pairs_found(), scene.world.valid_pair_count());
     progress.update(r.step, extra);
   }
   progress.finish();
   if (csv) csv->close();
   const experiment::EvaluationMeasures& m = evaluation.measures();
-  const long steps = m.steps, explored_at = m.steps_to_explore, victims_at = m.steps_to_victims;
+  const long steps = m.steps, explored_at = m.steps_to_explore, pairs_at = m.steps_to_all_pairs;
   const bool policy_done = m.policy_done, learn = agent.policy->learns();
-  const nlohmann::json summary = {
+  const bool classifier = agent.policy->classifies_victims();
+  nlohmann::json summary = {
       {"policy", o.policy},
       {"sensors", stack.sensors().name()},
       {"seed", o.sim.seed},
       {"learning_during_eval", learn},
       {"steps", steps},
       {"steps_to_explore", explored_at > 0 ? nlohmann::json(explored_at) : nlohmann::json(nullptr)},
-      {"steps_to_victims", victims_at > 0 ? nlohmann::json(victims_at) : nlohmann::json(nullptr)},
+      {"steps_to_all_pairs", pairs_at > 0 ? nlohmann::json(pairs_at) : nlohmann::json(nullptr)},
       {"coverage", runner.coverage()},
-      {"victims", runner.victims()},
       {"valid_pairs", scene.world.valid_pair_count()},
       {"bumped_steps", m.bumped_steps},
       {"physics_resets", runner.physics_resets()},
       {"policy_done", policy_done}};
+  add_victims_json(summary, m.victims, classifier);
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
+    std::string classified;
+    if (classifier) {
+      const experiment::ClassifierCounts& c = m.victims.classifier();
+      auto shown = [](const std::optional<double>& v) {
+        return v ? std::to_string(*v).substr(0, 5) : std::string("n/a");
+      };
+      classified = ", victims confirmed " + std::to_string(m.victims.victims_confirmed()) +
+                   " (precision " + shown(c.precision()) + ", recall " + shown(c.recall()) +
+                   " over " + std::to_string(c.sightings()) + " sightings)";
+    }
     std::printf(
-        "%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, victims %d/%d, explored at %s, "
-        "all victims at %s\n",
+        "%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, pairs found %d/%d%s, explored "
+        "at %s, all pairs at %s\n",
         o.policy.c_str(), stack.sensors().name(), learn ? "on" : "off", steps,
-        policy_done ? " (policy done)" : "", runner.coverage(), runner.victims(),
-        scene.world.valid_pair_count(),
+        policy_done ? " (policy done)" : "", runner.coverage(), m.victims.pairs_found(),
+        scene.world.valid_pair_count(), classified.c_str(),
         explored_at > 0 ? std::to_string(explored_at).c_str() : "never",
-        victims_at > 0 ? std::to_string(victims_at).c_str() : "never");
+        pairs_at > 0 ? std::to_string(pairs_at).c_str() : "never");
   }
 }
 

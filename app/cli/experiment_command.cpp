@@ -29,6 +29,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/json_output.h"
 #include "app/cli/progress.h"
 #include "app/report/costmap_image.h"
 #include "app/report/line_plot.h"
@@ -82,23 +83,23 @@ void run_one(const RunOptions& o) {
                           });
   nlohmann::json trail = nlohmann::json::array();
   for (const Pose2& p : r.trail) trail.push_back({p.x, p.y, p.yaw});
-  const nlohmann::json j = {{"arm", r.arm},
-                            {"seed", r.seed},
-                            {"sensors", stack.sensors().name()},
-                            {"train_steps", r.train_steps},
-                            {"steps", r.steps},
-                            {"max_steps", max_steps},
-                            {"steps_to_explore", r.steps_to_explore},
-                            {"steps_to_victims", r.steps_to_victims},
-                            {"coverage", r.coverage},
-                            {"victims", r.victims},
-                            {"valid_pairs", r.valid_pairs},
-                            {"bumped_steps", r.bumped_steps},
-                            {"physics_resets", r.physics_resets},
-                            {"learning_during_eval", r.learning_during_eval},
-                            {"coverage_curve", r.coverage_curve},
-                            {"victims_curve", r.victims_curve},
-                            {"trail", trail}};
+  nlohmann::json j = {{"arm", r.arm},
+                      {"seed", r.seed},
+                      {"sensors", stack.sensors().name()},
+                      {"train_steps", r.train_steps},
+                      {"steps", r.steps},
+                      {"max_steps", max_steps},
+                      {"steps_to_explore", r.steps_to_explore},
+                      {"steps_to_all_pairs", r.steps_to_all_pairs},
+                      {"coverage", r.coverage},
+                      {"valid_pairs", r.valid_pairs},
+                      {"bumped_steps", r.bumped_steps},
+                      {"physics_resets", r.physics_resets},
+                      {"learning_during_eval", r.learning_during_eval},
+                      {"coverage_curve", r.coverage_curve},
+                      {"pairs_curve", r.pairs_curve},
+                      {"trail", trail}};
+  add_victims_json(j, r.victims, r.classifier);
   if (!o.costmap.empty()) image::write_png(o.costmap, report::costmap_image(r.costmap, r.trail, 2));
   write_file_atomic(o.out, j.dump() + "\n");
 }
@@ -275,9 +276,9 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
                    const PaperOptions& o, const Scene& scene, long max_steps) {
   std::map<std::string, std::vector<Loaded>> by_arm;
   std::ostringstream runs_csv;
-  runs_csv << "arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,steps_to_"
-              "victims,"
-              "coverage,victims,valid_pairs,bumped_steps,physics_resets\n";
+  runs_csv << "arm,seed,train_steps,sensors,learning_during_eval,steps,steps_to_explore,"
+              "steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,sightings,"
+              "precision,recall,first_seen,confirmed_at,bumped_steps,physics_resets\n";
   for (const Job& job : jobs) {
     std::ifstream in(job.result);
     nlohmann::json j;
@@ -290,15 +291,44 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
       const long v = j.at(key).get<long>();
       return v >= 0 ? std::to_string(v) : std::string();
     };
+    auto number = [](const nlohmann::json& v) {
+      if (v.is_null()) return std::string();
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.4f", v.get<double>());
+      return std::string(buf);
+    };
+    // Per valid pair "pair:step", ';'-separated, '-' for never (an agent without a classifier
+    // leaves confirmed_at empty).
+    const nlohmann::json& classifier = j.at("classifier");
+    std::string first_seen, confirmed_at;
+    for (const nlohmann::json& p : j.at("pairs")) {
+      if (!p.at("valid").get<bool>()) continue;
+      auto at = [&](const char* key) {
+        const nlohmann::json& v = p.at(key);
+        return std::to_string(p.at("pair").get<int>()) + ":" +
+               (v.is_null() ? std::string("-") : std::to_string(v.get<long>()));
+      };
+      first_seen += (first_seen.empty() ? "" : ";") + at("first_seen");
+      if (!classifier.is_null())
+        confirmed_at += (confirmed_at.empty() ? "" : ";") + at("confirmed_at");
+    }
     char cov[32];
     std::snprintf(cov, sizeof cov, "%.4f", j.at("coverage").get<double>());
     runs_csv << job.arm.name << "," << job.seed << "," << job.arm.train_steps << ","
              << j.at("sensors").get<std::string>() << ","
              << (j.at("learning_during_eval").get<bool>() ? 1 : 0) << ","
              << j.at("steps").get<long>() << "," << steps("steps_to_explore") << ","
-             << steps("steps_to_victims") << "," << cov << "," << j.at("victims").get<int>() << ","
-             << j.at("valid_pairs").get<int>() << "," << j.at("bumped_steps").get<int>() << ","
-             << j.at("physics_resets").get<int>() << "\n";
+             << steps("steps_to_all_pairs") << "," << cov << "," << j.at("pairs_found").get<int>()
+             << "," << j.at("valid_pairs").get<int>() << ","
+             << (classifier.is_null() ? std::string()
+                                      : std::to_string(j.at("victims_confirmed").get<int>()))
+             << ","
+             << (classifier.is_null() ? std::string()
+                                      : std::to_string(classifier.at("sightings").get<int>()))
+             << "," << (classifier.is_null() ? std::string() : number(classifier.at("precision")))
+             << "," << (classifier.is_null() ? std::string() : number(classifier.at("recall")))
+             << "," << first_seen << "," << confirmed_at << "," << j.at("bumped_steps").get<int>()
+             << "," << j.at("physics_resets").get<int>() << "\n";
     if (const int resets = j.at("physics_resets").get<int>(); resets > 0)
       std::fprintf(stderr,
                    "warning: %s seed %d: the physics diverged %d time%s (each an episode reset; "
@@ -310,13 +340,14 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
 
   std::ostringstream summary;
   summary << "arm,runs,explore_success_rate,explore_q1,explore_median,explore_q3,"
-             "victims_success_rate,victims_q1,victims_median,victims_q3,coverage_median,victims_"
-             "found_median\n";
+             "all_pairs_success_rate,all_pairs_q1,all_pairs_median,all_pairs_q3,"
+             "all_pairs_by_half_explore,coverage_median,pairs_found_median,"
+             "victims_confirmed_median,sightings,precision,recall,physics_resets\n";
   std::ostringstream table;
   char line[512];
-  std::snprintf(line, sizeof line, "%-10s %4s  %-28s  %-28s  %8s  %7s\n", "arm", "runs",
-                "explored: rate  q1/median/q3", "all victims: rate  q1/med/q3", "coverage",
-                "victims");
+  std::snprintf(line, sizeof line, "%-15s %4s  %-28s  %-28s  %8s  %5s  %-17s\n", "arm", "runs",
+                "explored: rate  q1/median/q3", "all pairs: rate  q1/med/q3", "coverage", "pairs",
+                "precision/recall");
   table << line;
   std::vector<report::Series> exploration, victims;
   const auto n = static_cast<std::size_t>(max_steps);
@@ -325,31 +356,62 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
     const std::vector<Loaded>& runs = by_arm[arm.name];
     if (runs.empty()) continue;
     const experiment::Quartiles ex = experiment::steps_quartiles(measure(runs, "steps_to_explore"));
-    const experiment::Quartiles vi = experiment::steps_quartiles(measure(runs, "steps_to_victims"));
+    const experiment::Quartiles vi =
+        experiment::steps_quartiles(measure(runs, "steps_to_all_pairs"));
     std::vector<std::vector<double>> cov_curves, vic_curves;
-    std::vector<double> final_cov, final_vic;
+    std::vector<double> final_cov, final_pairs, confirmed;
+    experiment::ClassifierCounts pooled;
+    int by_half = 0, resets = 0;
+    bool classifier = false;
     for (const Loaded& r : runs) {
       cov_curves.push_back(r.j.at("coverage_curve").get<std::vector<double>>());
       std::vector<double> v;
-      for (int x : r.j.at("victims_curve").get<std::vector<int>>()) v.push_back(x);
+      for (int x : r.j.at("pairs_curve").get<std::vector<int>>()) v.push_back(x);
       vic_curves.push_back(std::move(v));
       final_cov.push_back(r.j.at("coverage").get<double>());
-      final_vic.push_back(r.j.at("victims").get<int>());
+      final_pairs.push_back(r.j.at("pairs_found").get<int>());
+      const long explored = r.j.at("steps_to_explore").get<long>();
+      const long paired = r.j.at("steps_to_all_pairs").get<long>();
+      if (explored > 0 && paired > 0 && 2 * paired <= explored) ++by_half;
+      resets += r.j.at("physics_resets").get<int>();
+      if (const nlohmann::json& c = r.j.at("classifier"); !c.is_null()) {
+        classifier = true;
+        confirmed.push_back(r.j.at("victims_confirmed").get<int>());
+        pooled.true_positives += c.at("true_positives").get<int>();
+        pooled.false_positives += c.at("false_positives").get<int>();
+        pooled.false_negatives += c.at("false_negatives").get<int>();
+        pooled.true_negatives += c.at("true_negatives").get<int>();
+      }
     }
     const double cov_median = experiment::quantile(final_cov, 0.5);
-    const double vic_median = experiment::quantile(final_vic, 0.5);
+    const double pairs_median = experiment::quantile(final_pairs, 0.5);
+    const std::optional<double> confirmed_median =
+        confirmed.empty() ? std::nullopt
+                          : std::optional<double>(experiment::quantile(confirmed, 0.5));
+    const double half_rate = static_cast<double>(by_half) / static_cast<double>(runs.size());
     summary << arm.name << "," << runs.size() << "," << ex.success_rate() << "," << cell(ex.q1)
             << "," << cell(ex.median) << "," << cell(ex.q3) << "," << vi.success_rate() << ","
-            << cell(vi.q1) << "," << cell(vi.median) << "," << cell(vi.q3) << "," << cov_median
-            << "," << vic_median << "\n";
+            << cell(vi.q1) << "," << cell(vi.median) << "," << cell(vi.q3) << "," << half_rate
+            << "," << cov_median << "," << pairs_median << "," << cell(confirmed_median) << ","
+            << (classifier ? std::to_string(pooled.sightings()) : std::string()) << ","
+            << cell(pooled.precision()) << "," << cell(pooled.recall()) << "," << resets << "\n";
     const std::string ex_text =
         std::to_string(static_cast<int>(std::lround(100 * ex.success_rate()))) + "%  " +
         shown(ex.q1) + "/" + shown(ex.median) + "/" + shown(ex.q3);
     const std::string vi_text =
         std::to_string(static_cast<int>(std::lround(100 * vi.success_rate()))) + "%  " +
         shown(vi.q1) + "/" + shown(vi.median) + "/" + shown(vi.q3);
-    std::snprintf(line, sizeof line, "%-10s %4zu  %-28s  %-28s  %8.3f  %7g\n", arm.name.c_str(),
-                  runs.size(), ex_text.c_str(), vi_text.c_str(), cov_median, vic_median);
+    auto ratio = [](const std::optional<double>& v) {
+      if (!v) return std::string("n/a");
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "%.2f", *v);
+      return std::string(buf);
+    };
+    const std::string pr =
+        classifier ? ratio(pooled.precision()) + "/" + ratio(pooled.recall()) : "-";
+    std::snprintf(line, sizeof line, "%-15s %4zu  %-28s  %-28s  %8.3f  %5g  %-17s\n",
+                  arm.name.c_str(), runs.size(), ex_text.c_str(), vi_text.c_str(), cov_median,
+                  pairs_median, pr.c_str());
     table << line;
 
     std::vector<double> x(n);
@@ -381,7 +443,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
   spec.y_max = 1.0;
   report::write_line_plot_png(o.out + "/exploration.png", spec, exploration);
   spec.title = "Victims found (" + sensors + "): median and quartiles";
-  spec.y_label = "valid pairs discovered";
+  spec.y_label = "valid pairs found (both tags in one frame)";
   spec.y_max = scene.world.valid_pair_count() + 0.25;  // a median at the maximum stays visible
   report::write_line_plot_png(o.out + "/victims.png", spec, victims);
 
@@ -391,8 +453,10 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
             << (scene.config.episode.learn_during_eval ? "on" : "off")
             << " (the frontier agent never learns)\n"
             << "steps to complete exploration (coverage >= "
-            << scene.config.episode.coverage_complete << ") and to discover all "
-            << scene.world.valid_pair_count() << " valid pairs:\n"
+            << scene.config.episode.coverage_complete << ") and to find all "
+            << scene.world.valid_pair_count()
+            << " valid pairs (both tags in one frame; precision/recall of the victim output over "
+               "every pair sighting):\n"
             << table.str() << "wrote " << o.out
             << "/{runs.csv, summary.csv, exploration.png, victims.png, costmap_*.png}\n";
 }

@@ -62,6 +62,33 @@ json pairs_json(const std::vector<int>& pairs, const world::World& world) {
   return out;
 }
 
+void add_victims_json(json& out, const experiment::VictimTally& victims, bool classifier) {
+  auto step = [](long s) { return s >= 0 ? json(s) : json(nullptr); };
+  auto maybe = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  out["pairs_found"] = victims.pairs_found();
+  if (classifier) {
+    const experiment::ClassifierCounts& c = victims.classifier();
+    out["victims_confirmed"] = victims.victims_confirmed();
+    out["classifier"] = {
+        {"sightings", c.sightings()},           {"true_positives", c.true_positives},
+        {"false_positives", c.false_positives}, {"false_negatives", c.false_negatives},
+        {"true_negatives", c.true_negatives},   {"precision", maybe(c.precision())},
+        {"recall", maybe(c.recall())}};
+  } else {
+    out["victims_confirmed"] = nullptr;
+    out["classifier"] = nullptr;
+  }
+  json pairs = json::array();
+  for (const experiment::PairRecord& p : victims.pairs())
+    pairs.push_back({{"pair", p.pair},
+                     {"valid", p.valid},
+                     {"found", p.found},
+                     {"first_seen", step(p.first_seen)},
+                     {"sightings", p.sightings},
+                     {"confirmed_at", classifier ? step(p.confirmed_at) : json(nullptr)}});
+  out["pairs"] = std::move(pairs);
+}
+
 json to_json(const sim::ActionResult& r) {
   return {{"action", sim::action_name(r.action)},
           {"distance", r.distance},

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/pose2.h"
+#include "engine/experiment/victim_tally.h"
 #include "engine/sensors/sensor_frame.h"
 #include "engine/sim/bumps.h"
 #include "engine/sim/robot.h"
@@ -22,6 +23,11 @@ nlohmann::json to_json(const sensors::LaserScan& s);
 nlohmann::json tags_json(const std::vector<sensors::TagDetection>& tags);
 /// [{pair, valid}]
 nlohmann::json pairs_json(const std::vector<int>& pairs, const world::World& world);
+/// The victims of an evaluation, added to `out`: pairs_found; victims_confirmed and classifier
+/// {sightings, true_positives, false_positives, false_negatives, true_negatives, precision,
+/// recall} (null for an agent without a classifier; precision and recall null when undefined);
+/// pairs [{pair, valid, found, first_seen, sightings, confirmed_at}] (null: never).
+void add_victims_json(nlohmann::json& out, const experiment::VictimTally& victims, bool classifier);
 /// {action, distance, turned, sim_time, bumped, timed_out}
 nlohmann::json to_json(const sim::ActionResult& r);
 

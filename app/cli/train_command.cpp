@@ -141,8 +141,8 @@ int run_train(const TrainOptions& o) {
     if (!o.frames.empty() && r.step % o.every == 0) save_frames(o.frames, r.step, stack);
     if (run.checkpoint_due()) save(o.save, scene, agent, runner, run);
     char extra[96];
-    std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  victims %d", runner.episode(),
-                  runner.coverage(), runner.victims());
+    std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  pairs %d", runner.episode(),
+                  runner.coverage(), runner.pairs_found());
     progress.update(r.step, extra);
   }
   const long last = run.steps_done();

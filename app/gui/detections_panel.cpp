@@ -28,12 +28,18 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
       else
         ImGui::TextDisabled(" %s ", name);
     }
-    ImGui::Text("victims %d / %d found", s.victims, s.valid_pairs);
+    ImGui::Text("pairs found %d / %d", static_cast<int>(s.discovered.size()), s.valid_pairs);
     if (!s.discovered.empty()) {
-      std::string list = "  pairs";
+      std::string list = " ";
       for (int p : s.discovered) list += " " + std::to_string(p);
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(0.31f, 0.86f, 0.39f, 1.0f), "%s", list.c_str());
+    }
+    if (s.classifier) {
+      const experiment::ClassifierCounts& c = s.classifier_counts;
+      auto shown = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
+      ImGui::Text("victim output: %d confirmed, precision %.2f recall %.2f (%d sightings)",
+                  s.victims_confirmed, shown(c.precision()), shown(c.recall()), c.sightings());
     }
     ImGui::Separator();
     if (s.observation.tags.empty()) ImGui::TextDisabled("no tags seen this step");
@@ -66,6 +72,13 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
       const bool valid = w.pairs[static_cast<std::size_t>(p)].valid;
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)),
                          "pair %d in view: %s", p, valid ? "valid (a victim)" : "not valid");
+      if (s.classifier && s.last && s.last->sighting_output) {
+        const bool said = *s.last->sighting_output > experiment::kVictimThreshold;
+        ImGui::SameLine();
+        ImGui::TextColored(
+            said == valid ? ImVec4(0.31f, 0.86f, 0.39f, 1.0f) : ImVec4(1.0f, 0.35f, 0.3f, 1.0f),
+            " output %.2f: %s", *s.last->sighting_output, said ? "victim" : "no victim");
+      }
     }
   }
   ImGui::End();

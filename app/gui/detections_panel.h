@@ -1,6 +1,6 @@
 #pragma once
-/// DetectionsPanel: the last step's action, bumpers and reward, the tags and pairs in view, and
-/// the victims discovered this episode.
+/// DetectionsPanel: the last step's action, bumpers and reward, the tags and pairs in view, the
+/// pairs found this episode and, for an agent with one, the victim classifier's record.
 
 #include "app/gui/layout.h"
 #include "app/gui/snapshot.h"

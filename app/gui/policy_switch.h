@@ -29,8 +29,9 @@ class PolicySwitch : public agents::Policy {
   void learn(const agents::Transition& t) override { current().learn(t); }
   bool learns() const override { return current().learns(); }
   agents::LearningSignal learning_signal() const override { return current().learning_signal(); }
-  bool confirms_victim(const Eigen::VectorXd& state) override {
-    return current().confirms_victim(state);
+  bool classifies_victims() const override { return current().classifies_victims(); }
+  std::optional<double> victim_output(const Eigen::VectorXd& state) override {
+    return current().victim_output(state);
   }
   void reset_episode() override { current().reset_episode(); }
   bool done() const override { return current().done(); }

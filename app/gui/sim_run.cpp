@@ -191,10 +191,10 @@ std::string SimRun::evaluation_summary() const {
   char cov[32];
   std::snprintf(cov, sizeof cov, "%.2f", runner_->coverage());
   return std::string(mode_info(mode_).id) + " done at step " + std::to_string(m.steps) +
-         (m.policy_done ? " (no frontier left)" : "") + ": coverage " + cov + ", victims " +
-         std::to_string(runner_->victims()) + "/" +
+         (m.policy_done ? " (no frontier left)" : "") + ": coverage " + cov + ", pairs found " +
+         std::to_string(m.victims.pairs_found()) + "/" +
          std::to_string(scene_.world.valid_pair_count()) + "; explored at " +
-         at(m.steps_to_explore) + ", all victims at " + at(m.steps_to_victims);
+         at(m.steps_to_explore) + ", all pairs at " + at(m.steps_to_all_pairs);
 }
 
 std::string SimRun::save(const std::string& path) {
@@ -243,9 +243,12 @@ void SimRun::fill(Snapshot& s) {
   s.last = last_;
   s.observation = runner_->observation();
   s.coverage = runner_->coverage();
-  s.victims = runner_->victims();
   s.valid_pairs = scene_.world.valid_pair_count();
-  s.discovered = runner_->discovered();
+  const experiment::VictimTally& victims = runner_->victims();
+  s.discovered = victims.found();
+  s.classifier = runner_->policy().classifies_victims();
+  s.victims_confirmed = victims.victims_confirmed();
+  s.classifier_counts = victims.classifier();
   s.frame_tags = frame_tags_;
   s.trail = trail_;
 

@@ -77,9 +77,12 @@ struct Snapshot {
   std::optional<experiment::StepRecord> last;  ///< none before the episode's first step
   sensors::Observation observation;
   double coverage = 0.0;
-  int victims = 0;
   int valid_pairs = 0;
-  std::vector<int> discovered;  ///< valid pairs found this episode
+  std::vector<int> discovered;  ///< valid pairs found this episode (both tags in one frame)
+  /// The policy has a victim classifier; then the confirmations and counts below mean something.
+  bool classifier = false;
+  int victims_confirmed = 0;                       ///< valid pairs the classifier confirmed
+  experiment::ClassifierCounts classifier_counts;  ///< this episode's sightings
   std::vector<sensors::TagDetection>
       frame_tags;                      ///< tags of the step's last frame (the image shown)
   std::vector<Eigen::Vector2f> trail;  ///< this episode's path, oldest first

@@ -16,7 +16,7 @@ void StepHistory::push(const experiment::StepRecord& r) {
   h_.exploration.push_back(static_cast<float>(r.reward.exploration));
   h_.victim.push_back(static_cast<float>(r.reward.victim));
   h_.coverage.push_back(static_cast<float>(r.coverage));
-  h_.victims.push_back(static_cast<float>(r.victims));
+  h_.victims.push_back(static_cast<float>(r.pairs_found));
   h_.tau.push_back(static_cast<float>(r.tau));  // NaN in teleop: a gap in the plot
   // Drop a block at a time so that the cost of erasing stays small per step.
   const std::size_t block = capacity_ / 5 + 1;

@@ -3,6 +3,7 @@
 /// learner, frontier exploration, teleoperation.
 
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -74,9 +75,14 @@ class Policy {
   virtual bool learns() const { return false; }
   /// The reward learn() is given.
   virtual LearningSignal learning_signal() const { return LearningSignal::Shaped; }
-  /// A policy that judges victims itself (the RL agent's victim output) says whether a valid
-  /// pair in view counts as discovered in `state`; baselines count the detection itself.
-  virtual bool confirms_victim(const Eigen::VectorXd& /*state*/) { return true; }
+  /// True for a policy with a victim classifier (victim_output() gives values).
+  virtual bool classifies_victims() const { return false; }
+  /// The victim classifier's output for `state` ("victim here" above 0.5): the RL agent's
+  /// victim output. None for a policy without a classifier (the baselines). It never decides
+  /// what is found (experiment/victim_tally.h): it is measured against the ground truth.
+  virtual std::optional<double> victim_output(const Eigen::VectorXd& /*state*/) {
+    return std::nullopt;
+  }
   /// Called at the start of every episode.
   virtual void reset_episode() {}
   /// True once the policy has nothing left to do this episode (the frontier agent: no frontier

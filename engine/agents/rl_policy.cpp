@@ -57,9 +57,9 @@ void RlPolicy::learn(const Transition& t) {
   learner_.update(t.state, t.choice.output, t.reward, t.next_state, victim_target(t.obs, world_));
 }
 
-bool RlPolicy::confirms_victim(const Eigen::VectorXd& state) {
-  if (fixed_tau_) return true;
-  return learner_.victim_here(learner_.q(state));
+std::optional<double> RlPolicy::victim_output(const Eigen::VectorXd& state) {
+  if (!classifies_victims()) return std::nullopt;
+  return learner_.q(state)[learner_.victim_index()];
 }
 
 }  // namespace sar::agents

@@ -24,9 +24,10 @@ class RlPolicy : public Policy {
   Choice assess(const PolicyInput& input) override;
   void learn(const Transition& t) override;
   bool learns() const override { return learn_; }
-  /// The agent's victim output above 0.5. The random walk (a fixed τ) is a baseline: it counts
-  /// the detection itself, whatever its untrained victim output says.
-  bool confirms_victim(const Eigen::VectorXd& state) override;
+  /// The network's victim output. The random walk (a fixed τ) is a baseline without one: its
+  /// untrained output is no classifier.
+  std::optional<double> victim_output(const Eigen::VectorXd& state) override;
+  bool classifies_victims() const override { return !fixed_tau_; }
 
  private:
   /// The network's outputs for the input's state and their probabilities (not yet drawn).

@@ -27,7 +27,8 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
       tracker_(config.mapping),
       encoder_(world, config),
       rewards_(config.rewards),
-      rng_(seed) {}
+      rng_(seed),
+      victims_(world) {}
 
 EpisodeRunner::~EpisodeRunner() = default;
 
@@ -49,13 +50,15 @@ void EpisodeRunner::reset_episode() {
   ++episode_;
   costmap_.reset();
   tracker_.reset();
-  discovered_.clear();
+  victims_.reset();
   robot_.reset(world_.start);
   policy_.reset_episode();
   sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
   finish_map();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
   encoder_.encode(obs_, grid_, state_);
+  std::optional<double> output;
+  tally_pairs(0, obs_, state_, output);
 }
 
 agents::Choice EpisodeRunner::assess(double tau) {
@@ -70,7 +73,7 @@ EpisodeSnapshot EpisodeRunner::snapshot() const {
   e.noise = sensing_.sensors().random_state();
   e.cells = costmap_.cells();
   e.grid = grid_;
-  e.discovered = discovered_;
+  e.discovered = victims_.found();
   e.observation = obs_;
   return e;
 }
@@ -115,7 +118,7 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
   }
   policy_.reset_episode();
   episode_ = static_cast<int>(e.episode);
-  discovered_ = e.discovered;
+  victims_.restore(e.discovered);
   obs_ = obs;
   grid_ = e.grid;
   tracker_.resume(costmap_, grid_.state);
@@ -123,24 +126,16 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
   encoder_.encode(obs_, grid_, state_);
 }
 
-int EpisodeRunner::discover_victims() {
-  // A valid pair seen this step is discovered the first time — for the RL agent only when its
-  // victim output says "victim here" in the new state (the policy's confirms_victim).
-  int found = 0;
-  bool confirmed = false, asked = false;
-  for (int p : next_obs_.pairs) {
-    if (!world_.pairs[static_cast<std::size_t>(p)].valid) continue;
-    if (std::find(discovered_.begin(), discovered_.end(), p) != discovered_.end()) continue;
-    if (!asked) {
-      const StageScope stage(Stage::Learn);
-      confirmed = policy_.confirms_victim(next_state_);
-      asked = true;
-    }
-    if (!confirmed) break;
-    discovered_.push_back(p);
-    ++found;
+int EpisodeRunner::tally_pairs(long step, const sensors::Observation& obs,
+                               const Eigen::VectorXd& state, std::optional<double>& output) {
+  // One rule for every agent: a valid pair in view is found (VictimTally); the classifier's
+  // output is only measured, and only asked when there is something to classify.
+  output.reset();
+  if (!obs.pairs.empty()) {
+    const StageScope stage(Stage::Learn);
+    output = policy_.victim_output(state);
   }
-  return found;
+  return victims_.observe(step, obs.pairs, output);
 }
 
 StepRecord EpisodeRunner::step(long step, double tau) {
@@ -172,8 +167,10 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   const mapping::ExplorationStep next_grid =
       tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
   encoder_.encode(next_obs_, next_grid, next_state_);
-  // 5. Victims discovered; 6. the reward; 7. the policy learns from the transition.
-  const int new_victims = discover_victims();
+  // 5. The pairs in view are tallied; 6. the reward (the victim term on the ground truth: a
+  // valid pair's first sighting, whatever the classifier says); 7. the policy learns.
+  std::optional<double> sighting_output;
+  const int new_victims = tally_pairs(step, next_obs_, next_state_, sighting_output);
   const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
   {
     const StageScope stage(Stage::Learn);
@@ -189,7 +186,9 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   std::swap(state_, next_state_);
   grid_ = next_grid;
 
-  return record(step, tau, std::move(choice), reward, sim_seconds);
+  StepRecord r = record(step, tau, std::move(choice), reward, sim_seconds);
+  r.sighting_output = sighting_output;
+  return r;
 }
 
 StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, const Reward& reward,
@@ -201,7 +200,8 @@ StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, c
   r.tau = tau;
   r.reward = reward;
   r.coverage = coverage_;
-  r.victims = victims();
+  r.pairs_found = pairs_found();
+  r.pairs_in_view = obs_.pairs;
   r.pose = obs_.pose;
   r.bumps = obs_.bumps;
   r.frames = obs_.frames;

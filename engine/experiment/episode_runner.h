@@ -1,12 +1,13 @@
 #pragma once
 /// EpisodeRunner: one step of the loop for one agent, in stages — the policy chooses, Simbody
 /// executes the action while the Kinect senses, the frames update the cost-map, the exploration
-/// grid and the state are encoded, victims are discovered, the reward is computed and the policy
-/// learns — and the episode's bookkeeping (coverage, victims discovered).
+/// grid and the state are encoded, the pairs in view are tallied, the reward is computed and the
+/// policy learns — and the episode's bookkeeping (coverage, pairs found).
 /// docs/architecture.md §4 walks through the stages.
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
@@ -20,6 +21,7 @@
 #include "engine/experiment/reward_model.h"
 #include "engine/experiment/state_encoder.h"
 #include "engine/experiment/step_sensing.h"
+#include "engine/experiment/victim_tally.h"
 #include "engine/mapping/costmap.h"
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/mapping/ground_truth.h"
@@ -36,8 +38,12 @@ struct StepRecord {
   agents::Choice choice;  ///< what the policy chose, and what it computed to choose it
   double tau = 0.0;       ///< the temperature the runner was given
   Reward reward;
-  double coverage = 0.0;              ///< after the step
-  int victims = 0;                    ///< valid pairs discovered so far this episode
+  double coverage = 0.0;           ///< after the step
+  int pairs_found = 0;             ///< valid pairs found so far this episode
+  std::vector<int> pairs_in_view;  ///< pairs with both tags in one frame of the step
+  /// The victim classifier's output on the state after the step, when pairs were in view and
+  /// the policy has a classifier (what VictimTally judged those sightings by).
+  std::optional<double> sighting_output;
   Pose2 pose;                         ///< after the step
   sim::Bumps bumps;                   ///< during the step
   int frames = 0;                     ///< Kinect frames taken
@@ -76,10 +82,13 @@ class EpisodeRunner {
   int physics_resets() const { return physics_resets_; }
 
   double coverage() const { return coverage_; }
-  int victims() const { return static_cast<int>(discovered_.size()); }
+  /// Valid pairs found this episode (VictimTally's rule).
+  int pairs_found() const { return victims_.pairs_found(); }
   int episode() const { return episode_; }
   bool exploration_complete() const { return coverage_ >= config_.episode.coverage_complete; }
-  bool all_victims_found() const { return victims() >= world_.valid_pair_count(); }
+  bool all_pairs_found() const { return victims_.all_found(); }
+  /// This episode's pairs: found, sighted, confirmed; the first observation counts as step 0.
+  const VictimTally& victims() const { return victims_; }
   const mapping::Costmap& costmap() const { return costmap_; }
   const mapping::GroundTruth& ground_truth() const { return ground_truth_; }
   const sensors::Observation& observation() const { return obs_; }
@@ -90,8 +99,6 @@ class EpisodeRunner {
   const agents::Policy& policy() const { return policy_; }
   sim::Robot& robot() { return robot_; }
   std::mt19937_64& rng() { return rng_; }
-  /// Valid pairs discovered this episode, in order of discovery.
-  const std::vector<int>& discovered() const { return discovered_; }
 
   /// The episode in progress, between steps (see EpisodeSnapshot). The policy's own episode
   /// memory is not in it: the learners (rl, tabular) have none.
@@ -110,9 +117,10 @@ class EpisodeRunner {
   /// Stage 3, after the action: the robot's footprint is cleared, the coverage measured, and the
   /// step's frames go to the observer.
   void finish_map();
-  /// Stage: the valid pairs in view not yet discovered, discovered if the policy confirms them in
-  /// next_state_; returns how many.
-  int discover_victims();
+  /// Stage 5: the pairs in view of obs in `state` go to the tally (with the classifier's output
+  /// when pairs are in view); returns the valid pairs found for the first time, and sets output.
+  int tally_pairs(long step, const sensors::Observation& obs, const Eigen::VectorXd& state,
+                  std::optional<double>& output);
   StepRecord record(long step, double tau, agents::Choice choice, const Reward& reward,
                     double sim_seconds) const;
 
@@ -133,7 +141,7 @@ class EpisodeRunner {
   sensors::Observation obs_, next_obs_;
   Eigen::VectorXd state_, next_state_;
   mapping::ExplorationStep grid_;
-  std::vector<int> discovered_;
+  VictimTally victims_;
   double coverage_ = 0.0;
   int episode_ = 0;
   int physics_resets_ = 0;

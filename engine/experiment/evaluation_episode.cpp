@@ -3,13 +3,14 @@
 namespace sar::experiment {
 
 EvaluationEpisode::EvaluationEpisode(EpisodeRunner& runner, long max_steps)
-    : runner_(runner), max_steps_(max_steps) {}
+    : runner_(runner), max_steps_(max_steps), m_(runner.victims().world()) {}
 
 void EvaluationEpisode::start() {
   runner_.reset_episode();
-  m_ = EvaluationMeasures{};
+  m_ = EvaluationMeasures(runner_.victims().world());
+  m_.victims = runner_.victims();  // the first observation's pairs, at step 0
   m_.coverage_curve.reserve(static_cast<std::size_t>(max_steps_));
-  m_.victims_curve.reserve(static_cast<std::size_t>(max_steps_));
+  m_.pairs_curve.reserve(static_cast<std::size_t>(max_steps_));
   m_.trail.reserve(static_cast<std::size_t>(max_steps_) + 1);
   m_.trail.push_back(runner_.observation().pose);
 }
@@ -19,20 +20,22 @@ StepRecord EvaluationEpisode::step(double tau) { return step(tau, m_.steps + 1);
 StepRecord EvaluationEpisode::step(double tau, long number) {
   const StepRecord r = runner_.step(number, tau);
   const long step = ++m_.steps;
+  // A dropped step (physics reset) saw nothing: its record describes the new episode's start.
+  if (!r.physics_reset) m_.victims.observe(step, r.pairs_in_view, r.sighting_output);
   m_.coverage_curve.push_back(r.coverage);
-  m_.victims_curve.push_back(r.victims);
+  m_.pairs_curve.push_back(m_.victims.pairs_found());
   m_.trail.push_back(r.pose);
   if (r.bumps.any()) ++m_.bumped_steps;
   if (m_.steps_to_explore < 0 && r.exploration_complete) m_.steps_to_explore = step;
-  if (m_.steps_to_victims < 0 && runner_.all_victims_found()) m_.steps_to_victims = step;
+  if (m_.steps_to_all_pairs < 0 && m_.victims.all_found()) m_.steps_to_all_pairs = step;
   // Both goals met ends the episode first; only otherwise does it end for the policy.
-  const bool goals = m_.steps_to_explore > 0 && m_.steps_to_victims > 0;
+  const bool goals = m_.steps_to_explore > 0 && m_.steps_to_all_pairs > 0;
   if (!goals && runner_.policy().done()) m_.policy_done = true;
   return r;
 }
 
 bool EvaluationEpisode::done() const {
-  return (m_.steps_to_explore > 0 && m_.steps_to_victims > 0) || m_.policy_done ||
+  return (m_.steps_to_explore > 0 && m_.steps_to_all_pairs > 0) || m_.policy_done ||
          m_.steps >= max_steps_;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// EvaluationEpisode: the evaluation protocol — one episode from the world's start pose with a
-/// fresh map, stepped until exploration is complete and every valid pair is discovered, the
-/// policy has nothing left to do (the frontier agent: no frontier), or the step limit; with the
-/// measures every result reports (steps to explore, steps to all victims, bumped steps, curves).
+/// fresh map, stepped until exploration is complete and every valid pair is found, the policy
+/// has nothing left to do (the frontier agent: no frontier), or the step limit; with the measures
+/// every result reports (steps to explore, steps to all pairs, the pairs and the victim
+/// classifier by VictimTally's one rule, bumped steps, curves).
 
 #include <vector>
 
@@ -15,12 +16,17 @@ namespace sar::experiment {
 struct EvaluationMeasures {
   long steps = 0;                      ///< steps taken
   long steps_to_explore = -1;          ///< first step with exploration complete, -1 never
-  long steps_to_victims = -1;          ///< first step with every valid pair discovered, -1 never
+  long steps_to_all_pairs = -1;        ///< first step with every valid pair found, -1 never
   int bumped_steps = 0;                ///< steps during which a bumper was pressed
   bool policy_done = false;            ///< it ended because the policy had nothing left to do
   std::vector<double> coverage_curve;  ///< coverage after each step
-  std::vector<int> victims_curve;      ///< valid pairs discovered after each step
+  std::vector<int> pairs_curve;        ///< valid pairs found after each step
   std::vector<Pose2> trail;            ///< the start pose, then the pose after each step
+  /// The episode's pairs and classifier; the first observation is step 0. A physics reset sends
+  /// the robot back to the start but keeps what the evaluation had found.
+  VictimTally victims;
+
+  explicit EvaluationMeasures(const world::World& world) : victims(world) {}
 };
 
 /// One evaluation episode of at most max_steps steps. The runner must outlive it.
@@ -34,7 +40,7 @@ class EvaluationEpisode {
   /// episode's step count). A physics reset restarts the runner's episode, not the measures.
   StepRecord step(double tau);
   StepRecord step(double tau, long number);
-  /// True once exploration is complete and every valid pair is discovered, the policy is done,
+  /// True once exploration is complete and every valid pair is found, the policy is done,
   /// or max_steps steps are taken.
   bool done() const;
 

@@ -65,21 +65,14 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
     if (progress && (step % 25 == 0 || step == max_steps)) progress(arm.train_steps + step, total);
   }
   const EvaluationMeasures& m = evaluation.measures();
-  RunResult r{arm.name,
-              seed,
-              arm.train_steps,
-              m.steps,
-              m.steps_to_explore,
-              m.steps_to_victims,
-              runner.coverage(),
-              runner.victims(),
-              world.valid_pair_count(),
-              m.bumped_steps,
-              training_resets + runner.physics_resets(),
-              policy->learns(),
-              m.coverage_curve,
-              m.victims_curve,
-              m.trail,
+  RunResult r{arm.name,           seed,
+              arm.train_steps,    m.steps,
+              m.steps_to_explore, m.steps_to_all_pairs,
+              runner.coverage(),  world.valid_pair_count(),
+              m.victims,          policy->classifies_victims(),
+              m.bumped_steps,     training_resets + runner.physics_resets(),
+              policy->learns(),   m.coverage_curve,
+              m.pairs_curve,      m.trail,
               runner.costmap()};
   if (progress) progress(total, total);
   return r;

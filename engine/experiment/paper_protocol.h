@@ -10,6 +10,7 @@
 
 #include "engine/config/config.h"
 #include "engine/core/pose2.h"
+#include "engine/experiment/victim_tally.h"
 #include "engine/mapping/costmap.h"
 #include "engine/sensors/sensor_frame.h"
 #include "engine/world/world.h"
@@ -36,16 +37,20 @@ struct RunResult {
   long train_steps = 0;
   long steps = 0;              ///< evaluation steps taken (it stops early once both goals are met)
   long steps_to_explore = -1;  ///< first step with coverage >= episode.coverage_complete, -1 never
-  long steps_to_victims = -1;  ///< first step with every valid pair discovered, -1 never
-  double coverage = 0.0;       ///< at the end
-  int victims = 0;             ///< valid pairs discovered
+  long steps_to_all_pairs = -1;  ///< first step with every valid pair found, -1 never
+  double coverage = 0.0;         ///< at the end
   int valid_pairs = 0;
+  /// The pairs found (one rule for every agent), their first sightings, and the victim
+  /// classifier over every sighting of the evaluation.
+  VictimTally victims;
+  /// The agent has a victim classifier: the tally's confirmations and counts mean something.
+  bool classifier = false;
   int bumped_steps = 0;
   int physics_resets =
       0;  ///< steps whose physics diverged (training and evaluation), each an episode reset
   bool learning_during_eval = false;
   std::vector<double> coverage_curve;  ///< after each evaluation step (steps entries)
-  std::vector<int> victims_curve;      ///< after each evaluation step
+  std::vector<int> pairs_curve;        ///< valid pairs found after each evaluation step
   std::vector<Pose2> trail;            ///< the start pose, then the pose after each step
   mapping::Costmap costmap;            ///< the map at the end of the evaluation
 };
@@ -57,7 +62,7 @@ using RunProgress = std::function<void(long done, long total)>;
 /// a new episode whenever exploration completes) and then evaluates one episode of at most
 /// max_steps steps from the start pose: τ = τ_min for rl, 1 for the random walk; learning goes
 /// on during it when config.episode.learn_during_eval says so (never for the frontier agent).
-/// The episode ends early when exploration is complete and every valid pair is discovered, or
+/// The episode ends early when exploration is complete and every valid pair is found, or
 /// when the frontier agent has no frontier left. The sensors must belong to world.
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
                   const Arm& arm, std::uint64_t seed, long max_steps,

@@ -18,7 +18,7 @@ void field(std::FILE* f, double v, const char* fmt) {
 
 const char* StepCsv::header() {
   return "step,episode,action,tau,r_collision,r_exploration,r_victim,reward,q,victim_output,"
-         "coverage,victims,x,y,yaw,bump_left,bump_front,bump_right,frames";
+         "coverage,pairs_found,pairs_in_view,x,y,yaw,bump_left,bump_front,bump_right,frames";
 }
 
 StepCsv::StepCsv(std::string path) {
@@ -45,7 +45,9 @@ void StepCsv::write(const StepRecord& r) {
   field(f, r.choice.q, "%.6f");
   field(f, r.choice.victim_output, "%.6f");
   field(f, r.coverage, "%.6f");
-  std::fprintf(f, ",%d", r.victims);
+  std::fprintf(f, ",%d,", r.pairs_found);
+  for (std::size_t i = 0; i < r.pairs_in_view.size(); ++i)
+    std::fprintf(f, "%s%d", i ? ";" : "", r.pairs_in_view[i]);
   field(f, r.pose.x, "%.4f");
   field(f, r.pose.y, "%.4f");
   field(f, r.pose.yaw, "%.4f");

@@ -1,5 +1,5 @@
-// The RL agent's victim judgement: its victim output for the agent, the detection itself for the
-// random walk (a baseline, docs/architecture.md §9).
+// The RL agent's victim classifier is its network's victim output; the random walk (a baseline,
+// docs/architecture.md §9) has none.
 #include "engine/agents/rl_policy.h"
 
 #include <string>
@@ -21,18 +21,21 @@ learning::QLearner learner_with_victim_output(double victim) {
   return q;
 }
 
-TEST(RlPolicy, TheAgentConfirmsAVictimOnlyWhenItsVictimOutputIsAboveOneHalf) {
+TEST(RlPolicy, TheAgentsVictimOutputIsItsClassifierAndTheRandomWalkHasNone) {
   const world::World w =
       world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   const Eigen::VectorXd s = Eigen::VectorXd::Constant(44, 0.5);
   learning::QLearner low = learner_with_victim_output(0.2), high = learner_with_victim_output(0.7);
   RlPolicy unsure(low, w, LearningConfig{}, std::nullopt, false);
   RlPolicy sure(high, w, LearningConfig{}, std::nullopt, false);
-  EXPECT_FALSE(unsure.confirms_victim(s));
-  EXPECT_TRUE(sure.confirms_victim(s));
-  // The random walk counts the sighting whatever its (untrained) victim output says.
+  EXPECT_TRUE(unsure.classifies_victims());
+  ASSERT_TRUE(unsure.victim_output(s).has_value());
+  EXPECT_NEAR(*unsure.victim_output(s), 0.2, 1e-12);
+  EXPECT_NEAR(*sure.victim_output(s), 0.7, 1e-12);
+  // The random walk's untrained output is no classifier.
   RlPolicy random(low, w, LearningConfig{}, 1.0, false, "random");
-  EXPECT_TRUE(random.confirms_victim(s));
+  EXPECT_FALSE(random.classifies_victims());
+  EXPECT_FALSE(random.victim_output(s).has_value());
 }
 
 }  // namespace

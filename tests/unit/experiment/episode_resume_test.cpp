@@ -44,8 +44,8 @@ std::string describe(const StepRecord& r) {
   std::snprintf(s, sizeof s, "%ld %d %d %a %a %a %a %a %a %a %d %a %a %a %d%d%d %d %d", r.step,
                 r.episode, static_cast<int>(r.choice.action), r.tau, r.reward.collision,
                 r.reward.exploration, r.reward.victim, r.choice.q, r.choice.victim_output,
-                r.coverage, r.victims, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left, r.bumps.front,
-                r.bumps.right, r.frames, r.exploration_complete ? 1 : 0);
+                r.coverage, r.pairs_found, r.pose.x, r.pose.y, r.pose.yaw, r.bumps.left,
+                r.bumps.front, r.bumps.right, r.frames, r.exploration_complete ? 1 : 0);
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/agents/rl_policy.h"
 #include "tests/unit/experiment/episode_fixture.h"
 
 namespace sar::experiment {
@@ -58,8 +59,42 @@ TEST(EpisodeRunner, ResetStartsAFreshEpisodeAtTheStart) {
   e.runner.reset_episode();
   EXPECT_EQ(e.runner.episode(), 2);
   EXPECT_LT(e.runner.coverage(), explored);
-  EXPECT_TRUE(e.runner.discovered().empty());
+  EXPECT_TRUE(e.runner.victims().found().empty());
   EXPECT_EQ(e.runner.observation().pose.y, test::paper_room().start.y);
+}
+
+// The victim reward is the ground truth's (docs/architecture.md §7): paid at a valid pair's first
+// sighting although the agent's victim output (fixed at 0.2 here, learning off) says "no victim".
+TEST(EpisodeRunner, TheVictimRewardIsPaidAtAValidPairsFirstSightingWhateverTheOutputSays) {
+  const Config config;
+  const world::World& w = test::paper_room();
+  learning::QLearner q(config.learning, 3);
+  Eigen::VectorXd p = q.network().parameters();
+  const int outputs = q.victim_index() + 1;
+  p.tail((config.learning.hidden.back() + 1) * outputs).setZero();  // every output its bias
+  p[p.size() - 1] = 0.2;                                            // the victim output's bias
+  q.network().set_parameters(p);
+  agents::RlPolicy unsure(q, w, config.learning, std::nullopt, false);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 3);
+  EpisodeRunner runner(w, config, sensors, unsure, 3);
+  runner.reset_episode();
+  ASSERT_EQ(runner.pairs_found(), 0) << "the start pose sees no valid pair";
+  int paid = 0, found = 0;
+  for (long step = 1; step <= 600 && found < 2; ++step) {
+    const StepRecord r = runner.step(step, 1.0);  // equal Q-values: a random walk
+    const int new_pairs = r.pairs_found - found;
+    found = r.pairs_found;
+    EXPECT_DOUBLE_EQ(r.reward.victim, config.rewards.victim * new_pairs) << "step " << step;
+    if (new_pairs > 0) {
+      ++paid;
+      ASSERT_TRUE(r.sighting_output.has_value());
+      EXPECT_LT(*r.sighting_output, kVictimThreshold);
+    }
+  }
+  EXPECT_GE(paid, 1) << "a valid pair came into view";
+  EXPECT_EQ(runner.victims().victims_confirmed(), 0);
+  EXPECT_EQ(runner.victims().classifier().true_positives, 0);
+  EXPECT_GT(runner.victims().classifier().false_negatives, 0);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST_F(PaperProtocol, RlRunTrainsFirstAndIsReproducible) {
   EXPECT_EQ(a.steps, 40);
   EXPECT_TRUE(a.learning_during_eval);
   EXPECT_EQ(a.coverage_curve, b.coverage_curve);
-  EXPECT_EQ(a.victims_curve, b.victims_curve);
+  EXPECT_EQ(a.pairs_curve, b.pairs_curve);
   const RunResult c = run_arm(world, config, again, {"rl-short", "rl", 60}, 6, 40);
   EXPECT_NE(a.coverage_curve, c.coverage_curve) << "another seed should give another run";
 }

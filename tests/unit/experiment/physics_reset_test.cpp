@@ -43,7 +43,7 @@ TEST(PhysicsReset, ADivergingStepIsACountedWarningAndAnEpisodeResetAndTheRunGoes
   EXPECT_EQ(reset->reward.total(), 0.0);
   EXPECT_EQ(reset->pose.x, w.start.x);
   EXPECT_EQ(reset->pose.y, w.start.y);
-  EXPECT_EQ(runner.victims(), 0);
+  EXPECT_EQ(runner.pairs_found(), 0);
   EXPECT_EQ(reset->physics_warning.rfind("physics diverged at t = ", 0), 0U)
       << reset->physics_warning;
   const std::string message = physics_reset_message(*reset, runner.physics_resets());

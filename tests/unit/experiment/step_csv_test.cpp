@@ -30,7 +30,8 @@ TEST(StepCsv, WritesTheHeaderAndOneFixedFormatRowPerStep) {
     r.tau = 0.8;
     r.reward.collision = -0.5;
     r.coverage = 0.125;
-    r.victims = 2;
+    r.pairs_found = 2;
+    r.pairs_in_view = {0, 7};
     r.pose = {1.0, -2.0, 0.5};
     r.bumps.front = true;
     r.frames = 3;
@@ -40,7 +41,7 @@ TEST(StepCsv, WritesTheHeaderAndOneFixedFormatRowPerStep) {
   EXPECT_EQ(read_text_file(path),
             std::string(StepCsv::header()) +
                 "\n3,1,L30,0.800000,-0.500000,0.000000,0.000000,-0.500000,0.250000,0.500000,"
-                "0.125000,2,1.0000,-2.0000,0.5000,0,1,0,3\n");
+                "0.125000,2,0;7,1.0000,-2.0000,0.5000,0,1,0,3\n");
 }
 
 TEST(StepCsv, AValueThePolicyDoesNotHaveIsAnEmptyField) {

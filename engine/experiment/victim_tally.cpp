@@ -1,0 +1,89 @@
+#include "engine/experiment/victim_tally.h"
+
+#include "engine/core/error.h"
+
+namespace sar::experiment {
+
+void ClassifierCounts::add(bool valid, double output) {
+  const bool victim = output > kVictimThreshold;
+  if (valid)
+    ++(victim ? true_positives : false_negatives);
+  else
+    ++(victim ? false_positives : true_negatives);
+}
+
+std::optional<double> ClassifierCounts::precision() const {
+  const int said = true_positives + false_positives;
+  if (said == 0) return std::nullopt;
+  return static_cast<double>(true_positives) / said;
+}
+
+std::optional<double> ClassifierCounts::recall() const {
+  const int valid = true_positives + false_negatives;
+  if (valid == 0) return std::nullopt;
+  return static_cast<double>(true_positives) / valid;
+}
+
+ClassifierCounts& ClassifierCounts::operator+=(const ClassifierCounts& o) {
+  true_positives += o.true_positives;
+  false_positives += o.false_positives;
+  false_negatives += o.false_negatives;
+  true_negatives += o.true_negatives;
+  return *this;
+}
+
+VictimTally::VictimTally(const world::World& world)
+    : world_(&world), valid_pairs_(world.valid_pair_count()) {
+  reset();
+}
+
+void VictimTally::reset() {
+  records_.assign(world_->pairs.size(), PairRecord{});
+  for (std::size_t p = 0; p < records_.size(); ++p) {
+    records_[p].pair = static_cast<int>(p);
+    records_[p].valid = world_->pairs[p].valid;
+  }
+  found_.clear();
+  confirmed_ = 0;
+  counts_ = ClassifierCounts{};
+  has_classifier_ = false;
+}
+
+int VictimTally::observe(long step, const std::vector<int>& pairs,
+                         std::optional<double> victim_output) {
+  int found = 0;
+  for (int p : pairs) {
+    if (p < 0 || p >= static_cast<int>(records_.size()))
+      throw LogicError("VictimTally: pair " + std::to_string(p) + " is not a pair of the world");
+    PairRecord& r = records_[static_cast<std::size_t>(p)];
+    if (r.first_seen < 0 && !r.found) r.first_seen = step;
+    ++r.sightings;
+    if (r.valid && !r.found) {
+      r.found = true;
+      found_.push_back(p);
+      ++found;
+    }
+    if (!victim_output) continue;
+    has_classifier_ = true;
+    counts_.add(r.valid, *victim_output);
+    if (r.valid && r.confirmed_at < 0 && *victim_output > kVictimThreshold) {
+      r.confirmed_at = step;
+      ++confirmed_;
+    }
+  }
+  return found;
+}
+
+void VictimTally::restore(const std::vector<int>& found) {
+  reset();
+  for (int p : found) {
+    if (p < 0 || p >= static_cast<int>(records_.size()) ||
+        !records_[static_cast<std::size_t>(p)].valid || records_[static_cast<std::size_t>(p)].found)
+      throw LogicError("VictimTally::restore: pair " + std::to_string(p) +
+                       " is not a valid pair of the world, or repeated");
+    records_[static_cast<std::size_t>(p)].found = true;
+    found_.push_back(p);
+  }
+}
+
+}  // namespace sar::experiment

@@ -1,0 +1,93 @@
+#pragma once
+/// VictimTally: the victims of one episode, counted by one rule for every agent
+/// (docs/architecture.md §9).
+///
+/// - A valid pair is **found** when its feature and target tags are both detected in one frame
+///   (sensors::Observation::pairs). The rule does not ask the agent: the random walk, frontier
+///   and the learned agent are measured alike, and the victim reward is paid on it.
+/// - A **sighting** is one step whose frames showed a pair (valid or not), one per pair in view.
+///   For an agent with a victim classifier (the RL agent's victim output), every sighting is also
+///   a classification, judged against the world's ground truth: a valid pair should make the
+///   output say "victim" (above 0.5), an invalid one should not (0.5 or below).
+/// - A valid pair is **confirmed** when the output said "victim" at one of its sightings, so a
+///   victim missed by the classifier says whether it was never seen or seen and not confirmed.
+
+#include <optional>
+#include <vector>
+
+#include "engine/world/world.h"
+
+namespace sar::experiment {
+
+/// The victim output's threshold: above it the output says "victim here".
+inline constexpr double kVictimThreshold = 0.5;
+
+/// One pair's record in an episode.
+struct PairRecord {
+  int pair = -1;
+  bool valid = false;
+  bool found = false;      ///< seen (valid pairs only count as found)
+  long first_seen = -1;    ///< step of the first sighting; -1 never, or before a restored snapshot
+  int sightings = 0;       ///< steps that showed the pair
+  long confirmed_at = -1;  ///< first sighting with the output above 0.5; -1 never or no classifier
+};
+
+/// The confusion counts of the victim output over sightings.
+struct ClassifierCounts {
+  int true_positives = 0;   ///< valid pair, output above 0.5
+  int false_positives = 0;  ///< invalid pair, output above 0.5
+  int false_negatives = 0;  ///< valid pair, output 0.5 or below
+  int true_negatives = 0;   ///< invalid pair, output 0.5 or below
+
+  /// Adds one sighting.
+  void add(bool valid, double output);
+  int sightings() const {
+    return true_positives + false_positives + false_negatives + true_negatives;
+  }
+  /// TP / (TP + FP); none when the output never said "victim".
+  std::optional<double> precision() const;
+  /// TP / (TP + FN); none when no valid pair was sighted.
+  std::optional<double> recall() const;
+  ClassifierCounts& operator+=(const ClassifierCounts& o);
+};
+
+/// The victims of the episode in progress (copyable). The world must outlive it.
+class VictimTally {
+ public:
+  explicit VictimTally(const world::World& world);
+
+  /// A new episode: nothing seen.
+  void reset();
+  /// The sightings of step `step`: `pairs` in view (ascending, as Observation::pairs), and the
+  /// classifier's output for the step's state (none: the agent has no classifier). Returns how
+  /// many valid pairs were found for the first time.
+  int observe(long step, const std::vector<int>& pairs, std::optional<double> victim_output);
+  /// Continues an episode whose valid pairs `found` (in order of discovery) were found before a
+  /// snapshot; their first sighting is unknown (-1). Pairs must be valid pairs of the world.
+  void restore(const std::vector<int>& found);
+
+  /// Valid pairs found, in order of discovery.
+  const std::vector<int>& found() const { return found_; }
+  int pairs_found() const { return static_cast<int>(found_.size()); }
+  /// Valid pairs the classifier confirmed at one of their sightings.
+  int victims_confirmed() const { return confirmed_; }
+  bool all_found() const { return pairs_found() >= valid_pairs_; }
+  /// Every pair of the world, by index.
+  const std::vector<PairRecord>& pairs() const { return records_; }
+  /// The classifier over this episode's sightings (all zero for an agent without one).
+  const ClassifierCounts& classifier() const { return counts_; }
+  /// True once a classifier output was given for a sighting.
+  bool has_classifier() const { return has_classifier_; }
+  const world::World& world() const { return *world_; }
+
+ private:
+  const world::World* world_;
+  int valid_pairs_;
+  std::vector<PairRecord> records_;
+  std::vector<int> found_;
+  int confirmed_ = 0;
+  ClassifierCounts counts_;
+  bool has_classifier_ = false;
+};
+
+}  // namespace sar::experiment
