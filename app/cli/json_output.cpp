@@ -85,6 +85,7 @@ void add_victims_json(json& out, const experiment::VictimTally& victims, bool cl
                      {"found", p.found},
                      {"first_seen", step(p.first_seen)},
                      {"sightings", p.sightings},
+                     {"judged", classifier ? json(p.judged) : json(nullptr)},
                      {"confirmed_at", classifier ? step(p.confirmed_at) : json(nullptr)}});
   out["pairs"] = std::move(pairs);
 }

@@ -26,7 +26,7 @@ nlohmann::json pairs_json(const std::vector<int>& pairs, const world::World& wor
 /// The victims of an evaluation, added to `out`: pairs_found; victims_confirmed and classifier
 /// {sightings, true_positives, false_positives, false_negatives, true_negatives, precision,
 /// recall} (null for an agent without a classifier; precision and recall null when undefined);
-/// pairs [{pair, valid, found, first_seen, sightings, confirmed_at}] (null: never).
+/// pairs [{pair, valid, found, first_seen, sightings, judged, confirmed_at}] (null: never).
 void add_victims_json(nlohmann::json& out, const experiment::VictimTally& victims, bool classifier);
 /// {action, distance, turned, sim_time, bumped, timed_out}
 nlohmann::json to_json(const sim::ActionResult& r);

@@ -46,6 +46,9 @@ learning:                     # Q-learning with a neural network (paper §II, §
                               #   replay buffer (Lin 1992); 0 = the paper's update, which learns to spin in place
   replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
+  tag_inputs: onehot          # NOT the paper's: the tag inputs are 10 pair slots (52 inputs), 1 for the nearest pair
+                              #   in view; index = the paper's two inputs (pair + 1) / n per role, from which the
+                              #   victim output did not learn the valid pairs (docs/architecture.md §11); none = blind
 
 episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete

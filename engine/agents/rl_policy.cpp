@@ -9,10 +9,9 @@ static_assert(learning::QLearner::kDefaultOutputs == sim::kMotions + 1,
               "the network's outputs are the motions and the victim output");
 
 std::optional<double> victim_target(const sensors::Observation& obs, const world::World& world) {
-  if (obs.pairs.empty()) return std::nullopt;
-  for (int p : obs.pairs)
-    if (world.pairs[static_cast<std::size_t>(p)].valid) return 1.0;
-  return 0.0;
+  const int p = sensors::nearest_pair(obs);
+  if (p < 0) return std::nullopt;
+  return world.pairs[static_cast<std::size_t>(p)].valid ? 1.0 : 0.0;
 }
 
 RlPolicy::RlPolicy(learning::QLearner& learner, const world::World& world,

@@ -41,8 +41,9 @@ class RlPolicy : public Policy {
   std::array<double, sim::kMotions> weights_;  ///< Boltzmann weights of the motion outputs
 };
 
-/// Victim output target for a state whose observation saw these pairs: 1 when a valid pair is
-/// in view, 0 when only invalid ones are, none when no pair is.
+/// Victim output target for a state whose observation saw these pairs: the ground truth of the
+/// pair the classifier judges (sensors::nearest_pair), 1 valid, 0 not; none when no pair is in
+/// view.
 std::optional<double> victim_target(const sensors::Observation& obs, const world::World& world);
 
 }  // namespace sar::agents

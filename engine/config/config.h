@@ -59,7 +59,18 @@ struct LearningConfig {
   int replay = 8;                  ///< replayed transitions per step (0: the paper's online update)
   int replay_capacity = 5000;      ///< transitions the replay buffer keeps (oldest overwritten)
   double tabular_proximity = 2.5;  ///< m, sector mean closer than this sets a proximity flag
+  /// How the state's last inputs encode the tags in view (experiment/state_encoder.h): "onehot"
+  /// (10 pair slots, 52 inputs), "index" (the paper's two inputs, 44), "none" (the onehot
+  /// layout with every slot held at 0: the blind ablation).
+  std::string tag_inputs = "onehot";
 };
+
+/// The length of the Q-network's state under this config (docs/architecture.md §6): 42 inputs,
+/// then the tag inputs — 10 pair slots for tag_inputs "onehot" and "none" (52), the paper's two
+/// for "index" (44).
+inline int state_inputs(const LearningConfig& config) {
+  return config.tag_inputs == "index" ? 44 : 52;
+}
 
 /// Episode protocol (docs/architecture.md §9).
 struct EpisodeConfig {

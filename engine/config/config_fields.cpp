@@ -74,6 +74,11 @@ constexpr ConfigField<L> kLearning[] = {
     {"replay", &L::replay, Range::closed(0.0, 1000.0)},
     {"replay_capacity", &L::replay_capacity, Range::closed(1.0, 100000.0)},
     {"tabular_proximity", &L::tabular_proximity, Range::positive()},
+    {"tag_inputs", &L::tag_inputs, Range::any(),
+     [](const YamlValue& value, const L& l) {
+       if (l.tag_inputs != "onehot" && l.tag_inputs != "index" && l.tag_inputs != "none")
+         value.fail("'" + l.tag_inputs + "' is not one of onehot, index, none");
+     }},
 };
 
 using E = EpisodeConfig;

@@ -135,7 +135,7 @@ int EpisodeRunner::tally_pairs(long step, const sensors::Observation& obs,
     const StageScope stage(Stage::Learn);
     output = policy_.victim_output(state);
   }
-  return victims_.observe(step, obs.pairs, output);
+  return victims_.observe(step, obs.pairs, sensors::nearest_pair(obs), output);
 }
 
 StepRecord EpisodeRunner::step(long step, double tau) {
@@ -202,6 +202,7 @@ StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, c
   r.coverage = coverage_;
   r.pairs_found = pairs_found();
   r.pairs_in_view = obs_.pairs;
+  r.judged_pair = sensors::nearest_pair(obs_);
   r.pose = obs_.pose;
   r.bumps = obs_.bumps;
   r.frames = obs_.frames;

@@ -12,11 +12,9 @@
 namespace sar::experiment {
 
 std::vector<Arm> paper_arms() {
-  return {{"rl-250", "rl", 250},
-          {"rl-500", "rl", 500},
-          {"rl-1000", "rl", 1000},
-          {"random", "random", 0},
-          {"frontier", "frontier", 0}};
+  return {{"rl-250", "rl", 250},       {"rl-500", "rl", 500},
+          {"rl-1000", "rl", 1000},     {"random", "random", 0},
+          {"frontier", "frontier", 0}, {"rl-1000-blind", "rl", 1000, true}};
 }
 
 Arm arm_named(const std::string& name) {
@@ -28,8 +26,18 @@ Arm arm_named(const std::string& name) {
   throw InputError("unknown arm '" + name + "' (known: " + names + ")");
 }
 
-RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
+Config arm_config(const Config& config, const Arm& arm) {
+  Config c = config;
+  if (arm.blind) {
+    c.learning.tag_inputs = "none";
+    c.rewards.victim = 0.0;
+  }
+  return c;
+}
+
+RunResult run_arm(const world::World& world, const Config& base, sensors::Sensors& sensors,
                   const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress) {
+  const Config config = arm_config(base, arm);  // the runners keep a reference to it
   const long total = arm.train_steps + max_steps;
   if (arm.train_steps > 0 && learner_of(arm.policy) != "rl")
     throw InputError("arm '" + arm.name + "': only the RL agent trains");

@@ -19,13 +19,17 @@ namespace sar::experiment {
 
 /// One arm of the comparison.
 struct Arm {
-  std::string name;      ///< "rl-250", "rl-500", "rl-1000", "random", "frontier"
+  std::string name;      ///< "rl-250", "rl-500", "rl-1000", "rl-1000-blind", "random", "frontier"
   std::string policy;    ///< "rl", "random" or "frontier"
   long train_steps = 0;  ///< training steps before the evaluation (rl only)
+  /// The ablation: the tag inputs held at 0 (learning.tag_inputs "none") and no victim reward,
+  /// so the agent cannot target victims; pairs are still found and counted the same way.
+  bool blind = false;
 };
 
-/// The paper's arms: RL after 250, 500 and 1000 training steps, the random walk, and the
-/// frontier baseline the paper could not run.
+/// The paper's arms: RL after 250, 500 and 1000 training steps, the random walk, the frontier
+/// baseline the paper could not run, and rl-1000-blind, the ablation it never ran (does the
+/// agent find victims faster with the tag inputs and the victim reward than without?).
 std::vector<Arm> paper_arms();
 /// The arm called name; throws sar::Error listing the known names.
 Arm arm_named(const std::string& name);
@@ -55,6 +59,10 @@ struct RunResult {
   mapping::Costmap costmap;            ///< the map at the end of the evaluation
 };
 
+/// The config an arm runs under: config itself, or for a blind arm a copy with
+/// learning.tag_inputs "none" and rewards.victim 0.
+Config arm_config(const Config& config, const Arm& arm);
+
 /// Progress: (steps done, steps in the whole run) — training and evaluation together.
 using RunProgress = std::function<void(long done, long total)>;
 
@@ -63,7 +71,8 @@ using RunProgress = std::function<void(long done, long total)>;
 /// max_steps steps from the start pose: τ = τ_min for rl, 1 for the random walk; learning goes
 /// on during it when config.episode.learn_during_eval says so (never for the frontier agent).
 /// The episode ends early when exploration is complete and every valid pair is found, or
-/// when the frontier agent has no frontier left. The sensors must belong to world.
+/// when the frontier agent has no frontier left. It runs under arm_config(). The sensors must
+/// belong to world.
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
                   const Arm& arm, std::uint64_t seed, long max_steps,
                   const RunProgress& progress = {});

@@ -1,5 +1,6 @@
 #include "engine/experiment/state_encoder.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -19,19 +20,41 @@ double tag_input(const sensors::Observation& obs, world::TagRole role, int pairs
   return pair >= 0 && pairs > 0 ? static_cast<double>(pair + 1) / pairs : 0.0;
 }
 
+/// The pair the inputs describe: the nearest pair in view (sensors::nearest_pair), else the pair
+/// of the nearest tag seen; -1 when no tag of a pair was seen. `complete` says which.
+int described_pair(const sensors::Observation& obs, bool& complete) {
+  const int pair = sensors::nearest_pair(obs);
+  complete = pair >= 0;
+  if (complete) return pair;
+  double best = std::numeric_limits<double>::infinity();
+  int nearest = -1;
+  for (const auto& t : obs.tags)
+    if (t.pair >= 0 && t.distance < best) {
+      best = t.distance;
+      nearest = t.pair;
+    }
+  return nearest;
+}
+
 }  // namespace
+
+static_assert(kUntaggedInputs + kPairSlots == 52, "state_inputs() gives the onehot layout 52");
 
 StateEncoder::StateEncoder(const world::World& world, const Config& config)
     : range_max_(config.scan.range_max),
       centre_(world.bounds.center()),
       r_max_(0.5 * world.bounds.sizes().norm()),
       pairs_(static_cast<int>(world.pairs.size())),
-      sectors_(config.scan.sectors) {}
+      sectors_(config.scan.sectors),
+      tag_inputs_(config.learning.tag_inputs == "index"  ? TagInputs::Index
+                  : config.learning.tag_inputs == "none" ? TagInputs::None
+                                                         : TagInputs::OneHot),
+      size_(state_inputs(config.learning)) {}
 
 void StateEncoder::encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
                           Eigen::VectorXd& s) const {
   assert(sectors_ == 11 && "the state layout has 11 sector inputs");
-  if (s.size() != kStateSize) s.resize(kStateSize);
+  if (s.size() != size_) s.resize(size_);
   int i = 0;
   s[i++] = obs.bumps.left ? 1.0 : 0.0;
   s[i++] = obs.bumps.front ? 1.0 : 0.0;
@@ -49,9 +72,17 @@ void StateEncoder::encode(const sensors::Observation& obs, const mapping::Explor
   s[i++] = std::atan2(d.y(), d.x()) / kPi;
   s[i++] = grid.exploring_decrease;
   s[i++] = grid.sensing_increase;
-  s[i++] = tag_input(obs, world::TagRole::Feature, pairs_);
-  s[i++] = tag_input(obs, world::TagRole::Target, pairs_);
-  assert(i == kStateSize);
+  if (tag_inputs_ == TagInputs::Index) {
+    s[i++] = tag_input(obs, world::TagRole::Feature, pairs_);
+    s[i++] = tag_input(obs, world::TagRole::Target, pairs_);
+  } else {
+    for (int k = 0; k < kPairSlots; ++k) s[i + k] = 0.0;
+    bool complete = false;
+    const int pair = tag_inputs_ == TagInputs::OneHot ? described_pair(obs, complete) : -1;
+    if (pair >= 0) s[i + pair % kPairSlots] = complete ? 1.0 : 0.5;
+    i += kPairSlots;
+  }
+  assert(i == size_);
 }
 
 }  // namespace sar::experiment

@@ -1,5 +1,5 @@
 #pragma once
-/// StateEncoder: the 44 inputs of the Q-network, in the order of docs/architecture.md §6.
+/// StateEncoder: the inputs of the Q-network, in the order of docs/architecture.md §6.
 ///
 /// | index | meaning                                                            | scaling        |
 /// |-------|--------------------------------------------------------------------|----------------|
@@ -9,10 +9,16 @@
 /// | 22-37 | sensing ring unexplored fractions                                  | 0-1            |
 /// | 38-39 | polar coordinates about the world centre                           | r / r_max, θ/π |
 /// | 40-41 | exploring-ring decrease, sensing-ring increase of unexplored area  | per cell area  |
-/// | 42-43 | feature tag seen: (pair + 1) / n_pairs, else 0; target tag the same | 0-1            |
+/// | 42-51 | learning.tag_inputs "onehot" (the default): one slot per pair      | 0, 0.5, 1      |
+/// |       | (pair index mod 10): 1 for the nearest pair in view (both tags in  |                |
+/// |       | one frame), else 0.5 for the pair of the nearest tag seen          |                |
+/// | 42-43 | "index" (the paper's 44 inputs): feature tag seen: (pair + 1) /    | 0-1            |
+/// |       | n_pairs of the nearest, else 0; target tag the same                |                |
 ///
-/// r_max is the distance from the centre of the world's bounds to a corner. When several feature
-/// (or target) tags are in view, the nearest one is encoded.
+/// "none" is the onehot layout with every slot held at 0: the blind ablation. r_max is the
+/// distance from the centre of the world's bounds to a corner. Why onehot: docs/architecture.md
+/// §11 (measured: the victim output cannot learn an arbitrary set of valid pairs from one number
+/// per role).
 
 #include <Eigen/Core>
 
@@ -23,8 +29,12 @@
 
 namespace sar::experiment {
 
-/// Number of state inputs.
-inline constexpr int kStateSize = 44;
+/// Inputs before the tag inputs.
+inline constexpr int kUntaggedInputs = 42;
+/// Pair slots of tag_inputs "onehot" and "none": inputs 42 .. 42 + kPairSlots - 1, one per pair
+/// (index mod kPairSlots: a world with more pairs shares slots). The state's length is
+/// state_inputs(config.learning) (engine/config/config.h).
+inline constexpr int kPairSlots = 10;
 
 /// Turns one step's observation and exploration grid into the network's input vector.
 class StateEncoder {
@@ -32,7 +42,7 @@ class StateEncoder {
   /// Scales from the world's bounds and pair count.
   StateEncoder(const world::World& world, const Config& config);
 
-  /// Fills state (resized to kStateSize once).
+  /// Fills state (resized to state_inputs(config.learning) once).
   void encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
               Eigen::VectorXd& state) const;
 
@@ -42,6 +52,8 @@ class StateEncoder {
   double r_max_;
   int pairs_;
   int sectors_;
+  enum class TagInputs { Index, OneHot, None } tag_inputs_;
+  int size_;
 };
 
 }  // namespace sar::experiment

@@ -49,7 +49,7 @@ void VictimTally::reset() {
   has_classifier_ = false;
 }
 
-int VictimTally::observe(long step, const std::vector<int>& pairs,
+int VictimTally::observe(long step, const std::vector<int>& pairs, int judged,
                          std::optional<double> victim_output) {
   int found = 0;
   for (int p : pairs) {
@@ -63,7 +63,8 @@ int VictimTally::observe(long step, const std::vector<int>& pairs,
       found_.push_back(p);
       ++found;
     }
-    if (!victim_output) continue;
+    if (!victim_output || p != judged) continue;
+    ++r.judged;
     has_classifier_ = true;
     counts_.add(r.valid, *victim_output);
     if (r.valid && r.confirmed_at < 0 && *victim_output > kVictimThreshold) {

@@ -6,9 +6,11 @@
 ///   (sensors::Observation::pairs). The rule does not ask the agent: the random walk, frontier
 ///   and the learned agent are measured alike, and the victim reward is paid on it.
 /// - A **sighting** is one step whose frames showed a pair (valid or not), one per pair in view.
-///   For an agent with a victim classifier (the RL agent's victim output), every sighting is also
-///   a classification, judged against the world's ground truth: a valid pair should make the
-///   output say "victim" (above 0.5), an invalid one should not (0.5 or below).
+///   For an agent with a victim classifier (the RL agent's victim output), the step's judged
+///   pair — the nearest pair in view (sensors::nearest_pair), the one the state's tag inputs
+///   describe — is also a classification, against the world's ground truth: a valid pair should
+///   make the output say "victim" (above 0.5), an invalid one should not (0.5 or below). The
+///   output is one number, so a second pair in view in the same step is sighted, not judged.
 /// - A valid pair is **confirmed** when the output said "victim" at one of its sightings, so a
 ///   victim missed by the classifier says whether it was never seen or seen and not confirmed.
 
@@ -29,7 +31,8 @@ struct PairRecord {
   bool found = false;      ///< seen (valid pairs only count as found)
   long first_seen = -1;    ///< step of the first sighting; -1 never, or before a restored snapshot
   int sightings = 0;       ///< steps that showed the pair
-  long confirmed_at = -1;  ///< first sighting with the output above 0.5; -1 never or no classifier
+  int judged = 0;          ///< of them, steps the classifier judged it
+  long confirmed_at = -1;  ///< first judged sighting with the output above 0.5; -1 never
 };
 
 /// The confusion counts of the victim output over sightings.
@@ -58,10 +61,11 @@ class VictimTally {
 
   /// A new episode: nothing seen.
   void reset();
-  /// The sightings of step `step`: `pairs` in view (ascending, as Observation::pairs), and the
-  /// classifier's output for the step's state (none: the agent has no classifier). Returns how
-  /// many valid pairs were found for the first time.
-  int observe(long step, const std::vector<int>& pairs, std::optional<double> victim_output);
+  /// The sightings of step `step`: `pairs` in view (ascending, as Observation::pairs), the one of
+  /// them the classifier judged (-1 none) and its output for the step's state (none: the agent
+  /// has no classifier). Returns how many valid pairs were found for the first time.
+  int observe(long step, const std::vector<int>& pairs, int judged,
+              std::optional<double> victim_output);
   /// Continues an episode whose valid pairs `found` (in order of discovery) were found before a
   /// snapshot; their first sighting is unknown (-1). Pairs must be valid pairs of the world.
   void restore(const std::vector<int>& found);
@@ -76,7 +80,7 @@ class VictimTally {
   const std::vector<PairRecord>& pairs() const { return records_; }
   /// The classifier over this episode's sightings (all zero for an agent without one).
   const ClassifierCounts& classifier() const { return counts_; }
-  /// True once a classifier output was given for a sighting.
+  /// True once a classifier output was given for a judged sighting.
   bool has_classifier() const { return has_classifier_; }
   const world::World& world() const { return *world_; }
 

@@ -20,12 +20,17 @@ std::vector<int> network_layers(const LearningConfig& config, int inputs, int ou
   return layers;
 }
 
+int inputs_or_state(const LearningConfig& config, int inputs) {
+  return inputs < 0 ? state_inputs(config) : inputs;
+}
+
 }  // namespace
 
 QLearner::QLearner(const LearningConfig& config, std::uint64_t seed, int inputs, int outputs)
     : config_(config),
-      network_(network_layers(config, inputs, outputs), seed),
-      replay_(inputs, config.replay > 0 ? config.replay_capacity : 0, seed ^ 0x9E3779B97F4A7C15ULL),
+      network_(network_layers(config, inputs_or_state(config, inputs), outputs), seed),
+      replay_(inputs_or_state(config, inputs), config.replay > 0 ? config.replay_capacity : 0,
+              seed ^ 0x9E3779B97F4A7C15ULL),
       target_(Eigen::VectorXd::Zero(outputs)) {}
 
 const Eigen::VectorXd& QLearner::q(const Eigen::VectorXd& s) { return network_.forward(s); }

@@ -26,14 +26,13 @@ struct QUpdate {
 /// victim output ("victim here" when > 0.5). Plain copyable state (a copy is a checkpoint).
 class QLearner {
  public:
-  /// The state vector's length (docs/architecture.md §6).
-  static constexpr int kDefaultInputs = 44;
   /// Motion actions plus the victim output.
   static constexpr int kDefaultOutputs = 8;
 
-  /// Network inputs-hidden...-outputs (hidden from config.hidden), weights from seed (and the
-  /// replay sampler from it too); throws sar::Error for outputs < 2 or bad layer sizes.
-  QLearner(const LearningConfig& config, std::uint64_t seed, int inputs = kDefaultInputs,
+  /// Network inputs-hidden...-outputs (hidden from config.hidden; inputs by default
+  /// state_inputs(config), the state's length), weights from seed (and the replay sampler from
+  /// it too); throws sar::Error for outputs < 2 or bad layer sizes.
+  QLearner(const LearningConfig& config, std::uint64_t seed, int inputs = -1,
            int outputs = kDefaultOutputs);
 
   /// All outputs for state s; the reference is overwritten by the next q() or update().

@@ -3,6 +3,8 @@
 /// during the step, the last frame's scan and its sector means, and the tags and pairs of every
 /// frame the step took.
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "engine/core/pose2.h"
@@ -22,5 +24,20 @@ struct Observation {
   std::vector<int> pairs;          ///< pairs with both tags in one frame, ascending
   int frames = 0;                  ///< Kinect frames taken during the step
 };
+
+/// The pair the victim classifier judges in obs: the nearest pair in view (both tags in one
+/// frame), by the nearer of its two tags; -1 when no pair is in view.
+inline int nearest_pair(const Observation& obs) {
+  int best = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const TagDetection& t : obs.tags) {
+    if (t.pair < 0 || t.distance >= nearest) continue;
+    if (!std::binary_search(obs.pairs.begin(), obs.pairs.end(), t.pair)) continue;
+    nearest = t.distance;
+    best = t.pair;
+  }
+  if (best < 0 && !obs.pairs.empty()) best = obs.pairs.front();  // tags without a distance
+  return best;
+}
 
 }  // namespace sar::sensors

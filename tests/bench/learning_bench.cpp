@@ -15,7 +15,7 @@ void BM_QLearnerUpdate(benchmark::State& state) {
   learning::QLearner q(config, 1);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Eigen::VectorXd> states(64, Eigen::VectorXd(learning::QLearner::kDefaultInputs));
+  std::vector<Eigen::VectorXd> states(64, Eigen::VectorXd(state_inputs(config)));
   for (auto& s : states)
     for (Eigen::Index k = 0; k < s.size(); ++k) s[k] = u(rng);
   std::size_t i = 0;

@@ -6,7 +6,7 @@ rm -rf "$dir"; mkdir -p "$dir"
 "$sar" train --steps 30 --sensors geometric --seed 3 --save "$dir/a.ckpt" --log "$dir/a.csv" --checkpoint-every 10 2>/dev/null
 test -s "$dir/a.ckpt"
 test "$(wc -l < "$dir/a.csv")" -eq 31
-head -1 "$dir/a.csv" | grep -q '^step,episode,action,tau,r_collision,r_exploration,r_victim,reward,q,victim_output,coverage,victims,x,y,yaw,bump_left,bump_front,bump_right,frames$'
+head -1 "$dir/a.csv" | grep -q '^step,episode,action,tau,r_collision,r_exploration,r_victim,reward,q,victim_output,coverage,pairs_found,pairs_in_view,x,y,yaw,bump_left,bump_front,bump_right,frames$'
 "$sar" train --steps 50 --sensors geometric --seed 3 --save "$dir/a.ckpt" --resume "$dir/a.ckpt" --log "$dir/b.csv" 2>&1 | grep 'resuming .* at step 31' >/dev/null
 test "$(tail -1 "$dir/b.csv" | cut -d, -f1)" = 50
 "$sar" eval --policy rl --load "$dir/a.ckpt" --max-steps 20 --sensors geometric --seed 4 --json 2>/dev/null | grep '"steps": 20' >/dev/null

@@ -24,7 +24,7 @@ learning::QLearner learner_with_victim_output(double victim) {
 TEST(RlPolicy, TheAgentsVictimOutputIsItsClassifierAndTheRandomWalkHasNone) {
   const world::World w =
       world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  const Eigen::VectorXd s = Eigen::VectorXd::Constant(44, 0.5);
+  const Eigen::VectorXd s = Eigen::VectorXd::Constant(state_inputs(LearningConfig{}), 0.5);
   learning::QLearner low = learner_with_victim_output(0.2), high = learner_with_victim_output(0.7);
   RlPolicy unsure(low, w, LearningConfig{}, std::nullopt, false);
   RlPolicy sure(high, w, LearningConfig{}, std::nullopt, false);

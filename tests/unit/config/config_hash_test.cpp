@@ -14,15 +14,17 @@ const std::string kConfigDir = std::string(SAR_SOURCE_DIR) + "/assets/config";
 const std::string kEveryField = std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml";
 
 // The values below were computed by canonical_text as it was before the field table
-// (engine/config/config_fields.h) replaced its hand-written list: existing checkpoints hold them.
-TEST(ConfigHash, OfTheDefaultsIsPinned) { EXPECT_EQ(config_hash(Config{}), 0x9E6B5CEE89E3081DULL); }
+// (engine/config/config_fields.h) replaced its hand-written list, then changed once on purpose:
+// learning.tag_inputs (onehot by default) was added, and a checkpoint of the 44-input network
+// does not fit the 52-input default anyway.
+TEST(ConfigHash, OfTheDefaultsIsPinned) { EXPECT_EQ(config_hash(Config{}), 0x13A8EF21C4382555ULL); }
 
 TEST(ConfigHash, OfPaperYamlIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kConfigDir + "/paper.yaml")), 0x9E6B5CEE89E3081DULL);
+  EXPECT_EQ(config_hash(load_config(kConfigDir + "/paper.yaml")), 0x13A8EF21C4382555ULL);
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x62519BE98080D9EEULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0xD116F3152E698989ULL);
 }
 
 TEST(ConfigHash, IgnoresWhereTheConfigCameFrom) {

@@ -58,6 +58,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.learning.tabular_proximity, b.learning.tabular_proximity);
   EXPECT_EQ(a.learning.replay, b.learning.replay);
   EXPECT_EQ(a.learning.replay_capacity, b.learning.replay_capacity);
+  EXPECT_EQ(a.learning.tag_inputs, b.learning.tag_inputs);
   EXPECT_EQ(a.episode.coverage_complete, b.episode.coverage_complete);
   EXPECT_EQ(a.episode.eval_max_steps, b.episode.eval_max_steps);
   EXPECT_EQ(a.episode.learn_during_eval, b.episode.learn_during_eval);
@@ -111,7 +112,7 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
       {"learning",
        {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min",
-        "forward_weight", "replay", "replay_capacity", "tabular_proximity"}},
+        "forward_weight", "replay", "replay_capacity", "tabular_proximity", "tag_inputs"}},
       {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
       {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
       {"sim",

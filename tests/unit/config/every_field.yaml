@@ -40,6 +40,7 @@ learning:
   replay: 4
   replay_capacity: 2000
   tabular_proximity: 2.0
+  tag_inputs: index
 episode:
   coverage_complete: 0.95
   eval_max_steps: 500

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
+#include "engine/experiment/state_encoder.h"
 #include "tests/support/error_message.h"
 #include "tests/unit/experiment/episode_fixture.h"
 
@@ -45,7 +46,7 @@ TEST(AgentFactory, TheRandomWalkIsTheNetworkActingAtTauOne) {
   learners.add_for("rl", config.learning, 5);
   auto rl = make_policy("rl", learners, test::paper_room(), config, false);
   auto random = make_policy("random", learners, test::paper_room(), config, false);
-  const Eigen::VectorXd s = Eigen::VectorXd::Constant(44, 0.3);
+  const Eigen::VectorXd s = Eigen::VectorXd::Constant(state_inputs(config.learning), 0.3);
   const sensors::Observation obs;
   const agents::Choice at_one = rl->assess({s, obs, 1.0});
   const agents::Choice walk = random->assess({s, obs, 0.01});  // its own tau wins

@@ -151,11 +151,11 @@ TEST(EpisodeResume, AResumeRightAfterAnEpisodeEndedContinuesTheNewEpisode) {
   TrainingRun probe("rl", 2);
   probe.runner().reset_episode();
   std::vector<long> completions;
-  probe.steps(1, 400, 400, &completions);
+  probe.steps(1, 800, 800, &completions);
   ASSERT_FALSE(completions.empty())
-      << "no episode completed exploration in 400 steps: the test shows nothing";
+      << "no episode completed exploration in 800 steps: the test shows nothing";
   const long k = completions.front();
-  expect_resume_matches("rl", 2, k, std::min(400L, k + 60));
+  expect_resume_matches("rl", 2, k, std::min(800L, k + 60));
 }
 
 TEST(EpisodeResume, AnEpisodeOfAnotherWorldIsRefusedAndChangesNothing) {

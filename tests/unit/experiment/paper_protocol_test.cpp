@@ -1,6 +1,7 @@
 // One run of the paper's protocol per arm, in geometric mode.
 #include "engine/experiment/paper_protocol.h"
 
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,11 +21,15 @@ struct PaperProtocol : ::testing::Test {
                                     1};
 };
 
-TEST_F(PaperProtocol, TheArmsAreThePapersThreeTrainingLengthsTheRandomWalkAndFrontier) {
+TEST_F(PaperProtocol, TheArmsAreThePapersThreeTrainingLengthsTheBaselinesAndTheBlindAblation) {
   std::vector<std::string> names;
   for (const Arm& a : paper_arms()) names.push_back(a.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"rl-250", "rl-500", "rl-1000", "random", "frontier"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"rl-250", "rl-500", "rl-1000", "random", "frontier",
+                                             "rl-1000-blind"}));
   EXPECT_EQ(arm_named("rl-500").train_steps, 500);
+  EXPECT_TRUE(arm_named("rl-1000-blind").blind);
+  EXPECT_EQ(arm_named("rl-1000-blind").train_steps, 1000);
+  EXPECT_FALSE(arm_named("rl-1000").blind);
   EXPECT_THROW(arm_named("rl-2000"), Error);
 }
 
@@ -61,6 +66,45 @@ TEST_F(PaperProtocol, RlRunTrainsFirstAndIsReproducible) {
   EXPECT_EQ(a.pairs_curve, b.pairs_curve);
   const RunResult c = run_arm(world, config, again, {"rl-short", "rl", 60}, 6, 40);
   EXPECT_NE(a.coverage_curve, c.coverage_curve) << "another seed should give another run";
+}
+
+// The victim output is trained as the classifier the paper describes: after 500 geometric
+// training steps it judges the pairs it sees by the world's ground truth (two worlds, seeds
+// outside the 1-10 the README's results use).
+TEST(PaperProtocolOutcome, AfterFiveHundredStepsTheVictimOutputRecallsTheValidPairs) {
+  const Config config;
+  ClassifierCounts pooled;
+  for (const char* name : {"paper_room", "two_rooms"}) {
+    const world::World w =
+        world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/" + name + ".yaml");
+    for (std::uint64_t seed : {21, 22}) {
+      sensors::GeometricSensors s(w, sensors::CameraModel::from_config(config.kinect), config,
+                                  seed);
+      const RunResult r = run_arm(w, config, s, arm_named("rl-500"), seed, 400);
+      ASSERT_TRUE(r.classifier);
+      EXPECT_GT(r.victims.classifier().sightings(), 20) << name << " seed " << seed;
+      pooled += r.victims.classifier();
+    }
+  }
+  ASSERT_TRUE(pooled.recall() && pooled.precision());
+  std::cout << "victim output over " << pooled.sightings() << " sightings: precision "
+            << *pooled.precision() << ", recall " << *pooled.recall() << "\n";
+  EXPECT_GE(*pooled.recall(), 0.9);
+  EXPECT_GE(*pooled.precision(), 0.9);
+}
+
+// The blind ablation sees no tag: its tag inputs stay 0 and it is paid no victim reward, but the
+// pairs it finds are counted by the same rule.
+TEST_F(PaperProtocol, TheBlindArmSeesNoTagAndIsPaidNoVictimRewardButItsPairsCount) {
+  const Config blind = arm_config(config, arm_named("rl-1000-blind"));
+  EXPECT_EQ(blind.learning.tag_inputs, "none");
+  EXPECT_EQ(blind.rewards.victim, 0.0);
+  EXPECT_EQ(arm_config(config, arm_named("rl-1000")).learning.tag_inputs, "onehot");
+  EXPECT_EQ(arm_config(config, arm_named("rl-1000")).rewards.victim, config.rewards.victim);
+  const RunResult r = run_arm(world, config, sensors, arm_named("rl-1000-blind"), 4, 200);
+  EXPECT_EQ(r.train_steps, 1000);
+  EXPECT_GE(r.victims.pairs_found(), 1);
+  EXPECT_EQ(r.pairs_curve.back(), r.victims.pairs_found());
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 
 Eigen::VectorXd random_state(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  Eigen::VectorXd s(QLearner::kDefaultInputs);
+  Eigen::VectorXd s(state_inputs(LearningConfig{}));
   for (Eigen::Index i = 0; i < s.size(); ++i) s[i] = uniform(rng);
   return s;
 }
@@ -40,7 +40,11 @@ QLearner constant_learner(const std::vector<double>& outputs) {
 }
 
 TEST(QLearner, BuildsInputsHiddenOutputsFromTheConfig) {
-  EXPECT_EQ(QLearner(LearningConfig{}, 1).network().layers(), (std::vector<int>{44, 26, 8}));
+  EXPECT_EQ(QLearner(LearningConfig{}, 1).network().layers(), (std::vector<int>{52, 26, 8}))
+      << "the default state: 42 inputs and 10 pair slots";
+  LearningConfig paper;
+  paper.tag_inputs = "index";
+  EXPECT_EQ(QLearner(paper, 1).network().layers(), (std::vector<int>{44, 26, 8}));
   LearningConfig deep;
   deep.hidden = {30, 10};
   const QLearner learner(deep, 1, 20, 5);
@@ -178,7 +182,7 @@ TEST(QLearner, ReplayLearnsAnEarlierTransitionThatOnlineUpdatesForget) {
     config.replay = replay;
     QLearner learner(config, 4);
     std::mt19937_64 rng(8);
-    Eigen::VectorXd a = Eigen::VectorXd::Zero(QLearner::kDefaultInputs);
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(state_inputs(LearningConfig{}));
     a[1] = 1.0;  // bump front
     for (int i = 0; i < 20; ++i) learner.update(a, 0, -1.0, a, std::nullopt);
     for (int i = 0; i < 300; ++i) {
