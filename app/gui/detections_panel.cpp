@@ -38,8 +38,8 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
     if (s.classifier) {
       const experiment::ClassifierCounts& c = s.classifier_counts;
       auto shown = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
-      ImGui::Text("victim output: %d confirmed, precision %.2f recall %.2f (%d sightings)",
-                  s.victims_confirmed, shown(c.precision()), shown(c.recall()), c.sightings());
+      ImGui::Text("victim output: %d confirmed, %d judged", s.victims_confirmed, c.sightings());
+      ImGui::Text("  precision %.2f  recall %.2f", shown(c.precision()), shown(c.recall()));
     }
     ImGui::Separator();
     if (s.observation.tags.empty()) ImGui::TextDisabled("no tags seen this step");

@@ -46,7 +46,7 @@ void draw_plots_panel(const Rect& r, const Snapshot& s) {
                 h.first_step, avail * 0.46f, -0.1f, 0.1f, true);
       line_plot("episode",
                 {{&h.coverage, palette::kCoverage, "coverage"},
-                 {&victims, palette::kVictim, "victims / valid pairs"}},
+                 {&victims, palette::kVictim, "pairs found / valid pairs"}},
                 h.first_step, avail * 0.31f, 0.0f, 1.0f, false);
       line_plot("tau", {{&h.tau, palette::kTau, "temperature"}}, h.first_step, avail * 0.23f, 0.0f,
                 0.1f, true);

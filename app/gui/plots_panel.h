@@ -1,5 +1,5 @@
 #pragma once
-/// PlotsPanel: total reward and its three terms, coverage and victims found, and τ over steps.
+/// PlotsPanel: total reward and its three terms, coverage and pairs found, and τ over steps.
 
 #include "app/gui/layout.h"
 #include "app/gui/snapshot.h"
