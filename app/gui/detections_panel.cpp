@@ -38,8 +38,10 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
     if (s.classifier) {
       const experiment::ClassifierCounts& c = s.classifier_counts;
       auto shown = [](const std::optional<double>& v) { return v ? *v : std::nan(""); };
-      ImGui::Text("victim output: %d confirmed, %d judged", s.victims_confirmed, c.sightings());
+      ImGui::Text("victim output, %d pairs judged:", c.sightings());
       ImGui::Text("  precision %.2f  recall %.2f", shown(c.precision()), shown(c.recall()));
+      ImGui::Text("  %d victim%s confirmed", s.victims_confirmed,
+                  s.victims_confirmed == 1 ? "" : "s");
     }
     ImGui::Separator();
     if (s.observation.tags.empty()) ImGui::TextDisabled("no tags seen this step");

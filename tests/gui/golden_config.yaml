@@ -49,6 +49,7 @@ learning:                     # Q-learning with a neural network (paper §II, §
                               #   replay buffer (Lin 1992); 0 = the paper's update, which learns to spin in place
   replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
+  tag_inputs: index           # frozen: the paper's two tag inputs (44), as when the golden was made
 
 episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
