@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# The episode protocol, end to end, against outputs recorded before it was restructured: fixed-seed
-# training runs (network and table, two worlds, with checkpoints along the way), evaluations of
-# every policy and a small `experiment paper` must give the recorded CSV rows, JSON summaries and
-# checkpoints byte for byte (geometric sensors: bit-identical on any machine with these packages).
+# The episode protocol, end to end, against recorded outputs: fixed-seed training runs (network
+# and table, two worlds, with checkpoints along the way), evaluations of every policy and a small
+# `experiment paper` must give the recorded CSV rows, JSON summaries and checkpoints byte for byte
+# (geometric sensors: bit-identical on any machine with these packages). First recorded before
+# the protocol was restructured, so that the restructuring changed nothing; re-recorded only for
+# an intended change of behaviour (last: victims by one rule, the pair slots, the geometric tag
+# model calibrated on the rendered detector), which the commit that re-records says.
 #
 # usage: protocol_reference.sh SAR OUT_DIR [--update]   (--update rewrites tests/reference/protocol)
 set -euo pipefail
