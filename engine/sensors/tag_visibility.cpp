@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "engine/world/ray_cast.h"
 
@@ -33,6 +34,11 @@ bool inside_image(const Intrinsics& in, const Eigen::Vector2d& p, double margin)
          p.y() <= in.height - 0.5 - margin;
 }
 
+/// How far pixel p lies inside the image (negative: outside), to the nearest border.
+double margin_inside(const Intrinsics& in, const Eigen::Vector2d& p) {
+  return std::min({p.x() + 0.5, in.width - 0.5 - p.x(), p.y() + 0.5, in.height - 0.5 - p.y()});
+}
+
 /// Whether the floor-plane ray from the camera to a point reaches it (no obstacle in between).
 bool reaches(const world::World& world, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
              double tolerance) {
@@ -51,10 +57,33 @@ std::optional<Eigen::Vector2d> to_pixel(const Eigen::Isometry3d& optical_from_wo
   return Eigen::Vector2d(in.fx * p.x() / p.z() + in.cx, in.fy * p.y() / p.z() + in.cy);
 }
 
+/// Rays cast across the black square for its occluded fraction.
+constexpr int kOcclusionRays = 33;
+
+/// Fraction of the black square's width (at the tag's height, taken as one floor-plane segment)
+/// whose rays from the camera are blocked.
+double occluded_fraction(const world::World& world, const Eigen::Vector2d& cam,
+                         const world::Tag& tag, double tolerance) {
+  const double half_black = 0.5 * tag.black_size();
+  const Eigen::Vector2d centre = tag.center.head<2>();
+  int blocked = 0;
+  for (int i = 0; i < kOcclusionRays; ++i) {
+    const double k = -1.0 + 2.0 * i / (kOcclusionRays - 1);
+    if (!reaches(world, cam, centre + k * half_black * tag.right, tolerance)) ++blocked;
+  }
+  return static_cast<double>(blocked) / kOcclusionRays;
+}
+
 }  // namespace
 
 double min_side_px_for(const DetectorConfig& detector) {
   return std::max(14.0, 8.5 * detector.decimate);
+}
+
+TagDecisionParams decision_params_for(const DetectorConfig& detector) {
+  TagDecisionParams rule;
+  rule.min_side_px = 0.765 * min_side_px_for(detector);
+  return rule;
 }
 
 TagViewDetail inspect_tag(const world::World& world, const CameraModel& camera, const Pose2& base,
@@ -96,16 +125,19 @@ TagViewDetail inspect_tag(const world::World& world, const CameraModel& camera, 
   const std::array<Eigen::Vector3d, 4> printed = tag.corners();
   std::array<Eigen::Vector2d, 4> black_px;
   bool all_in_front = true, all_inside = true;
+  d.frame_margin_px = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < 4; ++i) {
     const auto p = to_pixel(optical_from_world, in, printed[i]);
     const Eigen::Vector3d black = tag.center + 0.8 * (printed[i] - tag.center);
     const auto b = to_pixel(optical_from_world, in, black);
     if (!p || !b) {
       all_in_front = false;
+      d.frame_margin_px = -std::numeric_limits<double>::infinity();
       continue;
     }
     all_inside = all_inside && inside_image(in, *p, params.border_margin_px);
     black_px[i] = *b;
+    d.frame_margin_px = std::min(d.frame_margin_px, margin_inside(in, *b));
   }
   if (!all_in_front)
     v.grade(Grade::Near, "partly behind the camera");
@@ -135,6 +167,8 @@ TagViewDetail inspect_tag(const world::World& world, const CameraModel& camera, 
       break;
     }
   }
+
+  d.occluded_fraction = occluded_fraction(world, cam2, tag, params.occlusion_tolerance);
 
   d.reason = v.reason;
   d.view = v.worst == Grade::Pass   ? TagView::Visible
@@ -166,6 +200,31 @@ std::vector<int> tags_with_view(const world::World& world, const CameraModel& ca
 std::vector<int> visible_tags(const world::World& world, const CameraModel& camera,
                               const Pose2& base, const TagVisibilityParams& params) {
   return tags_with_view(world, camera, base, params, TagView::Visible);
+}
+
+bool expect_decoded(const TagViewDetail& d, const TagDecisionParams& rule) {
+  switch (d.view) {
+    case TagView::Visible:
+      return true;
+    case TagView::Hidden:
+      return false;
+    case TagView::Borderline:
+      break;
+  }
+  return d.distance <= rule.max_distance && d.facing_angle <= rule.max_facing_angle &&
+         d.min_side_px >= rule.min_side_px &&
+         d.frame_margin_px >= rule.frame_margin_px - rule.frame_cut_fraction * d.min_side_px &&
+         d.occluded_fraction <= rule.max_occluded_fraction;
+}
+
+std::vector<int> decoded_tags(const world::World& world, const CameraModel& camera,
+                              const Pose2& base, const TagVisibilityParams& params,
+                              const TagDecisionParams& rule) {
+  std::vector<int> ids;
+  for (const world::Tag& tag : world.tags)
+    if (expect_decoded(inspect_tag(world, camera, base, tag, params), rule)) ids.push_back(tag.id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 std::vector<int> borderline_tags(const world::World& world, const CameraModel& camera,

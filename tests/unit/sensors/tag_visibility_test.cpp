@@ -1,4 +1,5 @@
-// Geometric tag visibility: hand-checked views of the paper room and of a test room with a pillar.
+// Geometric tag visibility: hand-checked views of the paper room and of a test room with a pillar,
+// and the rule that decides the Borderline ones for the geometric sensor.
 #include "engine/sensors/tag_visibility.h"
 
 #include <cmath>
@@ -202,6 +203,119 @@ TEST(TagVisibility, MinimumSideFollowsTheDetectorDecimation) {
   EXPECT_DOUBLE_EQ(min_side_px_for(c), 14.0);
   c.decimate = 4.0;
   EXPECT_DOUBLE_EQ(min_side_px_for(c), 34.0);
+}
+
+// The decision rule for Borderline tags (the geometric sensor's), per criterion.
+
+TEST(TagDecision, VisibleTagsAreAlwaysDecodedAndHiddenOnesNever) {
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(2);
+  TagDecisionParams strict;
+  strict.max_distance = 0.0;  // would reject any Borderline tag
+  const TagViewDetail visible = inspect_tag(w, kinect(), looking_at(tag, 2.0, 0.0), tag);
+  ASSERT_EQ(visible.view, TagView::Visible);
+  EXPECT_TRUE(expect_decoded(visible, strict));
+  const TagViewDetail hidden = inspect_tag(w, kinect(), looking_at(tag, 6.0, 0.0), tag);
+  ASSERT_EQ(hidden.view, TagView::Hidden);
+  EXPECT_FALSE(expect_decoded(hidden, TagDecisionParams{}));
+}
+
+TEST(TagDecision, BorderlineByRangeIsDecodedUpToTheDetectorsFiveMetres) {
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(2);
+  const TagViewDetail near = inspect_tag(w, kinect(), looking_at(tag, 4.9, 0.0), tag);
+  const TagViewDetail far = inspect_tag(w, kinect(), looking_at(tag, 5.1, 0.0), tag);
+  ASSERT_EQ(near.view, TagView::Borderline);
+  ASSERT_EQ(far.view, TagView::Borderline);
+  EXPECT_TRUE(expect_decoded(near, TagDecisionParams{}));
+  EXPECT_FALSE(expect_decoded(far, TagDecisionParams{}));
+}
+
+TEST(TagDecision, SteepViewsAreDecodedUpTo85DegreesWhenLargeEnough) {
+  // From 1.5 m the foreshortened black square is 32 px wide at 80 deg and 19 px at 86 deg; from
+  // 2 m at 86 deg, 12 px.
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(0);
+  const TagViewDetail at80 = inspect_tag(w, kinect(), looking_at(tag, 1.5, 80 * kDeg), tag);
+  ASSERT_EQ(at80.view, TagView::Borderline);
+  EXPECT_NEAR(at80.min_side_px, 32.0, 1.0);
+  EXPECT_TRUE(expect_decoded(at80, TagDecisionParams{}));
+  const TagViewDetail at86 = inspect_tag(w, kinect(), looking_at(tag, 1.5, 86 * kDeg), tag);
+  ASSERT_EQ(at86.view, TagView::Borderline);
+  EXPECT_NEAR(at86.min_side_px, 19.0, 1.0);
+  EXPECT_FALSE(expect_decoded(at86, TagDecisionParams{}));
+  TagDecisionParams any_angle;
+  any_angle.max_facing_angle = 90 * kDeg;
+  EXPECT_TRUE(expect_decoded(at86, any_angle)) << "only the angle rejects it";
+  const TagViewDetail small = inspect_tag(w, kinect(), looking_at(tag, 2.0, 86 * kDeg), tag);
+  EXPECT_NEAR(small.min_side_px, 12.0, 1.0);
+  EXPECT_FALSE(expect_decoded(small, any_angle)) << "too small as well";
+}
+
+TEST(TagDecision, SmallTagsAreDecodedFromThirteenPixels) {
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(0);
+  // From 3 m at 78 deg the foreshortened black square is 17 px wide.
+  const TagViewDetail d = inspect_tag(w, kinect(), looking_at(tag, 3.0, 78 * kDeg), tag);
+  ASSERT_EQ(d.view, TagView::Borderline);
+  EXPECT_STREQ(d.reason, "near the size limit");
+  TagDecisionParams rule;
+  rule.min_side_px = d.min_side_px - 0.5;
+  EXPECT_TRUE(expect_decoded(d, rule));
+  rule.min_side_px = d.min_side_px + 0.5;
+  EXPECT_FALSE(expect_decoded(d, rule));
+  EXPECT_DOUBLE_EQ(decision_params_for(DetectorConfig{}).min_side_px, 0.765 * 17.0);
+}
+
+TEST(TagDecision, ATagWhoseWhiteRingIsCutByTheImageBorderIsDecodedWhileItsBlackSquareIsIn) {
+  // 4 m from tag 2, turned so that it lies at the image's left border: at 25.6 deg the printed
+  // corners are out of frame and the black square's (64 px) ~7 px inside; at 26.5 deg they are
+  // ~4 px out.
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(2);
+  const Pose2 ahead = looking_at(tag, 4.0, 0.0);
+  const auto turned = [&](double deg) { return Pose2{ahead.x, ahead.y, ahead.yaw + deg * kDeg}; };
+  const TagViewDetail ring_cut = inspect_tag(w, kinect(), turned(25.6), tag);
+  ASSERT_EQ(ring_cut.view, TagView::Borderline);
+  EXPECT_STREQ(ring_cut.reason, "partly out of frame");
+  EXPECT_NEAR(ring_cut.frame_margin_px, 7.0, 1.5);
+  EXPECT_TRUE(expect_decoded(ring_cut, TagDecisionParams{}));
+  const TagViewDetail black_cut = inspect_tag(w, kinect(), turned(26.5), tag);
+  ASSERT_EQ(black_cut.view, TagView::Borderline);
+  EXPECT_NEAR(black_cut.frame_margin_px, -4.0, 1.5);
+  EXPECT_FALSE(expect_decoded(black_cut, TagDecisionParams{}));
+}
+
+TEST(TagDecision, APillarMayHideTheWhiteRingAndAFewPercentOfTheBlackSquare) {
+  // Camera at (x, 0.913) facing +y, tag 0's black square spans x = +-0.2 at y = 5, the pillar
+  // x = +-0.1 at y = 1.9-2.1: its far corner hides black x <= x - (0.1 - x) / 0.2905.
+  const world::World& w = pillar_room();
+  const world::Tag& tag = *w.find_tag(0);
+  const auto from = [&](double x) {
+    return inspect_tag(w, kinect(), base_with_camera_at({x, 0.913}, kPi / 2), tag);
+  };
+  const TagViewDetail ring = from(0.23);  // hides x <= -0.2175: the white ring only
+  ASSERT_EQ(ring.view, TagView::Borderline);
+  EXPECT_STREQ(ring.reason, "partly occluded");
+  EXPECT_EQ(ring.occluded_fraction, 0.0);
+  EXPECT_TRUE(expect_decoded(ring, TagDecisionParams{}));
+  const TagViewDetail edge = from(0.215);  // x <= -0.181: 5 % of the black square (2 rays of 33)
+  ASSERT_EQ(edge.view, TagView::Borderline);
+  EXPECT_NEAR(edge.occluded_fraction, 2.0 / 33.0, 1e-9);
+  EXPECT_TRUE(expect_decoded(edge, TagDecisionParams{}));
+  const TagViewDetail cell = from(0.2);  // x <= -0.144: 14 % (5 rays of 33)
+  ASSERT_EQ(cell.view, TagView::Borderline);
+  EXPECT_NEAR(cell.occluded_fraction, 5.0 / 33.0, 1e-9);
+  EXPECT_FALSE(expect_decoded(cell, TagDecisionParams{}));
+}
+
+TEST(TagDecision, DecodedTagsAreTheVisibleOnesAndTheAcceptedBorderlineOnes) {
+  const Pose2 start = paper_room().start;  // tags 19 (4.85 m) and 18 (5.33 m), both Borderline
+  TagVisibilityParams params;
+  EXPECT_EQ(decoded_tags(paper_room(), kinect(), start, params, TagDecisionParams{}), Ids{19});
+  const Pose2 base{-3.0, 0.0, 0.0};
+  EXPECT_EQ(decoded_tags(paper_room(), kinect(), base, params, TagDecisionParams{}),
+            visible_tags(paper_room(), kinect(), base));
 }
 
 }  // namespace
