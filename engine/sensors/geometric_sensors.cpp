@@ -16,9 +16,7 @@ GeometricSensors::GeometricSensors(const world::World& world, const CameraModel&
       scan_(camera, config.scan),
       caster_(world) {
   visibility_.min_side_px = min_side_px_for(config.detector);
-  visibility_.distance_band = 0.0;
-  visibility_.size_band = 0.0;
-  visibility_.facing_band = 0.0;
+  decision_ = decision_params_for(config.detector);
   if (config.kinect.noise) noise_.emplace(noise_seed);
   LaserScan scan;
   scan_.init(scan);
@@ -63,7 +61,7 @@ void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>&
   out.clear();
   const Eigen::Isometry3d optical_from_world = camera_.world_from_optical(pose).inverse();
   for (const world::Tag& tag : world_.tags) {
-    if (classify_tag(world_, camera_, pose, tag, visibility_) != TagView::Visible) continue;
+    if (!expect_decoded(inspect_tag(world_, camera_, pose, tag, visibility_), decision_)) continue;
     TagDetection d;
     d.id = tag.id;
     d.pair = tag.pair;

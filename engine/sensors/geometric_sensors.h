@@ -15,7 +15,8 @@
 namespace sar::sensors {
 
 /// Ray-cast scan (one beam per image column, the Kinect's depth and range limits applied as the
-/// rendered pipeline does) and tags seen when every visibility criterion passes (no bands).
+/// rendered pipeline does) and the tags the detector is expected to decode: the Visible ones and
+/// the Borderline ones the decision rule accepts (tag_visibility.h).
 class GeometricSensors : public Sensors {
  public:
   /// noise_seed is used when config.kinect.noise is on.
@@ -29,8 +30,10 @@ class GeometricSensors : public Sensors {
     restore_noise_state(noise_, state);
   }
 
-  /// The visibility thresholds in use (detector-matched minimum size, no borderline bands).
+  /// The visibility thresholds in use (detector-matched minimum size, the default bands).
   const TagVisibilityParams& visibility() const { return visibility_; }
+  /// The rule that decides Borderline tags (detector-matched minimum size).
+  const TagDecisionParams& decision() const { return decision_; }
 
  private:
   void detect_tags(const Pose2& pose, std::vector<TagDetection>& out) const;
@@ -41,6 +44,7 @@ class GeometricSensors : public Sensors {
   ScanGeometry scan_;
   world::RayCaster caster_;
   TagVisibilityParams visibility_;
+  TagDecisionParams decision_;
   std::optional<KinectNoise> noise_;
   std::vector<double> cos_, sin_;  ///< of each beam's bearing, computed once
 };

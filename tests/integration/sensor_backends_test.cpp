@@ -90,7 +90,7 @@ TEST(SensorBackends, AgreeOnScansAndTagsFromManyPoses) {
             << tagged_poses << " with tags)\n";
   EXPECT_LE(median, 0.03);
   EXPECT_LE(validity_mismatch, beams / 100);
-  EXPECT_GE(same_tags, poses * 9 / 10);
+  EXPECT_GE(same_tags, poses * 95 / 100);
   EXPECT_GE(tagged_poses, 15) << "too few poses see tags for the comparison to mean much";
 }
 

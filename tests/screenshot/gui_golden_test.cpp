@@ -18,13 +18,15 @@
 namespace sar::test {
 namespace {
 
-/// Seed 1 after 150 steps: the robot faces pair 0 (valid) on the north wall, both tags detected
-/// and outlined, the untrained victim output below its threshold; every panel has content.
+/// Seed 5 after 150 steps: the robot faces pair 7 (valid) on the west wall, both tags detected
+/// and outlined, the victim output (0.08) below its threshold; every panel has content. (Seed 1
+/// showed pair 0 until the geometric sensor decided Borderline tags; its run now ends facing a
+/// wall.)
 /// (tau decays over 150 steps in every run, so that a shorter run is the same run cut short.)
 /// The config is a frozen copy of paper.yaml (tests/gui/golden_config.yaml): tuning the defaults
 /// does not move the golden; a change of what the simulation or the UI does, does.
 const std::string kBase =
-    "gui --headless --sensors geometric --seed 1 --tau-decay 150 --width 1280 --height 800"
+    "gui --headless --sensors geometric --seed 5 --tau-decay 150 --width 1280 --height 800"
     " --config " SAR_SOURCE_DIR "/tests/gui/golden_config.yaml";
 const std::string kRun = kBase + " --steps 150";
 

@@ -97,13 +97,19 @@ TEST(FrontierPolicy, ExploresBothWorldsWithNoisyDepthForSeveralSeeds) {
 }
 
 TEST(FrontierPolicy, StopsWhenNoFrontierIsLeft) {
+  // Stepped until the policy is done: an evaluation episode ends earlier once the room is
+  // explored and every victim found.
   const world::World w = load("paper_room.yaml");
-  Config config;
-  config.episode.eval_max_steps = 3000;
-  const Episode run = explore(w, config, 1);
-  EXPECT_TRUE(run.done) << "still exploring after " << run.steps << " steps";
-  EXPECT_GT(run.explored_at, 0);
-  EXPECT_LE(run.explored_at, run.steps);
+  const Config config;
+  FrontierEpisode e(w, config, 1);
+  long steps = 0, explored_at = -1;
+  while (!e.policy.done() && steps < 3000) {
+    e.runner.step(++steps, config.learning.tau_min);
+    if (explored_at < 0 && e.runner.exploration_complete()) explored_at = steps;
+  }
+  EXPECT_TRUE(e.policy.done()) << "still exploring after " << steps << " steps";
+  EXPECT_GT(explored_at, 0);
+  EXPECT_LE(explored_at, steps);
 }
 
 TEST(FrontierPolicy, SameSeedGivesTheSameRun) {

@@ -1,6 +1,7 @@
 // GeometricSensors in the paper room: a flat wall seen head-on gives one depth across the scan,
-// the Kinect's near and far limits, the tags the visibility model passes (sorted, projected),
-// the valid pairs in view, and Kinect noise that follows its seed and its saved state.
+// the Kinect's near and far limits, the tags the visibility model expects decoded (sorted,
+// projected; Borderline ones by the decision rule), the valid pairs in view, and Kinect noise
+// that follows its seed and its saved state.
 #include "engine/sensors/geometric_sensors.h"
 
 #include <cmath>
@@ -73,7 +74,7 @@ TEST(GeometricSensors, AWallNearerThanTheMinimumIsTooNearAndOneBeyondTheMaximumI
   EXPECT_GT(ahead, 10);
 }
 
-TEST(GeometricSensors, ReportsExactlyTheVisibleTagsInIdOrderWhereTheCameraProjectsThem) {
+TEST(GeometricSensors, ReportsExactlyTheDecodedTagsInIdOrderWhereTheCameraProjectsThem) {
   const Pose2 pose{-2.0, 3.3, kHalfPi};  // the north wall's tags, close up
   GeometricSensors sensors(paper_room(), camera(), Config{}, 1);
   SensorFrame f;
@@ -81,7 +82,8 @@ TEST(GeometricSensors, ReportsExactlyTheVisibleTagsInIdOrderWhereTheCameraProjec
   ASSERT_FALSE(f.tags.empty());
   std::set<int> visible;
   for (const world::Tag& t : paper_room().tags)
-    if (classify_tag(paper_room(), camera(), pose, t, sensors.visibility()) == TagView::Visible)
+    if (expect_decoded(inspect_tag(paper_room(), camera(), pose, t, sensors.visibility()),
+                       sensors.decision()))
       visible.insert(t.id);
   std::set<int> reported;
   for (std::size_t i = 0; i < f.tags.size(); ++i) {
@@ -143,13 +145,24 @@ TEST(GeometricSensors, NoiseFollowsTheSeedAndTheSavedRandomState) {
   EXPECT_EQ(fa.scan.ranges, fb.scan.ranges);
 }
 
-TEST(GeometricSensors, IsNamedGeometricAndHasNoBorderlineBands) {
+TEST(GeometricSensors, ReportsTheBorderlineTagsTheDecisionRuleAccepts) {
+  // From the start pose tags 19 (4.85 m) and 18 (5.33 m) are both near the range limit, so
+  // Borderline; the detector's 5 m cut keeps 19.
+  const SensorFrame f = capture(paper_room().start);
+  ASSERT_EQ(f.tags.size(), 1u);
+  EXPECT_EQ(f.tags[0].id, 19);
+}
+
+TEST(GeometricSensors, IsNamedGeometricAndDecidesWithTheDetectorMatchedRule) {
   GeometricSensors s(paper_room(), camera(), Config{}, 1);
   EXPECT_STREQ(s.name(), "geometric");
-  EXPECT_EQ(s.visibility().distance_band, 0.0);
-  EXPECT_EQ(s.visibility().size_band, 0.0);
-  EXPECT_EQ(s.visibility().facing_band, 0.0);
+  EXPECT_EQ(s.visibility().distance_band, TagVisibilityParams{}.distance_band);
   EXPECT_EQ(s.visibility().min_side_px, min_side_px_for(Config{}.detector));
+  EXPECT_EQ(s.decision().min_side_px, decision_params_for(Config{}.detector).min_side_px);
+  Config coarse;
+  coarse.detector.decimate = 4.0;
+  GeometricSensors c(paper_room(), camera(), coarse, 1);
+  EXPECT_EQ(c.decision().min_side_px, 0.765 * 34.0);
 }
 
 }  // namespace
