@@ -24,6 +24,19 @@ GlScene& gl_scene() {
   return *s;
 }
 
+GlWorld& gl_world(const std::string& name) {
+  static std::map<std::string, GlWorld*> worlds;  // never destroyed, like gl_scene()
+  GlWorld*& w = worlds[name];
+  if (w == nullptr) {
+    GlScene& g = gl_scene();
+    w = new GlWorld();
+    w->world = world::load_world(asset_path("worlds/" + name + ".yaml"), g.config.robot.radius);
+    w->scene = std::make_unique<render::SceneRenderer>(w->world, g.config.robot, g.camera);
+    w->kinect = std::make_unique<render::KinectRenderer>(*w->scene, g.camera);
+  }
+  return *w;
+}
+
 image::Image GlScene::rgb(const Pose2& pose) {
   sensors::RgbdFrame f;
   kinect->capture(pose, f);

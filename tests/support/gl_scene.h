@@ -1,7 +1,9 @@
 #pragma once
 /// GlScene: one headless EGL context and the paper room uploaded once, shared by the GL tests.
 
+#include <map>
 #include <memory>
+#include <string>
 
 #include "engine/config/config.h"
 #include "engine/sensors/camera_model.h"
@@ -30,6 +32,17 @@ struct GlScene {
 
 /// The process-wide scene (created on first use, on the calling thread).
 GlScene& gl_scene();
+
+/// Another world, uploaded on gl_scene()'s context, with a Kinect renderer of gl_scene()'s camera.
+struct GlWorld {
+  world::World world;
+  std::unique_ptr<render::SceneRenderer> scene;
+  std::unique_ptr<render::KinectRenderer> kinect;
+};
+
+/// The process-wide upload of assets/worlds/<name>.yaml, loaded for gl_scene()'s robot radius
+/// (created on first use, on the calling thread).
+GlWorld& gl_world(const std::string& name);
 
 /// Path of a file under the repository's assets/.
 std::string asset_path(const std::string& relative);
