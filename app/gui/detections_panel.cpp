@@ -74,12 +74,13 @@ void draw_detections_panel(const Rect& r, const Snapshot& s, const UiContext& ui
       const bool valid = w.pairs[static_cast<std::size_t>(p)].valid;
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(palette::tag_color(p, valid)),
                          "pair %d in view: %s", p, valid ? "valid (a victim)" : "not valid");
-      if (s.classifier && s.last && s.last->sighting_output) {
+      // The victim output judged the nearest pair in view only (experiment/victim_tally.h).
+      if (s.classifier && s.last && s.last->sighting_output && s.last->judged_pair == p) {
         const bool said = *s.last->sighting_output > experiment::kVictimThreshold;
-        ImGui::SameLine();
         ImGui::TextColored(
             said == valid ? ImVec4(0.31f, 0.86f, 0.39f, 1.0f) : ImVec4(1.0f, 0.35f, 0.3f, 1.0f),
-            " output %.2f: %s", *s.last->sighting_output, said ? "victim" : "no victim");
+            "  victim output %.2f: %s (%s)", *s.last->sighting_output,
+            said ? "victim" : "no victim", said == valid ? "right" : "wrong");
       }
     }
   }

@@ -18,9 +18,8 @@
 namespace sar::test {
 namespace {
 
-/// Seed 3 after 150 steps: the room 97 % explored, 3 of 5 valid pairs found, the victim output's
-/// record over 26 judged sightings, the robot facing the east wall's pair from 5 m; every panel
-/// has content.
+/// Seed 3 after 150 steps: 62 % explored, 3 of 5 valid pairs found, the victim output's record
+/// over 18 judged sightings, the feature tag of pair 4 in view at 4.7 m; every panel has content.
 /// (tau decays over 150 steps in every run, so that a shorter run is the same run cut short.)
 /// The config is a frozen copy of paper.yaml (tests/gui/golden_config.yaml): tuning the defaults
 /// does not move the golden; a change of what the simulation or the UI does, does.
