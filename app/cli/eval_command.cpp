@@ -99,7 +99,7 @@ void run_eval(const EvalOptions& o) {
       };
       classified = ", victims confirmed " + std::to_string(m.victims.victims_confirmed()) +
                    " (precision " + shown(c.precision()) + ", recall " + shown(c.recall()) +
-                   " over " + std::to_string(c.sightings()) + " sightings)";
+                   " over " + std::to_string(c.sightings()) + " judged sightings)";
     }
     std::printf(
         "%s (%s sensors, learning %s): %ld steps%s, coverage %.3f, pairs found %d/%d%s, explored "

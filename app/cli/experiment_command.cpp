@@ -447,18 +447,18 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
   spec.y_max = scene.world.valid_pair_count() + 0.25;  // a median at the maximum stays visible
   report::write_line_plot_png(o.out + "/victims.png", spec, victims);
 
-  std::cout << "sar experiment paper: " << o.seeds << " seeds (" << o.first_seed << ".."
-            << o.first_seed + o.seeds - 1 << "), " << o.sensors << " sensors, evaluation up to "
-            << max_steps << " steps, learning during evaluation "
-            << (scene.config.episode.learn_during_eval ? "on" : "off")
-            << " (the frontier agent never learns)\n"
-            << "steps to complete exploration (coverage >= "
-            << scene.config.episode.coverage_complete << ") and to find all "
-            << scene.world.valid_pair_count()
-            << " valid pairs (both tags in one frame; precision/recall of the victim output over "
-               "every pair sighting):\n"
-            << table.str() << "wrote " << o.out
-            << "/{runs.csv, summary.csv, exploration.png, victims.png, costmap_*.png}\n";
+  std::cout
+      << "sar experiment paper: " << o.seeds << " seeds (" << o.first_seed << ".."
+      << o.first_seed + o.seeds - 1 << "), " << o.sensors << " sensors, evaluation up to "
+      << max_steps << " steps, learning during evaluation "
+      << (scene.config.episode.learn_during_eval ? "on" : "off")
+      << " (the frontier agent never learns)\n"
+      << "steps to complete exploration (coverage >= " << scene.config.episode.coverage_complete
+      << ") and to find all " << scene.world.valid_pair_count()
+      << " valid pairs (both tags in one frame; precision/recall of the victim output over the "
+         "judged sightings):\n"
+      << table.str() << "wrote " << o.out
+      << "/{runs.csv, summary.csv, exploration.png, victims.png, costmap_*.png}\n";
 }
 
 void run_paper(const PaperOptions& o) {
