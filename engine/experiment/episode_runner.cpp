@@ -57,8 +57,7 @@ void EpisodeRunner::reset_episode() {
   finish_map();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
   encoder_.encode(obs_, grid_, state_);
-  std::optional<double> output;
-  tally_pairs(0, obs_, state_, output);
+  tally_pairs(0, obs_, state_);
 }
 
 agents::Choice EpisodeRunner::assess(double tau) {
@@ -126,16 +125,18 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
   encoder_.encode(obs_, grid_, state_);
 }
 
-int EpisodeRunner::tally_pairs(long step, const sensors::Observation& obs,
-                               const Eigen::VectorXd& state, std::optional<double>& output) {
+EpisodeRunner::Sighting EpisodeRunner::tally_pairs(long step, const sensors::Observation& obs,
+                                                   const Eigen::VectorXd& state) {
   // One rule for every agent: a valid pair in view is found (VictimTally); the classifier's
   // output is only measured, and only asked when there is something to classify.
-  output.reset();
-  if (!obs.pairs.empty()) {
+  Sighting s;
+  s.judged = sensors::nearest_pair(obs);
+  if (s.judged >= 0) {
     const StageScope stage(Stage::Learn);
-    output = policy_.victim_output(state);
+    s.output = policy_.victim_output(state);
   }
-  return victims_.observe(step, obs.pairs, sensors::nearest_pair(obs), output);
+  s.new_pairs = victims_.observe(step, obs.pairs, s.judged, s.output);
+  return s;
 }
 
 StepRecord EpisodeRunner::step(long step, double tau) {
@@ -169,9 +170,9 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   encoder_.encode(next_obs_, next_grid, next_state_);
   // 5. The pairs in view are tallied; 6. the reward (the victim term on the ground truth: a
   // valid pair's first sighting, whatever the classifier says); 7. the policy learns.
-  std::optional<double> sighting_output;
-  const int new_victims = tally_pairs(step, next_obs_, next_state_, sighting_output);
-  const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, new_victims);
+  const Sighting sighting = tally_pairs(step, next_obs_, next_state_);
+  const Reward reward =
+      rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, sighting.new_pairs);
   {
     const StageScope stage(Stage::Learn);
     const agents::LearningSignal signal = policy_.learning_signal();
@@ -187,7 +188,8 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   grid_ = next_grid;
 
   StepRecord r = record(step, tau, std::move(choice), reward, sim_seconds);
-  r.sighting_output = sighting_output;
+  r.judged_pair = sighting.judged;
+  r.sighting_output = sighting.output;
   return r;
 }
 
@@ -202,7 +204,6 @@ StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, c
   r.coverage = coverage_;
   r.pairs_found = pairs_found();
   r.pairs_in_view = obs_.pairs;
-  r.judged_pair = sensors::nearest_pair(obs_);
   r.pose = obs_.pose;
   r.bumps = obs_.bumps;
   r.frames = obs_.frames;

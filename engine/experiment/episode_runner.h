@@ -118,10 +118,16 @@ class EpisodeRunner {
   /// Stage 3, after the action: the robot's footprint is cleared, the coverage measured, and the
   /// step's frames go to the observer.
   void finish_map();
-  /// Stage 5: the pairs in view of obs in `state` go to the tally (with the classifier's output
-  /// when pairs are in view); returns the valid pairs found for the first time, and sets output.
-  int tally_pairs(long step, const sensors::Observation& obs, const Eigen::VectorXd& state,
-                  std::optional<double>& output);
+  /// Stage 5's result: the valid pairs found for the first time, the pair the classifier judged
+  /// (-1 none) and its output (none when no pair was in view or the policy has no classifier).
+  struct Sighting {
+    int new_pairs = 0;
+    int judged = -1;
+    std::optional<double> output;
+  };
+  /// Stage 5: the pairs in view of obs in `state` go to the tally, with the classifier's output
+  /// on the judged pair when pairs are in view.
+  Sighting tally_pairs(long step, const sensors::Observation& obs, const Eigen::VectorXd& state);
   StepRecord record(long step, double tau, agents::Choice choice, const Reward& reward,
                     double sim_seconds) const;
 

@@ -46,7 +46,6 @@ void VictimTally::reset() {
   found_.clear();
   confirmed_ = 0;
   counts_ = ClassifierCounts{};
-  has_classifier_ = false;
 }
 
 int VictimTally::observe(long step, const std::vector<int>& pairs, int judged,
@@ -65,7 +64,6 @@ int VictimTally::observe(long step, const std::vector<int>& pairs, int judged,
     }
     if (!victim_output || p != judged) continue;
     ++r.judged;
-    has_classifier_ = true;
     counts_.add(r.valid, *victim_output);
     if (r.valid && r.confirmed_at < 0 && *victim_output > kVictimThreshold) {
       r.confirmed_at = step;

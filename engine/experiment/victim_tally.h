@@ -81,7 +81,7 @@ class VictimTally {
   /// The classifier over this episode's sightings (all zero for an agent without one).
   const ClassifierCounts& classifier() const { return counts_; }
   /// True once a classifier output was given for a judged sighting.
-  bool has_classifier() const { return has_classifier_; }
+  bool has_classifier() const { return counts_.sightings() > 0; }
   const world::World& world() const { return *world_; }
 
  private:
@@ -91,7 +91,6 @@ class VictimTally {
   std::vector<int> found_;
   int confirmed_ = 0;
   ClassifierCounts counts_;
-  bool has_classifier_ = false;
 };
 
 }  // namespace sar::experiment
