@@ -17,8 +17,10 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 /// sar demo
 void add_demo_command(CLI::App& app);
-/// sar experiment paper (and its internal worker, sar experiment run)
+/// sar experiment paper and generalise (and their internal worker, sar experiment run)
 void add_experiment_command(CLI::App& app);
+/// sar experiment generalise (app/cli/generalise_command.cpp), under `experiment`
+void add_generalise_command(CLI::App& experiment);
 /// sar bench
 void add_bench_command(CLI::App& app);
 /// sar gui (app/gui/gui_command.cpp)

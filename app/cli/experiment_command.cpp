@@ -4,17 +4,10 @@
 // The parent plans one run per (arm, seed), starts up to --jobs copies of itself as
 // `sar experiment run ...` (a hidden subcommand), shows one progress display from the lines the
 // workers print, and then writes runs.csv, summary.csv, the figures and a costmap per arm.
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -30,7 +23,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/json_output.h"
-#include "app/cli/progress.h"
+#include "app/cli/worker_pool.h"
 #include "app/report/costmap_image.h"
 #include "app/report/line_plot.h"
 #include "engine/core/atomic_file.h"
@@ -38,8 +31,6 @@
 #include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/run_statistics.h"
 #include "image/png_io.h"
-
-extern char** environ;
 
 namespace sar::cli {
 namespace {
@@ -63,29 +54,24 @@ struct RunOptions {
   long max_steps = 0;
   std::string out;
   std::string costmap;
+  // Across worlds (sar experiment generalise): train in these, evaluate in those.
+  std::vector<std::string> train_worlds;
+  std::vector<std::string> eval_worlds;
+  long train_steps = -1;  // -1: the arm's own
+  std::string costmaps;   // directory: one PNG per eval world
 };
 
 // ---------------------------------------------------------------------------------------------
 // The worker: one run, its result as JSON, progress lines on stdout.
 
-void run_one(const RunOptions& o) {
-  const Scene scene = load_scene(o.scene);
-  ensure_writable_file(o.out, "--out");
-  if (!o.costmap.empty()) ensure_writable_file(o.costmap, "--costmap");
-  const experiment::Arm arm = experiment::arm_named(o.arm);
-  SensorStack stack(scene, o.sim);
-  const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
-  const experiment::RunResult r =
-      experiment::run_arm(scene.world, scene.config, stack.sensors(), arm, o.sim.seed, max_steps,
-                          [](long done, long total) {
-                            std::printf("progress %ld %ld\n", done, total);
-                            std::fflush(stdout);
-                          });
+nlohmann::json result_json(const experiment::RunResult& r, const std::string& sensors,
+                           long max_steps) {
   nlohmann::json trail = nlohmann::json::array();
   for (const Pose2& p : r.trail) trail.push_back({p.x, p.y, p.yaw});
   nlohmann::json j = {{"arm", r.arm},
+                      {"world", r.world},
                       {"seed", r.seed},
-                      {"sensors", stack.sensors().name()},
+                      {"sensors", sensors},
                       {"train_steps", r.train_steps},
                       {"steps", r.steps},
                       {"max_steps", max_steps},
@@ -100,8 +86,67 @@ void run_one(const RunOptions& o) {
                       {"pairs_curve", r.pairs_curve},
                       {"trail", trail}};
   add_victims_json(j, r.victims, r.classifier);
+  return j;
+}
+
+void print_progress(long done, long total) {
+  std::printf("progress %ld %ld\n", done, total);
+  std::fflush(stdout);
+}
+
+/// The run across worlds: --train-world (repeated) and --eval-world (repeated); the result is
+/// {"results": [one per eval world]}.
+void run_across(const RunOptions& o, const experiment::Arm& arm) {
+  std::vector<Scene> train, eval;
+  for (const std::string& w : o.train_worlds) train.push_back(load_scene({w, o.scene.config_path}));
+  for (const std::string& w : o.eval_worlds) eval.push_back(load_scene({w, o.scene.config_path}));
+  if (!o.costmaps.empty()) ensure_writable_dir(o.costmaps, "--costmaps");
+  std::vector<std::unique_ptr<SensorStack>> stacks;
+  auto slots = [&](const std::vector<Scene>& scenes) {
+    std::vector<experiment::WorldSensors> v;
+    for (const Scene& s : scenes) {
+      stacks.push_back(std::make_unique<SensorStack>(s, o.sim));
+      v.push_back({&s.world, &stacks.back()->sensors()});
+    }
+    return v;
+  };
+  const std::vector<experiment::WorldSensors> t = slots(train), e = slots(eval);
+  const Config& config = eval.front().config;
+  const long max_steps = o.max_steps > 0 ? o.max_steps : config.episode.eval_max_steps;
+  const std::vector<experiment::RunResult> results =
+      experiment::run_arm_across(t, e, config, arm, o.sim.seed, max_steps, print_progress);
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    list.push_back(result_json(results[i], stacks.front()->sensors().name(), max_steps));
+    if (!o.costmaps.empty())
+      image::write_png(o.costmaps + "/" + std::to_string(i) + ".png",
+                       report::costmap_image(results[i].costmap, results[i].trail, 2));
+  }
+  write_file_atomic(o.out, nlohmann::json{{"results", list}}.dump() + "\n");
+}
+
+void run_one(const RunOptions& o) {
+  ensure_writable_file(o.out, "--out");
+  experiment::Arm arm = experiment::arm_named(o.arm);
+  if (o.train_steps >= 0) {
+    if (arm.policy != "rl" && o.train_steps > 0)
+      throw InputError("--train-steps: arm '" + arm.name + "' does not train");
+    arm.train_steps = o.train_steps;
+  }
+  if (!o.eval_worlds.empty()) {
+    if (arm.train_steps > 0 && o.train_worlds.empty())
+      throw InputError("--eval-world: arm '" + arm.name + "' trains: give --train-world");
+    return run_across(o, arm);
+  }
+  if (!o.train_worlds.empty()) throw InputError("--train-world needs --eval-world");
+  const Scene scene = load_scene(o.scene);
+  if (!o.costmap.empty()) ensure_writable_file(o.costmap, "--costmap");
+  SensorStack stack(scene, o.sim);
+  const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;
+  const experiment::RunResult r = experiment::run_arm(scene.world, scene.config, stack.sensors(),
+                                                      arm, o.sim.seed, max_steps, print_progress);
   if (!o.costmap.empty()) image::write_png(o.costmap, report::costmap_image(r.costmap, r.trail, 2));
-  write_file_atomic(o.out, j.dump() + "\n");
+  write_file_atomic(o.out, result_json(r, stack.sensors().name(), max_steps).dump() + "\n");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -112,140 +157,8 @@ struct Job {
   int seed = 0;
   std::string result;   // the worker's JSON
   std::string costmap;  // its costmap PNG
-  std::string log;      // its stderr
-  long done = 0, total = 0;
-  pid_t pid = -1;
-  int pipe = -1;
-  std::string buffer;
-  bool finished = false;
+  WorkerJob worker;
 };
-
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw RuntimeFailure("cannot find the sar executable (/proc/self/exe): " + ec.message());
-  return p.string();
-}
-
-std::string last_line_of(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
-void start(Job& job, const PaperOptions& o, const std::string& exe, long max_steps) {
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0)
-    throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
-  std::vector<std::string> args = {exe,
-                                   "experiment",
-                                   "run",
-                                   "--arm",
-                                   job.arm.name,
-                                   "--seed",
-                                   std::to_string(job.seed),
-                                   "--sensors",
-                                   o.sensors,
-                                   "--world",
-                                   o.scene.world_path,
-                                   "--config",
-                                   o.scene.config_path,
-                                   "--max-steps",
-                                   std::to_string(max_steps),
-                                   "--out",
-                                   job.result,
-                                   "--costmap",
-                                   job.costmap};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, job.log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int rc = posix_spawn(&job.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
-    throw RuntimeFailure("cannot start a worker: " + std::string(std::strerror(rc)));
-  }
-  job.pipe = fds[0];
-}
-
-/// Reads what a worker printed; returns false at end of file.
-bool drain(Job& job) {
-  char buf[4096];
-  const ssize_t n = read(job.pipe, buf, sizeof buf);
-  if (n <= 0) return false;
-  job.buffer.append(buf, static_cast<std::size_t>(n));
-  std::size_t nl;
-  while ((nl = job.buffer.find('\n')) != std::string::npos) {
-    long done = 0, total = 0;
-    if (std::sscanf(job.buffer.c_str(), "progress %ld %ld", &done, &total) == 2) {
-      job.done = done;
-      job.total = total;
-    }
-    job.buffer.erase(0, nl + 1);
-  }
-  return true;
-}
-
-void run_jobs(std::vector<Job>& jobs, const PaperOptions& o, int parallel, long max_steps) {
-  const std::string exe = self_executable();
-  long planned = 0;
-  for (Job& j : jobs) {
-    j.total = j.arm.train_steps + max_steps;
-    planned += j.total;
-  }
-  Progress progress("experiment paper", planned);
-  std::size_t next = 0;
-  int running = 0, finished = 0;
-  std::string failure;
-  while (finished < static_cast<int>(jobs.size())) {
-    while (failure.empty() && running < parallel && next < jobs.size()) {
-      start(jobs[next++], o, exe, max_steps);
-      ++running;
-    }
-    if (running == 0) break;
-    std::vector<pollfd> fds;
-    std::vector<Job*> owners;
-    for (Job& j : jobs)
-      if (j.pipe >= 0) {
-        fds.push_back({j.pipe, POLLIN, 0});
-        owners.push_back(&j);
-      }
-    if (poll(fds.data(), fds.size(), 500) < 0 && errno != EINTR)
-      throw RuntimeFailure(std::string("poll: ") + std::strerror(errno));
-    for (std::size_t i = 0; i < fds.size(); ++i) {
-      Job& j = *owners[i];
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      if (drain(j)) continue;
-      close(j.pipe);
-      j.pipe = -1;
-      int status = 0;
-      waitpid(j.pid, &status, 0);
-      --running;
-      ++finished;
-      j.finished = true;
-      j.done = j.total;
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string why = last_line_of(j.log);
-        if (failure.empty())
-          failure = "run " + j.arm.name + " seed " + std::to_string(j.seed) + " failed" +
-                    (why.empty() ? "" : ": " + why) + " (log: " + j.log + ")";
-      }
-    }
-    long done = 0;
-    for (const Job& j : jobs) done += j.done;
-    progress.update(done, "runs " + std::to_string(finished) + "/" + std::to_string(jobs.size()));
-  }
-  progress.finish("runs " + std::to_string(finished) + "/" + std::to_string(jobs.size()));
-  if (!failure.empty()) throw RuntimeFailure(failure);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Results.
@@ -485,10 +398,23 @@ void run_paper(const PaperOptions& o) {
       const std::string stem = arm.name + "_seed" + std::to_string(s);
       j.result = o.out + "/runs/" + stem + ".json";
       j.costmap = o.out + "/costmaps/" + stem + ".png";
-      j.log = o.out + "/logs/" + stem + ".log";
+      j.worker.label = arm.name + " seed " + std::to_string(s);
+      j.worker.log = o.out + "/logs/" + stem + ".log";
+      j.worker.total = arm.train_steps + max_steps;
+      j.worker.args = {"experiment",  "run",
+                       "--arm",       arm.name,
+                       "--seed",      std::to_string(s),
+                       "--sensors",   o.sensors,
+                       "--world",     o.scene.world_path,
+                       "--config",    o.scene.config_path,
+                       "--max-steps", std::to_string(max_steps),
+                       "--out",       j.result,
+                       "--costmap",   j.costmap};
       jobs.push_back(std::move(j));
     }
-  run_jobs(jobs, o, parallel, max_steps);
+  std::vector<WorkerJob> workers;
+  for (const Job& j : jobs) workers.push_back(j.worker);
+  run_workers(workers, parallel, "experiment paper");
   write_results(jobs, arms, o, scene, max_steps);
 }
 
@@ -521,6 +447,8 @@ void add_experiment_command(CLI::App& app) {
   paper->add_option("--out", p->out, "Output directory")->required();
   paper->callback([p] { run_paper(*p); });
 
+  add_generalise_command(*cmd);
+
   auto r = std::make_shared<RunOptions>();
   CLI::App* run =
       cmd->add_subcommand("run", "One run of an experiment (used by its worker processes)");
@@ -532,6 +460,11 @@ void add_experiment_command(CLI::App& app) {
       ->check(CLI::Range(1L, 1000000L));
   run->add_option("--out", r->out, "Result JSON")->required();
   run->add_option("--costmap", r->costmap, "Final costmap PNG");
+  run->add_option("--train-world", r->train_worlds, "A world to train in (repeat: a mix)");
+  run->add_option("--eval-world", r->eval_worlds, "A world to evaluate in (repeat)");
+  run->add_option("--train-steps", r->train_steps, "Training steps (default: the arm's)")
+      ->check(CLI::Range(0L, 100000000L));
+  run->add_option("--costmaps", r->costmaps, "Directory for one final costmap PNG per eval world");
   run->callback([r] { run_one(*r); });
 }
 

@@ -49,10 +49,12 @@ learning:                     # Q-learning with a neural network (paper §II, §
   tag_inputs: onehot          # NOT the paper's: the tag inputs are 10 pair slots (52 inputs), 1 for the nearest pair
                               #   in view; index = the paper's two inputs (pair + 1) / n per role, from which the
                               #   victim output did not learn the valid pairs (docs/architecture.md §11); none = blind
+  frontier_cue: false         # the paper's state; true adds 3 inputs, the way to the nearest frontier (departure 9)
 
 episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
   eval_max_steps: 1000        # steps per evaluation episode (paper §IV.III)
+  train_max_steps: 0          # a training episode ends when exploration completes (paper); N > 0: also after N steps
   learn_during_eval: true     # the paper's agent keeps learning online during evaluation
 
 mapping:                      # cost map and exploration grid (paper §III.IV, docs/architecture.md §6)

@@ -63,19 +63,26 @@ struct LearningConfig {
   /// (10 pair slots, 52 inputs), "index" (the paper's two inputs, 44), "none" (the onehot
   /// layout with every slot held at 0: the blind ablation).
   std::string tag_inputs = "onehot";
+  /// Three more inputs: which way the nearest frontier lies through the known free space, and
+  /// how far (experiment/frontier_cue.h; departure 9). Off: the paper's state.
+  bool frontier_cue = false;
 };
 
 /// The length of the Q-network's state under this config (docs/architecture.md §6): 42 inputs,
 /// then the tag inputs — 10 pair slots for tag_inputs "onehot" and "none" (52), the paper's two
-/// for "index" (44).
+/// for "index" (44) — and 3 more with frontier_cue.
 inline int state_inputs(const LearningConfig& config) {
-  return config.tag_inputs == "index" ? 44 : 52;
+  return (config.tag_inputs == "index" ? 44 : 52) + (config.frontier_cue ? 3 : 0);
 }
 
 /// Episode protocol (docs/architecture.md §9).
 struct EpisodeConfig {
   double coverage_complete = 0.98;  ///< coverage at which exploration counts as complete
   int eval_max_steps = 1000;
+  /// A training episode ends when exploration completes and, when this is above 0, after this
+  /// many steps: a world where exploration is slow then still trains in new episodes (and, in a
+  /// world mix, moves on to the next world). 0: the paper's training episodes.
+  int train_max_steps = 0;
   bool learn_during_eval = true;  ///< the paper's agent keeps learning online
 };
 

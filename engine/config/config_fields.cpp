@@ -79,12 +79,14 @@ constexpr ConfigField<L> kLearning[] = {
        if (l.tag_inputs != "onehot" && l.tag_inputs != "index" && l.tag_inputs != "none")
          value.fail("'" + l.tag_inputs + "' is not one of onehot, index, none");
      }},
+    {"frontier_cue", &L::frontier_cue, Range::any(), AddedLater{"issue 15"}},
 };
 
 using E = EpisodeConfig;
 constexpr ConfigField<E> kEpisode[] = {
     {"coverage_complete", &E::coverage_complete, kOpenUnit},
     {"eval_max_steps", &E::eval_max_steps, Range::at_least(1.0)},
+    {"train_max_steps", &E::train_max_steps, Range::at_least(0.0), AddedLater{"issue 15"}},
     {"learn_during_eval", &E::learn_during_eval},
 };
 

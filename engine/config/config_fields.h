@@ -32,6 +32,13 @@ struct Unhashed {
   std::string_view because;  ///< the reason, for whoever reads the table
 };
 
+/// A field added after checkpoints were written: config_hash covers it only when it differs from
+/// its default, so the hash of every config that leaves it at the default stays what it was and
+/// those checkpoints still load.
+struct AddedLater {
+  std::string_view version;  ///< when it came, for whoever reads the table
+};
+
 /// One key of a section. A list of integers applies `range` to each item.
 template <class S>
 struct ConfigField {
@@ -42,12 +49,16 @@ struct ConfigField {
   /// A field config_hash leaves out, for the reason given.
   constexpr ConfigField(std::string_view name, FieldMember<S> where, Range accepted, Unhashed why)
       : key(name), member(where), range(accepted), unhashed_because(why.because) {}
+  /// A field hashed only when it differs from its default.
+  constexpr ConfigField(std::string_view name, FieldMember<S> where, Range accepted, AddedLater)
+      : key(name), member(where), range(accepted), hashed_at_default(false) {}
 
   std::string_view key;               ///< the YAML key, also the name in canonical_text
   FieldMember<S> member;              ///< where the value lives in the section struct
   Range range;                        ///< what the loader accepts (numbers only)
   FieldCheck<S> check = nullptr;      ///< special handling beyond the range, or none
   std::string_view unhashed_because;  ///< why config_hash leaves the field out; "" = hashed
+  bool hashed_at_default = true;      ///< false: left out of the hash while at its default
 
   /// True when canonical_text (and so config_hash) covers the field.
   constexpr bool hashed() const { return unhashed_because.empty(); }

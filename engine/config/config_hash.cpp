@@ -27,11 +27,17 @@ std::string value_text(const std::vector<int>& v) {
 }  // namespace
 
 std::string canonical_text(const Config& c) {
+  static const Config kDefaults;
   std::string out;
   for_each_config_section([&](const auto& table) {
     const auto& section = c.*table.member;
+    const auto& defaults = kDefaults.*table.member;
     for (const auto& field : table.fields) {
       if (!field.hashed()) continue;
+      if (!field.hashed_at_default &&
+          std::visit([&](auto member) { return section.*member == defaults.*member; },
+                     field.member))
+        continue;
       out.append(table.name).append(".").append(field.key).append("=");
       std::visit([&](auto member) { out += value_text(section.*member); }, field.member);
       out += '\n';

@@ -28,7 +28,15 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
       encoder_(world, config),
       rewards_(config.rewards),
       rng_(seed),
-      victims_(world) {}
+      victims_(world) {
+  if (encoder_.wants_cue()) cue_.emplace(costmap_.geometry(), encoder_.cue_params());
+}
+
+void EpisodeRunner::encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
+                           Eigen::VectorXd& state) {
+  if (cue_) cue_reading_ = cue_->read(costmap_, obs.pose);
+  encoder_.encode(obs, grid, state, cue_reading_);
+}
 
 EpisodeRunner::~EpisodeRunner() = default;
 
@@ -48,6 +56,7 @@ void EpisodeRunner::finish_map() {
 
 void EpisodeRunner::reset_episode() {
   ++episode_;
+  episode_steps_ = 0;
   costmap_.reset();
   tracker_.reset();
   victims_.reset();
@@ -56,7 +65,7 @@ void EpisodeRunner::reset_episode() {
   sensing_.observe(obs_, [this](const sensors::SensorFrame& f) { map_frame(f); });
   finish_map();
   grid_ = tracker_.update(costmap_, world_.bounds, obs_.pose.position());
-  encoder_.encode(obs_, grid_, state_);
+  encode(obs_, grid_, state_);
   tally_pairs(0, obs_, state_);
 }
 
@@ -122,7 +131,7 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
   grid_ = e.grid;
   tracker_.resume(costmap_, grid_.state);
   coverage_ = ground_truth_.coverage(costmap_);
-  encoder_.encode(obs_, grid_, state_);
+  encode(obs_, grid_, state_);
 }
 
 EpisodeRunner::Sighting EpisodeRunner::tally_pairs(long step, const sensors::Observation& obs,
@@ -167,7 +176,7 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   // 4. The exploration grid around the new pose, and the next state.
   const mapping::ExplorationStep next_grid =
       tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
-  encoder_.encode(next_obs_, next_grid, next_state_);
+  encode(next_obs_, next_grid, next_state_);
   // 5. The pairs in view are tallied; 6. the reward (the victim term on the ground truth: a
   // valid pair's first sighting, whatever the classifier says); 7. the policy learns.
   const Sighting sighting = tally_pairs(step, next_obs_, next_state_);
@@ -186,6 +195,7 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   std::swap(obs_, next_obs_);
   std::swap(state_, next_state_);
   grid_ = next_grid;
+  ++episode_steps_;
 
   StepRecord r = record(step, tau, std::move(choice), reward, sim_seconds);
   r.judged_pair = sighting.judged;

@@ -18,6 +18,7 @@
 #include "engine/agents/policy.h"
 #include "engine/config/config.h"
 #include "engine/experiment/episode_snapshot.h"
+#include "engine/experiment/frontier_cue.h"
 #include "engine/experiment/reward_model.h"
 #include "engine/experiment/state_encoder.h"
 #include "engine/experiment/step_sensing.h"
@@ -86,6 +87,10 @@ class EpisodeRunner {
   /// Valid pairs found this episode (VictimTally's rule).
   int pairs_found() const { return victims_.pairs_found(); }
   int episode() const { return episode_; }
+  /// Steps taken in this episode (a physics reset starts a new one; restore() counts from 0).
+  long episode_steps() const { return episode_steps_; }
+  /// The frontier cue's last reading (learning.frontier_cue; not found otherwise).
+  const CueReading& cue() const { return cue_reading_; }
   bool exploration_complete() const { return coverage_ >= config_.episode.coverage_complete; }
   bool all_pairs_found() const { return victims_.all_found(); }
   /// This episode's pairs: found, sighted, confirmed; the first observation counts as step 0.
@@ -98,6 +103,8 @@ class EpisodeRunner {
   /// The frames of the last step (or of the episode's first observation).
   std::span<const sensors::SensorFrame> frames() const { return sensing_.frames(); }
   const agents::Policy& policy() const { return policy_; }
+  const world::World& world() const { return world_; }
+  const Config& config() const { return config_; }
   sim::Robot& robot() { return robot_; }
   std::mt19937_64& rng() { return rng_; }
 
@@ -118,6 +125,10 @@ class EpisodeRunner {
   /// Stage 3, after the action: the robot's footprint is cleared, the coverage measured, and the
   /// step's frames go to the observer.
   void finish_map();
+  /// Stage 4: the state of obs and grid on the current map (with the frontier cue when the config
+  /// asks for it).
+  void encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
+              Eigen::VectorXd& state);
   /// Stage 5's result: the valid pairs found for the first time, the pair the classifier judged
   /// (-1 none) and its output (none when no pair was in view or the policy has no classifier).
   struct Sighting {
@@ -141,6 +152,7 @@ class EpisodeRunner {
   mapping::GroundTruth ground_truth_;
   mapping::ExplorationTracker tracker_;
   StateEncoder encoder_;
+  std::optional<FrontierCue> cue_;  // learning.frontier_cue only
   RewardModel rewards_;
   std::mt19937_64 rng_;
   FrameObserver observer_;
@@ -150,7 +162,9 @@ class EpisodeRunner {
   mapping::ExplorationStep grid_;
   VictimTally victims_;
   double coverage_ = 0.0;
+  CueReading cue_reading_;
   int episode_ = 0;
+  long episode_steps_ = 0;
   int physics_resets_ = 0;
 };
 

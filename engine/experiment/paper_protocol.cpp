@@ -17,9 +17,19 @@ std::vector<Arm> paper_arms() {
           {"frontier", "frontier", 0}, {"rl-1000-blind", "rl", 1000, true}};
 }
 
+std::vector<Arm> generalisation_arms(long train_steps) {
+  return {{"rl-paper", "rl", train_steps},
+          {"rl-mix", "rl", train_steps},
+          {"random", "random", 0},
+          {"frontier", "frontier", 0}};
+}
+
 Arm arm_named(const std::string& name) {
   std::string names;
-  for (const Arm& a : paper_arms()) {
+  std::vector<Arm> arms = paper_arms();
+  for (const Arm& a : generalisation_arms(3000))
+    if (a.policy == "rl") arms.push_back(a);
+  for (const Arm& a : arms) {
     if (a.name == name) return a;
     names += (names.empty() ? "" : ", ") + a.name;
   }
@@ -35,55 +45,80 @@ Config arm_config(const Config& config, const Arm& arm) {
   return c;
 }
 
-RunResult run_arm(const world::World& world, const Config& base, sensors::Sensors& sensors,
-                  const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress) {
+std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
+                                      std::span<const WorldSensors> eval, const Config& base,
+                                      const Arm& arm, std::uint64_t seed, long max_steps,
+                                      const RunProgress& progress) {
   const Config config = arm_config(base, arm);  // the runners keep a reference to it
-  const long total = arm.train_steps + max_steps;
+  const long total = arm.train_steps + max_steps * static_cast<long>(eval.size());
   if (arm.train_steps > 0 && learner_of(arm.policy) != "rl")
     throw InputError("arm '" + arm.name + "': only the RL agent trains");
+  if (arm.train_steps > 0 && train.empty())
+    throw LogicError("run_arm_across: arm '" + arm.name + "' trains, but no world to train in");
+  for (const std::span<const WorldSensors> list : {train, eval})
+    for (const WorldSensors& w : list)
+      if (!w.world || !w.sensors) throw LogicError("run_arm_across: a world without sensors");
   Learners learners;
   learners.add_for(arm.policy, config.learning, seed);
 
   int training_resets = 0;
   if (arm.train_steps > 0) {
-    const std::unique_ptr<agents::Policy> trainee =
-        make_policy("rl", learners, world, config, true);
-    EpisodeRunner runner(world, config, sensors, *trainee, seed);
-    TrainingRun training(runner, learning::TauSchedule(config.learning.tau_max,
-                                                       config.learning.tau_min, arm.train_steps));
+    // One policy and runner per world (a policy knows its world's valid pairs), one network.
+    std::vector<std::unique_ptr<agents::Policy>> trainees;
+    std::vector<std::unique_ptr<EpisodeRunner>> runners;
+    std::vector<EpisodeRunner*> order;
+    for (const WorldSensors& w : train) {
+      trainees.push_back(make_policy("rl", learners, *w.world, config, true));
+      runners.push_back(
+          std::make_unique<EpisodeRunner>(*w.world, config, *w.sensors, *trainees.back(), seed));
+      order.push_back(runners.back().get());
+    }
+    TrainingRun training(order, learning::TauSchedule(config.learning.tau_max,
+                                                      config.learning.tau_min, arm.train_steps));
     training.start();
     while (!training.finished()) {
       training.step();
       const long step = training.steps_done();
       if (progress && (step % 25 == 0 || step == arm.train_steps)) progress(step, total);
     }
-    training_resets = runner.physics_resets();
+    for (const auto& r : runners) training_resets += r->physics_resets();
   }
 
-  // The evaluation acts with the trained network; it keeps learning only if the config says so,
-  // and with its own seed, so that it does not replay the training's random stream.
-  const std::unique_ptr<agents::Policy> policy =
-      make_policy(arm.policy, learners, world, config, config.episode.learn_during_eval);
-  EpisodeRunner runner(world, config, sensors, *policy, seed ^ 0x5EEDE5A1ULL);
-  EvaluationEpisode evaluation(runner, max_steps);
-  evaluation.start();
-  while (!evaluation.done()) {
-    evaluation.step(config.learning.tau_min);
-    const long step = evaluation.measures().steps;
-    if (progress && (step % 25 == 0 || step == max_steps)) progress(arm.train_steps + step, total);
+  std::vector<RunResult> results;
+  long done = arm.train_steps;
+  for (const WorldSensors& w : eval) {
+    const world::World& world = *w.world;
+    // The evaluation acts with (a copy of) the trained network; it keeps learning only if the
+    // config says so, and with its own seed, so that it does not replay the training's stream.
+    Learners copy;
+    if (learners.network) copy.network = std::make_unique<learning::QLearner>(*learners.network);
+    if (learners.table) copy.table = std::make_unique<learning::TabularQ>(*learners.table);
+    const std::unique_ptr<agents::Policy> policy =
+        make_policy(arm.policy, copy, world, config, config.episode.learn_during_eval);
+    EpisodeRunner runner(world, config, *w.sensors, *policy, seed ^ 0x5EEDE5A1ULL);
+    EvaluationEpisode evaluation(runner, max_steps);
+    evaluation.start();
+    while (!evaluation.done()) {
+      evaluation.step(config.learning.tau_min);
+      const long step = evaluation.measures().steps;
+      if (progress && (step % 25 == 0 || step == max_steps)) progress(done + step, total);
+    }
+    done += max_steps;
+    const EvaluationMeasures& m = evaluation.measures();
+    results.push_back(RunResult{
+        arm.name, world.name, seed, arm.train_steps, m.steps, m.steps_to_explore,
+        m.steps_to_all_pairs, runner.coverage(), world.valid_pair_count(), m.victims,
+        policy->classifies_victims(), m.bumped_steps, training_resets + runner.physics_resets(),
+        policy->learns(), m.coverage_curve, m.pairs_curve, m.trail, runner.costmap()});
   }
-  const EvaluationMeasures& m = evaluation.measures();
-  RunResult r{arm.name,           seed,
-              arm.train_steps,    m.steps,
-              m.steps_to_explore, m.steps_to_all_pairs,
-              runner.coverage(),  world.valid_pair_count(),
-              m.victims,          policy->classifies_victims(),
-              m.bumped_steps,     training_resets + runner.physics_resets(),
-              policy->learns(),   m.coverage_curve,
-              m.pairs_curve,      m.trail,
-              runner.costmap()};
   if (progress) progress(total, total);
-  return r;
+  return results;
+}
+
+RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
+                  const Arm& arm, std::uint64_t seed, long max_steps, const RunProgress& progress) {
+  const WorldSensors w{&world, &sensors};
+  return std::move(run_arm_across({&w, 1}, {&w, 1}, config, arm, seed, max_steps, progress)[0]);
 }
 
 }  // namespace sar::experiment

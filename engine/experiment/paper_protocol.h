@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,12 +32,19 @@ struct Arm {
 /// baseline the paper could not run, and rl-1000-blind, the ablation it never ran (does the
 /// agent find victims faster with the tag inputs and the victim reward than without?).
 std::vector<Arm> paper_arms();
-/// The arm called name; throws sar::Error listing the known names.
+/// The arms of the generalisation experiment (issue 15): rl-paper (trained in the paper's room
+/// only), rl-mix (trained in a set's training worlds, episodes cycling through them), each for
+/// train_steps steps, the random walk and the frontier baseline. Which worlds an arm trains in
+/// is the experiment's to say (run_arm_across).
+std::vector<Arm> generalisation_arms(long train_steps);
+/// The arm called name, among paper_arms() and generalisation_arms(3000); throws sar::Error
+/// listing the known names.
 Arm arm_named(const std::string& name);
 
 /// What one evaluation episode did.
 struct RunResult {
   std::string arm;
+  std::string world;  ///< the name of the world it was evaluated in
   std::uint64_t seed = 0;
   long train_steps = 0;
   long steps = 0;              ///< evaluation steps taken (it stops early once both goals are met)
@@ -66,6 +74,12 @@ Config arm_config(const Config& config, const Arm& arm);
 /// Progress: (steps done, steps in the whole run) — training and evaluation together.
 using RunProgress = std::function<void(long done, long total)>;
 
+/// A world and the sensors that belong to it (both must outlive the run).
+struct WorldSensors {
+  const world::World* world = nullptr;
+  sensors::Sensors* sensors = nullptr;
+};
+
 /// Trains (rl arms: train_steps steps from the start pose, τ decaying τ_max → τ_min over them,
 /// a new episode whenever exploration completes) and then evaluates one episode of at most
 /// max_steps steps from the start pose: τ = τ_min for rl, 1 for the random walk; learning goes
@@ -76,5 +90,16 @@ using RunProgress = std::function<void(long done, long total)>;
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,
                   const Arm& arm, std::uint64_t seed, long max_steps,
                   const RunProgress& progress = {});
+
+/// The same protocol across worlds (the generalisation experiment, issue 15): an rl arm trains
+/// once, its episodes cycling through the `train` worlds in order (TrainingRun; one runner and
+/// one policy per world, one network), and is then evaluated in each `eval` world in turn, each
+/// evaluation from a copy of the trained network (learning during one evaluation does not carry
+/// into the next). The other arms only evaluate. One result per eval world, in order; with one
+/// world in both lists it is run_arm() exactly.
+std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
+                                      std::span<const WorldSensors> eval, const Config& config,
+                                      const Arm& arm, std::uint64_t seed, long max_steps,
+                                      const RunProgress& progress = {});
 
 }  // namespace sar::experiment

@@ -49,10 +49,13 @@ StateEncoder::StateEncoder(const world::World& world, const Config& config)
       tag_inputs_(config.learning.tag_inputs == "index"  ? TagInputs::Index
                   : config.learning.tag_inputs == "none" ? TagInputs::None
                                                          : TagInputs::OneHot),
-      size_(state_inputs(config.learning)) {}
+      cue_(config.learning.frontier_cue),
+      size_(state_inputs(config.learning)) {
+  cue_params_.robot_radius = config.robot.radius;
+}
 
 void StateEncoder::encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
-                          Eigen::VectorXd& s) const {
+                          Eigen::VectorXd& s, const CueReading& cue) const {
   assert(sectors_ == 11 && "the state layout has 11 sector inputs");
   if (s.size() != size_) s.resize(size_);
   int i = 0;
@@ -82,6 +85,8 @@ void StateEncoder::encode(const sensors::Observation& obs, const mapping::Explor
     if (pair >= 0) s[i + pair % kPairSlots] = complete ? 1.0 : 0.5;
     i += kPairSlots;
   }
+  if (cue_)
+    for (const double v : FrontierCue::inputs(cue, cue_params_)) s[i++] = v;
   assert(i == size_);
 }
 

@@ -14,6 +14,9 @@
 /// |       | one frame), else 0.5 for the pair of the nearest tag seen          |                |
 /// | 42-43 | "index" (the paper's 44 inputs): feature tag seen: (pair + 1) /    | 0-1            |
 /// |       | n_pairs of the nearest, else 0; target tag the same                |                |
+/// | +0-2  | learning.frontier_cue only, after the tag inputs: sin and cos of   | -1-1, 0-1      |
+/// |       | the bearing to the nearest frontier's path, its path length        |                |
+/// |       | (FrontierCue::inputs, experiment/frontier_cue.h)                   |                |
 ///
 /// "none" is the onehot layout with every slot held at 0: the blind ablation. r_max is the
 /// distance from the centre of the world's bounds to a corner. Why onehot: docs/architecture.md
@@ -23,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "engine/config/config.h"
+#include "engine/experiment/frontier_cue.h"
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/sensors/observation.h"
 #include "engine/world/world.h"
@@ -42,9 +46,14 @@ class StateEncoder {
   /// Scales from the world's bounds and pair count.
   StateEncoder(const world::World& world, const Config& config);
 
-  /// Fills state (resized to state_inputs(config.learning) once).
+  /// Fills state (resized to state_inputs(config.learning) once); cue is read only when the
+  /// config has learning.frontier_cue.
   void encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
-              Eigen::VectorXd& state) const;
+              Eigen::VectorXd& state, const CueReading& cue = {}) const;
+  /// The config has learning.frontier_cue: encode() wants a reading.
+  bool wants_cue() const { return cue_; }
+  /// The cue's settings under this config.
+  const CueParams& cue_params() const { return cue_params_; }
 
  private:
   double range_max_;
@@ -53,6 +62,8 @@ class StateEncoder {
   int pairs_;
   int sectors_;
   enum class TagInputs { Index, OneHot, None } tag_inputs_;
+  bool cue_;
+  CueParams cue_params_;
   int size_;
 };
 

@@ -50,10 +50,12 @@ learning:                     # Q-learning with a neural network (paper §II, §
   replay_capacity: 5000       # transitions the replay buffer keeps, the oldest overwritten first
   tabular_proximity: 2.5      # m, tabular learner: sector mean closer than this sets a flag (paper §III.III)
   tag_inputs: index           # frozen: the paper's two tag inputs (44), as when the golden was made
+  frontier_cue: false         # frozen: no frontier cue
 
 episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
   eval_max_steps: 1000        # steps per evaluation episode (paper §IV.III)
+  train_max_steps: 0          # frozen: training episodes end when exploration completes
   learn_during_eval: true     # the paper's agent keeps learning online during evaluation
 
 mapping:                      # cost map and exploration grid (paper §III.IV, docs/architecture.md §6)

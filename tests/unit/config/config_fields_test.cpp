@@ -77,8 +77,9 @@ TEST(ConfigFields, CanonicalTextCoversEveryFieldNotMarkedUnhashed) {
   std::string text = "\n";  // each line, the first too, then follows a newline
   text += canonical_text(defaults);
   for_each_field([&](const std::string& path, const auto& field, const auto& table) {
+    // A field added later is left out at its default (so old checkpoints' hashes hold).
     const bool listed = text.find("\n" + path + "=") != std::string::npos;
-    EXPECT_EQ(listed, field.hashed()) << path;
+    EXPECT_EQ(listed, field.hashed() && field.hashed_at_default) << path;
     if (path == "detector.family") return;
     Config changed = defaults;
     std::visit([&](auto m) { changed.*table.member.*m = loaded.*table.member.*m; }, field.member);

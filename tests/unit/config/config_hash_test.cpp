@@ -16,7 +16,8 @@ const std::string kEveryField = std::string(SAR_SOURCE_DIR) + "/tests/unit/confi
 // The values below were computed by canonical_text as it was before the field table
 // (engine/config/config_fields.h) replaced its hand-written list, then changed once on purpose:
 // learning.tag_inputs (onehot by default) was added, and a checkpoint of the 44-input network
-// does not fit the 52-input default anyway.
+// does not fit the 52-input default anyway. The fields added since (AddedLater) leave the
+// defaults' hash alone; every_field.yaml changes them, so its pin moved when they came.
 TEST(ConfigHash, OfTheDefaultsIsPinned) { EXPECT_EQ(config_hash(Config{}), 0x13A8EF21C4382555ULL); }
 
 TEST(ConfigHash, OfPaperYamlIsPinned) {
@@ -24,7 +25,21 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0xD116F3152E698989ULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x402FAFBB130A67EEULL);
+}
+
+TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {
+  // learning.frontier_cue and episode.train_max_steps came after checkpoints of the defaults
+  // were written: at their defaults the pinned hash above still holds, away from them it moves.
+  Config cue;
+  cue.learning.frontier_cue = true;
+  EXPECT_NE(config_hash(cue), config_hash(Config{}));
+  Config capped;
+  capped.episode.train_max_steps = 300;
+  EXPECT_NE(config_hash(capped), config_hash(Config{}));
+  EXPECT_NE(config_hash(capped), config_hash(cue));
+  EXPECT_EQ(canonical_text(Config{}).find("frontier_cue"), std::string::npos);
+  EXPECT_NE(canonical_text(cue).find("\nlearning.frontier_cue=1\n"), std::string::npos);
 }
 
 TEST(ConfigHash, IgnoresWhereTheConfigCameFrom) {

@@ -59,8 +59,10 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.learning.replay, b.learning.replay);
   EXPECT_EQ(a.learning.replay_capacity, b.learning.replay_capacity);
   EXPECT_EQ(a.learning.tag_inputs, b.learning.tag_inputs);
+  EXPECT_EQ(a.learning.frontier_cue, b.learning.frontier_cue);
   EXPECT_EQ(a.episode.coverage_complete, b.episode.coverage_complete);
   EXPECT_EQ(a.episode.eval_max_steps, b.episode.eval_max_steps);
+  EXPECT_EQ(a.episode.train_max_steps, b.episode.train_max_steps);
   EXPECT_EQ(a.episode.learn_during_eval, b.episode.learn_during_eval);
   EXPECT_EQ(a.mapping.resolution, b.mapping.resolution);
   EXPECT_EQ(a.mapping.grid_cells, b.mapping.grid_cells);
@@ -112,8 +114,9 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
       {"learning",
        {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min",
-        "forward_weight", "replay", "replay_capacity", "tabular_proximity", "tag_inputs"}},
-      {"episode", {"coverage_complete", "eval_max_steps", "learn_during_eval"}},
+        "forward_weight", "replay", "replay_capacity", "tabular_proximity", "tag_inputs",
+        "frontier_cue"}},
+      {"episode", {"coverage_complete", "eval_max_steps", "train_max_steps", "learn_during_eval"}},
       {"mapping", {"resolution", "grid_cells", "grid_cell_size"}},
       {"sim",
        {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",

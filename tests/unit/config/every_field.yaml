@@ -41,9 +41,11 @@ learning:
   replay_capacity: 2000
   tabular_proximity: 2.0
   tag_inputs: index
+  frontier_cue: true
 episode:
   coverage_complete: 0.95
   eval_max_steps: 500
+  train_max_steps: 300
   learn_during_eval: false
 mapping:
   resolution: 0.1

@@ -68,6 +68,39 @@ TEST_F(PaperProtocol, RlRunTrainsFirstAndIsReproducible) {
   EXPECT_NE(a.coverage_curve, c.coverage_curve) << "another seed should give another run";
 }
 
+TEST_F(PaperProtocol, AcrossWorldsEachEvaluationStartsFromTheSameTrainedNetwork) {
+  // Trained in the paper's room, evaluated in the office and then in the room: the room's
+  // result is what evaluating in the room alone gives, so the office's evaluation (which learns
+  // online) did not carry into it.
+  const world::World office =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/office.yaml");
+  sensors::GeometricSensors office_sensors{office, sensors::CameraModel::from_config(config.kinect),
+                                           config, 1};
+  const Arm arm{"rl-short", "rl", 60};
+  const WorldSensors room{&world, &sensors}, in_office{&office, &office_sensors};
+  const std::vector<WorldSensors> eval = {in_office, room};
+  const std::vector<RunResult> across = run_arm_across({&room, 1}, eval, config, arm, 5, 40);
+  ASSERT_EQ(across.size(), 2U);
+  EXPECT_EQ(across[0].world, "office");
+  EXPECT_EQ(across[1].world, "paper_room");
+  sensors::GeometricSensors again(world, sensors::CameraModel::from_config(config.kinect), config,
+                                  1);
+  const RunResult alone = run_arm(world, config, again, arm, 5, 40);
+  EXPECT_EQ(across[1].coverage_curve, alone.coverage_curve);
+  EXPECT_EQ(across[1].trail.back().x, alone.trail.back().x);
+  EXPECT_EQ(across[0].valid_pairs, office.valid_pair_count());
+}
+
+TEST_F(PaperProtocol, TheGeneralisationArmsAreTheTwoTrainingsAndTheBaselines) {
+  std::vector<std::string> names;
+  for (const Arm& a : generalisation_arms(2000)) names.push_back(a.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"rl-paper", "rl-mix", "random", "frontier"}));
+  EXPECT_EQ(generalisation_arms(2000)[1].train_steps, 2000);
+  EXPECT_EQ(arm_named("rl-mix").policy, "rl");
+  EXPECT_THROW(run_arm_across({}, {}, config, arm_named("rl-mix"), 1, 10), LogicError)
+      << "an arm that trains needs a world to train in";
+}
+
 // The victim output is trained as the classifier the paper describes: after 500 geometric
 // training steps it judges the pairs it sees by the world's ground truth (two worlds, seeds
 // outside the 1-10 the README's results use).

@@ -13,6 +13,7 @@
 #include "engine/agents/tabular_policy.h"
 #include "engine/config/config.h"
 #include "engine/core/yaml_reader.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
 #include "engine/experiment/training_run.h"
@@ -142,7 +143,6 @@ TEST(TrainingRun, RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWal
       << "mean coverage: rl " << rl_sum / n << ", random " << random_sum / n;
   EXPECT_GE(rl_wins, 4) << "the trained agent beat the random walk in " << rl_wins << " of 5 seeds";
 }
-
 }  // namespace
 }  // namespace sar::experiment
 
@@ -188,6 +188,53 @@ TEST(TrainingRun, ATrainingStepThatCompletesExplorationStartsANewEpisode) {
   EXPECT_EQ(e.runner.episode(), 2);
   EXPECT_LT(e.runner.coverage(), r.coverage) << "the new episode starts with a fresh map";
   EXPECT_EQ(e.runner.observation().pose.x, test::paper_room().start.x);
+}
+
+TEST(TrainingRun, AnEpisodeEndsAtTrainMaxStepsWhenExplorationIsSlow) {
+  Config config;
+  config.episode.train_max_steps = 4;
+  test::Episode e("rl", 3, config);
+  TrainingRun run(e.runner, learning::TauSchedule(0.8, 0.01, 10));
+  run.start();
+  std::vector<int> episodes;
+  while (!run.finished()) episodes.push_back(run.step().episode);
+  EXPECT_EQ(episodes, (std::vector<int>{1, 1, 1, 1, 2, 2, 2, 2, 3, 3}));
+  EXPECT_EQ(run.ended_episodes(), 2);
+  EXPECT_EQ(run.completed_episodes(), 0) << "cut short, not completed";
+  EXPECT_EQ(e.runner.episode_steps(), 2);
+}
+
+TEST(TrainingRun, EpisodesCycleThroughTheRunnersOfAWorldMixInOrder) {
+  Config config;
+  config.episode.train_max_steps = 3;
+  const world::World office =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/office.yaml");
+  Agent agent = make_agent("rl", test::paper_room(), config, 5, true);
+  const std::unique_ptr<agents::Policy> in_office =
+      make_policy("rl", agent.learners, office, config, true);
+  sensors::GeometricSensors room_sensors(
+      test::paper_room(), sensors::CameraModel::from_config(config.kinect), config, 5);
+  sensors::GeometricSensors office_sensors(office, sensors::CameraModel::from_config(config.kinect),
+                                           config, 5);
+  EpisodeRunner room(test::paper_room(), config, room_sensors, *agent.policy, 5);
+  EpisodeRunner in(office, config, office_sensors, *in_office, 5);
+  TrainingRun run({&room, &in}, learning::TauSchedule(0.8, 0.01, 9));
+  run.start();
+  std::vector<std::string> worlds;
+  while (!run.finished()) {
+    const std::string name = run.runner().world().name;
+    const StepRecord r = run.step();
+    worlds.push_back(name);
+    // The pose is the world's: each runner steps its own robot.
+    const world::World& w = name == "office" ? office : test::paper_room();
+    EXPECT_TRUE(w.bounds.contains(r.pose.position())) << name << " step " << r.step;
+  }
+  EXPECT_EQ(worlds,
+            (std::vector<std::string>{"paper_room", "paper_room", "paper_room", "office", "office",
+                                      "office", "paper_room", "paper_room", "paper_room"}));
+  EXPECT_EQ(room.episode(), 2);
+  EXPECT_EQ(in.episode(), 2) << "started again when the last step ended the room's episode";
+  EXPECT_EQ(run.runner().world().name, "office") << "the next episode starts in the office";
 }
 
 }  // namespace

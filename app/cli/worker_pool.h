@@ -1,0 +1,36 @@
+#pragma once
+/// Worker processes of an experiment: copies of `sar` itself (hidden `sar experiment run ...`
+/// subcommands), at most `parallel` at a time, each printing "progress DONE TOTAL" lines on
+/// stdout, shown together as one progress display (docs/architecture.md §10).
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace sar::cli {
+
+/// One worker process.
+struct WorkerJob {
+  std::string label;              ///< what it runs, for messages ("rl-1000 seed 3")
+  std::vector<std::string> args;  ///< its arguments after the executable's name
+  std::string log;                ///< its stderr goes to this file
+  long total = 0;                 ///< progress units it will report in all
+
+  // While it runs.
+  long done = 0;
+  pid_t pid = -1;
+  int pipe = -1;
+  std::string buffer;
+  bool finished = false;
+};
+
+/// The path of the running executable (/proc/self/exe).
+std::string self_executable();
+
+/// Runs the jobs, longest first as listed, at most `parallel` at once, with one progress display
+/// titled `title`. Once one fails no new one starts; when every started job has ended, throws
+/// sar::RuntimeFailure naming the first failure and the last line of its log.
+void run_workers(std::vector<WorkerJob>& jobs, int parallel, const std::string& title);
+
+}  // namespace sar::cli
