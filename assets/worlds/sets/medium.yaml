@@ -1,0 +1,20 @@
+# World set "medium": 20 x 20 m inside the outer walls, 4-8 rooms, 10 tag pairs of which 5 valid
+# (the agent's tag input has 10 slots, so no set has more pairs). Generator parameters for
+# `sar world generate --set medium --seed S --out W.yaml` (engine/world/world_generator.h); all
+# lengths in metres. Seeds: train on 1000-1007, test on the held-out 2000-2009.
+name: medium
+size: [20, 20]
+rooms: [4, 8]
+min_room_size: 3.5
+boxes_per_room: [0, 1]
+box_size: [0.8, 1.6]
+box_clearance: 0.8
+pairs: 10
+valid_pairs: 5
+door_width: [1.0, 1.8]
+wall_thickness: 0.2
+wall_height: 1.0
+tag_size: 0.5
+tag_z: 0.35
+train_seeds: [1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007]
+test_seeds: [2000, 2001, 2002, 2003, 2004, 2005, 2006, 2007, 2008, 2009]
