@@ -192,6 +192,35 @@ sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rend
 sar_cli_test(BenchStepsOutOfRangeIsAnError 2 "^error: --steps: " bench --steps 0)
 sar_cli_test(BenchUnknownFlagIsAnError 2 "^error: .*--bogus" bench --bogus)
 
+# sar world generate (engine/world/world_generator.h): a world file from a set and a seed.
+sar_cli_test(WorldGenerateWritesAWorld 0
+             "^wrote .*gen_small.yaml \\(small_5, [1-3] rooms, 10 pairs, 5 valid\\)$"
+             world generate --seed 5 --out ${SAR_CLI_OUT}/gen_small.yaml)
+sar_cli_test(WorldGenerateWithOverrides 0
+             "^wrote .*gen_custom.yaml \\(lab_3, 2 rooms, 4 pairs, 1 valid\\)$"
+             world generate --set large --seed 3 --size 12x8 --rooms 2 --boxes 0-1 --pairs 4
+             --valid 1 --name lab --out ${SAR_CLI_OUT}/gen_custom.yaml)
+sar_cli_test(WorldGenerateNeedsASeed 2 "^error: --seed is required"
+             world generate --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateValidAbovePairsIsAnError 2 "^error: --valid: 6 is more than the 4 pairs"
+             world generate --seed 1 --pairs 4 --valid 6 --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateTooManyRoomsIsAnError 2 "^error: sar world generate: rooms: 20 rooms .* do not fit in 6x6 m"
+             world generate --seed 1 --size 6x6 --rooms 20 --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateTinySizeIsAnError 2 "^error: sar world generate: size 2x2: each side must be in \\[3, 200\\] m"
+             world generate --seed 1 --size 2x2 --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateBadSizeIsAnError 2 "^error: --size: '10by10' is not WxH"
+             world generate --seed 1 --size 10by10 --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateBadRoomsIsAnError 2 "^error: --rooms: '3-1': MAX is below MIN"
+             world generate --seed 1 --rooms 3-1 --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateMissingSetIsAnError 2 "^error: .*nosuch.yaml"
+             world generate --seed 1 --set ${SAR_CLI_OUT}/nosuch.yaml --out ${SAR_CLI_OUT}/gen.yaml)
+sar_cli_test(WorldGenerateChecksItsOutPath 2 "^error: --out: cannot write /proc/x.yaml"
+             world generate --seed 1 --out /proc/x.yaml)
+sar_cli_test(UnknownWorldCommandNamesTheKnownOnes 2 "^error: unknown world 'bogus' \\(expected one of: generate\\)"
+             world bogus)
+add_test(NAME Cli.WorldGenerateIsDeterministicAndNeverClobbers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/world_generate.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/world)
+
 # sar gui: flag errors and the missing display are one "error: ..." line and exit 2.
 function(sar_gui_cli_test name rc pattern)
   add_test(NAME Cli.${name} COMMAND ${SAR_EXPECT} ${rc} "${pattern}" env -u DISPLAY $<TARGET_FILE:sar> gui ${ARGN})

@@ -25,6 +25,7 @@ int run(int argc, char** argv) {
   add_bench_command(app);
   add_experiment_command(app);
   add_gui_command(app);
+  add_world_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -23,5 +23,7 @@ void add_experiment_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 /// sar gui (app/gui/gui_command.cpp)
 void add_gui_command(CLI::App& app);
+/// sar world generate
+void add_world_command(CLI::App& app);
 
 }  // namespace sar::cli

@@ -433,7 +433,7 @@ std::string to_yaml(const GeneratorParams& p, std::uint64_t seed, const Plan& pl
        std::to_string(seed) + " --size " + size_text(p.width, p.height) + " --rooms " +
        range_text(p.rooms_min, p.rooms_max) + " --boxes " + range_text(p.boxes_min, p.boxes_max) +
        " --pairs " + std::to_string(p.pairs) + " --valid " + std::to_string(p.valid_pairs) +
-       " --name " + p.name + " --out " + world_name(p, seed) + ".yaml\n";
+       " --name " + p.name + " --out W.yaml\n";
   y += "# Format: see assets/worlds/paper_room.yaml.\n";
   y += "name: " + world_name(p, seed) + "\n";
   auto obstacle_line = [&](const Obstacle& o) {
