@@ -1,6 +1,7 @@
 #include "engine/mapping/costmap.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
@@ -11,21 +12,28 @@
 namespace sar::mapping {
 namespace {
 
+/// Frees cell i, journaling it when it was Unknown.
+inline void clear_cell(std::uint8_t* cells, std::ptrdiff_t i, std::vector<int>& changes) {
+  if (cells[i] == Costmap::kUnknown) changes.push_back(static_cast<int>(i));
+  cells[i] = Costmap::kFree;
+}
+
 /// Clears the cells a segment crosses, walking the major axis a one cell at a time (the minor
 /// axis b moves at most one cell per step). Coordinates are in grid units; the segment runs from
 /// (a0, b0) in cell (ia0, ib0) to its end cell (ia1, ib1); sa and sb are the index strides of a
 /// and b. Each column is entered in the row where the previous one was left and left in the row
 /// its exit boundary lies in: both are cleared (the same cell twice when the row does not change),
-/// which is every cell the segment passes through, with no data-dependent branch. Row boundaries
-/// run in 32.32 fixed point (exact to ~1e-8 cell over a 5 m ray) and are clamped to [ib0, ib1],
-/// so rounding cannot leave the segment's cell range or the grid.
-void clear_segment(std::uint8_t* cells, std::ptrdiff_t sa, std::ptrdiff_t sb, double a0, double b0,
-                   double da, double db, int ia0, int ib0, int ia1, int ib1) {
+/// which is every cell the segment passes through. Row boundaries run in 32.32 fixed point (exact
+/// to ~1e-8 cell over a 5 m ray) and are clamped to [ib0, ib1], so rounding cannot leave the
+/// segment's cell range or the grid. Cells that were Unknown go to the journal `changes`.
+void clear_segment(std::uint8_t* cells, std::vector<int>& changes, std::ptrdiff_t sa,
+                   std::ptrdiff_t sb, double a0, double b0, double da, double db, int ia0, int ib0,
+                   int ia1, int ib1) {
   const int lo = std::min(ib0, ib1);
   const int hi = std::max(ib0, ib1);
   const int step = ia1 >= ia0 ? 1 : -1;
   const int n = std::abs(ia1 - ia0);
-  std::uint8_t* col = cells + ia0 * sa;
+  std::ptrdiff_t col = ia0 * sa;
   int row = ib0;
   if (n > 0) {
     constexpr double kFixedOne = 4294967296.0;  // 2^32
@@ -36,15 +44,15 @@ void clear_segment(std::uint8_t* cells, std::ptrdiff_t sa, std::ptrdiff_t sb, do
     const std::ptrdiff_t col_step = step * sa;
     for (int j = 0; j < n; ++j) {
       const int next = std::clamp(static_cast<int>(b >> 32), lo, hi);
-      col[row * sb] = Costmap::kFree;
-      col[next * sb] = Costmap::kFree;
+      clear_cell(cells, col + row * sb, changes);
+      clear_cell(cells, col + next * sb, changes);
       row = next;
       b += b_step;
       col += col_step;
     }
   }
-  col[row * sb] = Costmap::kFree;
-  col[ib1 * sb] = Costmap::kFree;
+  clear_cell(cells, col + row * sb, changes);
+  clear_cell(cells, col + ib1 * sb, changes);
 }
 
 }  // namespace
@@ -57,6 +65,35 @@ Costmap::Costmap(const Eigen::AlignedBox2d& bounds, double resolution)
 Costmap::Costmap(const world::World& world, const MappingConfig& config)
     : Costmap(world.bounds, config.resolution) {}
 
+Costmap::Costmap(const Costmap& other)
+    : geometry_(other.geometry_),
+      bounds_(other.bounds_),
+      cells_(other.cells_),
+      bearings_(other.bearings_),
+      bearing_dirs_(other.bearing_dirs_) {}
+
+Costmap& Costmap::operator=(const Costmap& other) {
+  if (this == &other) return *this;
+  geometry_ = other.geometry_;
+  bounds_ = other.bounds_;
+  cells_ = other.cells_;
+  bearings_ = other.bearings_;
+  bearing_dirs_ = other.bearing_dirs_;
+  new_epoch();
+  return *this;
+}
+
+std::uint64_t Costmap::next_epoch() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+void Costmap::new_epoch() {
+  epoch_ = next_epoch();
+  changes_.clear();
+  version_ = 0;
+}
+
 std::uint8_t Costmap::at(int x, int y) const {
   assert(geometry_.contains(x, y));
   return cells_[static_cast<std::size_t>(geometry_.index(x, y))];
@@ -65,7 +102,14 @@ std::uint8_t Costmap::at(int x, int y) const {
 void Costmap::set(int x, int y, std::uint8_t value) {
   assert(geometry_.contains(x, y));
   assert(value == kFree || value == kLethal || value == kUnknown);
-  cells_[static_cast<std::size_t>(geometry_.index(x, y))] = value;
+  const int i = geometry_.index(x, y);
+  ++version_;
+  std::uint8_t& cell = cells_[static_cast<std::size_t>(i)];
+  if ((cell == kUnknown) != (value == kUnknown)) {
+    if (changes_.size() >= 2 * cells_.size()) new_epoch();  // bounds the journal
+    changes_.push_back(value == kUnknown ? ~i : i);
+  }
+  cell = value;
 }
 
 void Costmap::update(const Eigen::Vector2d& origin, double heading,
@@ -73,6 +117,7 @@ void Costmap::update(const Eigen::Vector2d& origin, double heading,
   assert(scan.ranges.size() == scan.bearings.size());
   assert(std::isfinite(heading));
   marks_.clear();
+  ++version_;
   const double inv = 1.0 / geometry_.resolution;
   const double gx = (origin.x() - geometry_.origin.x()) * inv;
   const double gy = (origin.y() - geometry_.origin.y()) * inv;
@@ -99,7 +144,11 @@ void Costmap::update(const Eigen::Vector2d& origin, double heading,
     trace(gx, gy, ch * b.x() - sh * b.y(), sh * b.x() + ch * b.y(), length, hit);
   }
   // Marking after all clearing, as costmap_2d's ObstacleLayer does.
-  for (const int idx : marks_) cells_[static_cast<std::size_t>(idx)] = kLethal;
+  // The walk cleared every end cell, so marking changes no cell's known-ness.
+  for (const int idx : marks_) {
+    assert(cells_[static_cast<std::size_t>(idx)] != kUnknown);
+    cells_[static_cast<std::size_t>(idx)] = kLethal;
+  }
 }
 
 void Costmap::trace(double gx, double gy, double dx, double dy, double length, bool hit) {
@@ -122,9 +171,9 @@ void Costmap::trace(double gx, double gy, double dx, double dy, double length, b
   const int y1 = std::clamp(static_cast<int>(std::floor(ey)), 0, h - 1);
   // The walk clears the end cell too; its mark, if any, lands after all of the scan's clearing.
   if (std::abs(dx) >= std::abs(dy))
-    clear_segment(cells_.data(), 1, w, gx, gy, dx, dy, x0, y0, x1, y1);
+    clear_segment(cells_.data(), changes_, 1, w, gx, gy, dx, dy, x0, y0, x1, y1);
   else
-    clear_segment(cells_.data(), w, 1, gy, gx, dy, dx, y0, x0, y1, x1);
+    clear_segment(cells_.data(), changes_, w, 1, gy, gx, dy, dx, y0, x0, y1, x1);
   if (hit) marks_.push_back(y1 * w + x1);
 }
 
@@ -141,7 +190,10 @@ void Costmap::clear_footprint(const Eigen::Vector2d& centre, double radius) {
       if ((cell_to_world(x, y) - centre).squaredNorm() <= r2) set(x, y, kFree);
 }
 
-void Costmap::reset() { std::fill(cells_.begin(), cells_.end(), kUnknown); }
+void Costmap::reset() {
+  std::fill(cells_.begin(), cells_.end(), kUnknown);
+  new_epoch();
+}
 
 void Costmap::assign(std::string_view cells) {
   if (cells.size() != cells_.size())
@@ -155,6 +207,7 @@ void Costmap::assign(std::string_view cells) {
                        " is not free (0), lethal (254) or unknown (255)");
   }
   std::copy(cells.begin(), cells.end(), reinterpret_cast<char*>(cells_.data()));
+  new_epoch();
 }
 
 int Costmap::known_cells() const { return geometry_.cells() - count(kUnknown); }

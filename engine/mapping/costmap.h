@@ -24,7 +24,19 @@
 /// clear through the obstacle it hit, and its range is not known well enough to mark.
 ///
 /// update() allocates only when a scan's bearings differ from the previous scan's (a camera's never
-/// do) or it holds more hits than any scan before: none in steady use.
+/// do) or it holds more hits than any scan before: none in steady use. Its cost grows with the
+/// beams and their length, never with the map's size.
+///
+/// The change journal: the map records every cell whose known-ness changes (Unknown to Free or
+/// Lethal, or back), in order, so that readers that keep something per cell (the exploration
+/// tracker's previous map, the ground truth's coverage count) follow the map in time proportional
+/// to the cells that changed instead of a pass over the whole map. Free <-> Lethal changes are not
+/// journaled: nothing derived from known-ness sees them. The journal belongs to one epoch: every
+/// reset(), assign() or copy starts a new one (a number no other map or epoch of any map has
+/// had) with an empty journal; a reader that last looked in another epoch recomputes in full.
+/// Between resets each cell enters the journal once per change of known-ness; a journal that
+/// outgrows twice the map's cells (a caller that keeps setting cells back to Unknown) is also
+/// restarted as a new epoch.
 
 #include <cstdint>
 #include <optional>
@@ -55,6 +67,12 @@ class Costmap {
   Costmap(const Eigen::AlignedBox2d& bounds, double resolution);
   /// An all-unknown map spanning the world's bounds at the config's resolution.
   Costmap(const world::World& world, const MappingConfig& config);
+  /// A copy of the cells in a new epoch of its own (see the change journal).
+  Costmap(const Costmap& other);
+  Costmap& operator=(const Costmap& other);
+  Costmap(Costmap&&) noexcept = default;
+  Costmap& operator=(Costmap&&) noexcept = default;
+  ~Costmap() = default;
 
   /// The cell layout.
   const GridGeometry& geometry() const { return geometry_; }
@@ -89,6 +107,15 @@ class Costmap {
   /// sar::Error for another size or a value that is not kFree, kLethal or kUnknown.
   void assign(std::string_view cells);
 
+  /// The change journal's epoch: unique to this map between two resets (see the class comment).
+  std::uint64_t epoch() const { return epoch_; }
+  /// The known-ness changes of this epoch, oldest first: index (y * width + x) of a cell that
+  /// became known (Free or Lethal), ~index (negative) of one that became Unknown.
+  const std::vector<int>& changes() const { return changes_; }
+  /// Counts the calls that may have changed a cell in this epoch (update, set, clear_footprint):
+  /// a reader that saw the same epoch and version saw the same cells.
+  std::uint64_t version() const { return version_; }
+
   /// Cells that are Free or Lethal (a full pass over the map, a few µs).
   int known_cells() const;
   /// Cells holding value (a full pass over the map).
@@ -103,6 +130,10 @@ class Costmap {
  private:
   /// Clears the cells of one beam from the origin (grid units) and records its hit in marks_.
   void trace(double gx, double gy, double dx, double dy, double length, bool hit);
+  /// Starts a new epoch with an empty journal.
+  void new_epoch();
+
+  static std::uint64_t next_epoch();
 
   GridGeometry geometry_;
   Eigen::AlignedBox2d bounds_;
@@ -110,6 +141,9 @@ class Costmap {
   std::vector<int> marks_;        // hit cells of the update in progress, marked after all clearing
   std::vector<double> bearings_;  // the bearings bearing_dirs_ were made from
   std::vector<Eigen::Vector2d> bearing_dirs_;  // (cos, sin) of each bearing
+  std::uint64_t epoch_ = next_epoch();
+  std::vector<int> changes_;  // the journal of this epoch
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace sar::mapping

@@ -25,9 +25,22 @@ ExplorationStep ExplorationTracker::update(const Costmap& map, const Eigen::Alig
 }
 
 void ExplorationTracker::resume(const Costmap& map, const ExplorationGridState& state) {
-  // assign() reuses the buffer: no allocation after the first update on a grid this size.
-  previous_geometry_ = map.geometry();
-  previous_cells_.assign(map.data(), map.data() + map.geometry().cells());
+  const std::vector<int>& changes = map.changes();
+  if (previous_epoch_ == map.epoch() && previous_geometry_ == map.geometry() &&
+      previous_seen_ <= changes.size()) {
+    // Only the cells whose known-ness changed since: copy their values now.
+    const std::uint8_t* cells = map.data();
+    for (std::size_t k = previous_seen_; k < changes.size(); ++k) {
+      const int c = changes[k] >= 0 ? changes[k] : ~changes[k];
+      previous_cells_[static_cast<std::size_t>(c)] = cells[c];
+    }
+  } else {
+    // assign() reuses the buffer: no allocation after the first update on a grid this size.
+    previous_geometry_ = map.geometry();
+    previous_cells_.assign(map.data(), map.data() + map.geometry().cells());
+    previous_epoch_ = map.epoch();
+  }
+  previous_seen_ = changes.size();
   previous_state_ = state;
   has_previous_ = true;
 }

@@ -19,7 +19,12 @@
 ///       leaves the world), 0 for a turn on the spot.
 ///
 /// The first update after construction or reset() has no previous step: both deltas are 0.
-/// The tracker keeps a copy of the last map it saw (no allocation after the first update).
+/// The tracker keeps the known-ness of the last map it saw, cell for cell (no allocation after the
+/// first update on a grid this size). It follows the map through the map's change journal
+/// (costmap.h): an update copies only the cells whose known-ness changed since the last one, so
+/// its cost is the exploration grid's window (three reads of 5 × 5 grid cells) plus the cells the
+/// step revealed, whatever the map's size. A map in another epoch (reset, assign(), another map)
+/// is copied in full once.
 
 #include <cstdint>
 #include <vector>
@@ -61,7 +66,11 @@ class ExplorationTracker {
  private:
   ExplorationGrid grid_;
   GridGeometry previous_geometry_;
-  std::vector<std::uint8_t> previous_cells_;  // the map at the last update
+  // The map at the last update: Unknown exactly where it was Unknown (a known cell's Free or
+  // Lethal value may be stale, and the grid reads only known-ness).
+  std::vector<std::uint8_t> previous_cells_;
+  std::uint64_t previous_epoch_ = 0;  // the map epoch previous_cells_ follows (0: none)
+  std::size_t previous_seen_ = 0;     // journal entries of that epoch already applied
   ExplorationGridState previous_state_;
   bool has_previous_ = false;
 };

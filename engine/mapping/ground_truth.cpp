@@ -58,6 +58,29 @@ double GroundTruth::free_area() const {
 
 int GroundTruth::known_free_cells(const Costmap& map) const {
   assert(map.geometry() == geometry_);
+  const std::vector<int>& changes = map.changes();
+  if (count_.epoch != map.epoch() || count_.seen > changes.size()) {
+    count_.known = count_known_free_cells(map);
+    count_.epoch = map.epoch();
+    count_.seen = changes.size();
+    return count_.known;
+  }
+  const std::uint8_t* free = free_.data();
+  int known = count_.known;
+  for (std::size_t k = count_.seen; k < changes.size(); ++k) {
+    const int c = changes[k];
+    if (c >= 0)
+      known += free[c];
+    else
+      known -= free[~c];
+  }
+  count_.known = known;
+  count_.seen = changes.size();
+  return known;
+}
+
+int GroundTruth::count_known_free_cells(const Costmap& map) const {
+  assert(map.geometry() == geometry_);
   // A branch-free pass over both grids (the compiler vectorises it): a few µs for the paper room.
   const std::uint8_t* cells = map.data();
   const std::uint8_t* free = free_.data();

@@ -9,6 +9,13 @@
 /// Coverage = known cells (Free or Lethal) that are free space ÷ free-space cells. A lethal mark
 /// lands on the cell holding the hit point, whose centre may lie inside the obstacle; such cells
 /// are not free space and do not count, so a perfectly observed room reaches 1.
+///
+/// The count follows the map incrementally: it remembers the map's epoch and how much of its
+/// change journal (costmap.h) it has read, and adds up only the journal entries since, so a
+/// step's coverage costs the cells that step's scans revealed, not a pass over the map. A map in
+/// another epoch (a new episode, assign(), another map) is counted in full once. The memory is
+/// mutable state behind const: one GroundTruth must not be asked about maps from two threads at
+/// once.
 
 #include <cstdint>
 #include <vector>
@@ -40,6 +47,8 @@ class GroundTruth {
 
   /// Free-space cells that map knows (Free or Lethal); map must be on the same grid.
   int known_free_cells(const Costmap& map) const;
+  /// The same by a full pass over both grids (what known_free_cells keeps up incrementally).
+  int count_known_free_cells(const Costmap& map) const;
   /// known_free_cells ÷ free_cells, in [0, 1]; 0 when there is no free space.
   double coverage(const Costmap& map) const;
 
@@ -47,6 +56,12 @@ class GroundTruth {
   GridGeometry geometry_;
   std::vector<std::uint8_t> free_;
   int free_cells_ = 0;
+  struct Count {
+    std::uint64_t epoch = 0;  // the map epoch counted (0: none; epochs start at 1)
+    std::size_t seen = 0;     // journal entries of that epoch already added
+    int known = 0;            // known free-space cells after them
+  };
+  mutable Count count_;
 };
 
 }  // namespace sar::mapping
