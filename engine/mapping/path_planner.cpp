@@ -46,7 +46,10 @@ PathPlanner::PathPlanner(const GridGeometry& geometry, const PlannerParams& para
   closed_.assign(n, 0);
 }
 
-void PathPlanner::reset() { std::fill(clearance_.begin(), clearance_.end(), cap_); }
+void PathPlanner::reset() {
+  std::fill(clearance_.begin(), clearance_.end(), cap_);
+  remembered_epoch_ = 0;
+}
 
 void PathPlanner::add_obstacle(int x, int y) {
   if (!geometry_.contains(x, y) || is_obstacle(x, y)) return;
@@ -60,6 +63,10 @@ void PathPlanner::add_obstacle(int x, int y) {
 
 void PathPlanner::remember_obstacles(const Costmap& map) {
   if (!(map.geometry() == geometry_)) throw LogicError("path planner: the map is on another grid");
+  // Obstacles are only ever added, so an unchanged map has nothing new to add.
+  if (remembered_epoch_ == map.epoch() && remembered_version_ == map.version()) return;
+  remembered_epoch_ = map.epoch();
+  remembered_version_ = map.version();
   const std::uint8_t* cells = map.data();
   for (int y = 0; y < geometry_.height; ++y)
     for (int x = 0; x < geometry_.width; ++x)

@@ -56,7 +56,8 @@ class PathPlanner {
 
   /// Forgets every remembered obstacle (a new episode).
   void reset();
-  /// Remembers every cell that is Lethal in map (called by each search).
+  /// Remembers every cell that is Lethal in map (called by each search): a pass over the map,
+  /// skipped when the map has not changed since the last one (same epoch and version).
   void remember_obstacles(const Costmap& map);
   /// Remembers cell (x, y) as an obstacle (e.g. where a bumper was pressed); off-grid cells are
   /// ignored.
@@ -115,6 +116,8 @@ class PathPlanner {
   std::vector<std::pair<double, int>> open_;  // binary heap (f, cell)
   std::uint32_t search_ = 0;
   int start_ = -1;
+  std::uint64_t remembered_epoch_ = 0;    // the map epoch and version of the last
+  std::uint64_t remembered_version_ = 0;  // remember_obstacles pass (epoch 0: none)
 };
 
 }  // namespace sar::mapping
