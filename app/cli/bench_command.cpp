@@ -13,6 +13,7 @@
 #include "app/cli/bench_run.h"
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "engine/mapping/grid_geometry.h"
 
 #ifndef SAR_BUILD_TYPE
 #define SAR_BUILD_TYPE "unknown"
@@ -108,10 +109,25 @@ nlohmann::json backend_json(const BackendBench& b) {
   return j;
 }
 
+/// The world measured: its name, extent and the cost-map's size (what a step's cost may grow with).
+nlohmann::json world_json(const Scene& scene) {
+  const Eigen::Vector2d size = scene.world.bounds.sizes();
+  const mapping::GridGeometry g =
+      mapping::GridGeometry::spanning(scene.world.bounds, scene.config.mapping.resolution);
+  return {{"name", scene.world.name},
+          {"size_m", {size.x(), size.y()}},
+          {"map_cells", {g.width, g.height}},
+          {"resolution_m", g.resolution}};
+}
+
 void print_table(const BenchOptions& o, const BackendBench& rendered, const BackendBench& geometric,
-                 const nlohmann::json& machine) {
-  std::printf("sar bench: %ld training steps per backend, seed %llu\n\n", o.steps,
+                 const nlohmann::json& machine, const nlohmann::json& world) {
+  std::printf("sar bench: %ld training steps per backend, seed %llu\n", o.steps,
               static_cast<unsigned long long>(o.seed));
+  std::printf("world: %s, %.1f x %.1f m, cost-map %d x %d cells at %.3g m\n\n",
+              world["name"].get<std::string>().c_str(), world["size_m"][0].get<double>(),
+              world["size_m"][1].get<double>(), world["map_cells"][0].get<int>(),
+              world["map_cells"][1].get<int>(), world["resolution_m"].get<double>());
   std::printf("%-10s %8s %8s %7s %9s %9s", "backend", "steps/s", "floor/s", "frames", "sim s",
               "x real");
   for (const Column& c : kColumns) std::printf(" %8s", c.heading);
@@ -177,11 +193,12 @@ void run_bench(const BenchOptions& o) {
     nlohmann::json out;
     if (rendered.steps > 0) out["rendered"] = backend_json(rendered);
     if (geometric.steps > 0) out["geometric"] = backend_json(geometric);
+    out["world"] = world_json(scene);
     out["machine"] = machine;
     std::cout << out.dump(2) << "\n";
     return;
   }
-  print_table(o, rendered, geometric, machine);
+  print_table(o, rendered, geometric, machine, world_json(scene));
 }
 
 }  // namespace
