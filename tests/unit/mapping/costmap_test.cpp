@@ -299,3 +299,76 @@ TEST(Costmap, AssignTakesBackItsOwnCellsAndRefusesOthersWithoutChangingAnything)
 
 }  // namespace
 }  // namespace sar::mapping
+
+namespace sar::mapping {
+namespace {
+
+// A 40 x 40 m world at the paper's 0.05 m: 800 x 800 cells; a scan near the far (north-east)
+// corner marks and clears the cells it should there, and nothing else.
+TEST(Costmap, A40MWorldHas800By800CellsAndAScanAtItsFarCornerMapsTheRightCells) {
+  Costmap map(box(-20.0, -20.0, 20.0, 20.0), 0.05);
+  ASSERT_EQ(map.width(), 800);
+  ASSERT_EQ(map.height(), 800);
+  // From (19.02, 19.02), cell (780, 780): a hit 0.5 m east, at x = 19.52 (cell 790), and a beam
+  // north with no return that runs off the grid's north edge (row 799) and marks nothing.
+  map.update({19.02, 19.02}, 0.0, beams({{0.0, 0.5F}, {sar::kPi / 2, kNoReturn}}, 2.0));
+  std::set<std::pair<int, int>> free_cells, lethal_cells{{790, 780}};
+  for (int x = 780; x < 790; ++x) free_cells.insert({x, 780});
+  for (int y = 780; y < 800; ++y) free_cells.insert({780, y});
+  for (int y = 770; y < 800; ++y)
+    for (int x = 770; x < 800; ++x) {
+      const std::uint8_t expected = free_cells.count({x, y})     ? kFree
+                                    : lethal_cells.count({x, y}) ? kLethal
+                                                                 : kUnknown;
+      EXPECT_EQ(map.at(x, y), expected) << "cell (" << x << ", " << y << ")";
+    }
+  EXPECT_EQ(map.known_cells(), 30);  // nothing outside the window above
+  // The journal holds each newly known cell once.
+  EXPECT_EQ(map.changes().size(), 30U);
+}
+
+// The journal lists every change of known-ness, in order, and only those: replaying it on a copy
+// of the map from before gives the map's known-ness now. reset(), assign() and copies start new
+// epochs with empty journals.
+TEST(Costmap, ItsJournalReplaysEveryChangeOfKnownness) {
+  Costmap map(box(0.0, 0.0, 10.0, 10.0), 0.1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> pos(0.5, 9.5), angle(-sar::kPi, sar::kPi), range(0.0, 6.0);
+  std::uniform_int_distribution<int> cell(0, 99);
+  std::vector<std::uint8_t> before(map.data(), map.data() + 10000);
+  const std::uint64_t epoch = map.epoch();
+  for (int k = 0; k < 200; ++k) {
+    if (k % 3 == 0) {
+      const std::uint8_t v = k % 2 == 0 ? kUnknown : (k % 5 == 0 ? kLethal : kFree);
+      map.set(cell(rng), cell(rng), v);
+    } else if (k % 7 == 0) {
+      map.clear_footprint({pos(rng), pos(rng)}, 0.3);
+    } else {
+      std::vector<std::pair<double, float>> b;
+      for (int i = 0; i < 40; ++i)
+        b.emplace_back(-0.5 + 0.025 * i, i % 9 == 0 ? kNoReturn : static_cast<float>(range(rng)));
+      map.update({pos(rng), pos(rng)}, angle(rng), beams(b, 4.0));
+    }
+  }
+  EXPECT_EQ(map.epoch(), epoch);
+  for (const int c : map.changes()) {
+    const int i = c >= 0 ? c : ~c;
+    before[static_cast<std::size_t>(i)] = map.data()[i];
+  }
+  for (int i = 0; i < 10000; ++i)
+    ASSERT_EQ(before[static_cast<std::size_t>(i)] == kUnknown, map.data()[i] == kUnknown) << i;
+
+  const Costmap copy = map;
+  EXPECT_NE(copy.epoch(), map.epoch());
+  EXPECT_TRUE(copy.changes().empty());
+  map.reset();
+  EXPECT_NE(map.epoch(), epoch);
+  EXPECT_TRUE(map.changes().empty());
+  const std::uint64_t after_reset = map.epoch();
+  map.assign(copy.cells());
+  EXPECT_NE(map.epoch(), after_reset);
+  EXPECT_TRUE(map.changes().empty());
+}
+
+}  // namespace
+}  // namespace sar::mapping

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/mapping/path_planner.h"
+#include "engine/world/world_loader.h"
+
 namespace sar::mapping {
 namespace {
 
@@ -112,6 +115,66 @@ TEST(Frontier, FindingLeavesTheMapUntouched) {
   EXPECT_FALSE(finder.find(map).empty());
   EXPECT_EQ(0, std::memcmp(before.data(), map.data(), before.size()));
   EXPECT_EQ(map.count(Costmap::kUnknown), 100 - 24 - 3);
+}
+
+// On the 40 x 40 m warehouse (800 x 800 cells), known everywhere but its north-east room: the
+// finder finds that room's frontier at its doors, and the planner plans from the start in the
+// south-west room to it, through the doorways of the cross walls.
+TEST(Frontier, OnThe40MWarehouseFindsTheFarRoomsFrontierAndAPathThroughTheDoorsToIt) {
+  const world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/warehouse_40.yaml");
+  Costmap map(w.bounds, 0.05);
+  ASSERT_EQ(map.width(), 800);
+  ASSERT_EQ(map.height(), 800);
+  // Obstacles lethal, free space free; the room x > 7.1, y > 6.1 (walled off at x = 7 only by the
+  // unknown) stays unknown.
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x) {
+      const Eigen::Vector2d c = map.cell_to_world(x, y);
+      if (c.x() > 7.5 && c.y() > 6.1) continue;
+      map.set(x, y, w.blocked(c, 0.0) ? kLethal : kFree);
+    }
+  PathPlanner planner(map.geometry(), PlannerParams{});
+  planner.remember_obstacles(map);
+  FrontierFinder finder(FrontierParams{5, 0.5});
+  const auto& frontiers =
+      finder.find(map, [&](int x, int y) { return planner.traversable(map, x, y); });
+  ASSERT_FALSE(frontiers.empty());
+  // Every frontier borders the unknown room: its open west side or the door south of it.
+  for (const Eigen::Vector2i& c : finder.cells()) {
+    const Eigen::Vector2d p = map.cell_to_world(c.x(), c.y());
+    EXPECT_TRUE(p.x() > 7.4 && p.y() > 6.0) << p.transpose();
+  }
+  // The largest is the open side x = 7.5 (13.7 m, the other is the 1.5 m door).
+  const Frontier* best = nullptr;
+  for (const Frontier& f : frontiers)
+    if (f.has_goal && (best == nullptr || f.size > best->size)) best = &f;
+  ASSERT_NE(best, nullptr);
+  const auto start = map.world_to_cell(w.start.position());
+  ASSERT_TRUE(start);
+  const auto path = planner.plan(map, *start, best->goal);
+  ASSERT_TRUE(path);
+  const Eigen::Vector2d goal = map.cell_to_world(best->goal.x(), best->goal.y());
+  EXPECT_GT(path->length, (goal - w.start.position()).norm());
+  // It crosses both cross walls (y = -6 and y = 6) inside a doorway, and only cells it may use.
+  int crossings = 0;
+  for (std::size_t k = 1; k < path->cells.size(); ++k) {
+    const Eigen::Vector2i& c = path->cells[k];
+    EXPECT_TRUE(planner.traversable(map, c.x(), c.y()) || k + 1 == path->cells.size());
+    const double y0 = map.cell_to_world(0, path->cells[k - 1].y()).y();
+    const double y1 = map.cell_to_world(0, c.y()).y();
+    for (const double wall : {-6.0, 6.0}) {
+      if ((y0 - wall) * (y1 - wall) > 0.0) continue;
+      ++crossings;
+      const double x = map.cell_to_world(c.x(), 0).x();
+      const bool in_door =
+          wall < 0.0 ? (x > -11.0 && x < -9.5) || (x > 0.0 && x < 1.5) || (x > 9.5 && x < 11.0)
+                     : (x > -16.0 && x < -14.5) || (x > -5.0 && x < -3.5) || (x > 4.0 && x < 5.5) ||
+                           (x > 14.0 && x < 15.5);
+      EXPECT_TRUE(in_door) << "crosses y = " << wall << " at x = " << x;
+    }
+  }
+  EXPECT_GE(crossings, 2);
 }
 
 }  // namespace

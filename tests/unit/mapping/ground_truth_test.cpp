@@ -1,7 +1,10 @@
 // Ground-truth free space (reachable from the start) and coverage of a costmap over it.
 #include "engine/mapping/ground_truth.h"
 
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -82,6 +85,46 @@ TEST(Coverage, CountsOnlyCellsInsideTheFreeSpace) {
   test::fill(map, box(0.0, 0.0, 2.45, 4.0), Costmap::kLethal);  // the west half of the west room
   EXPECT_DOUBLE_EQ(truth.coverage(map), 0.5);
   EXPECT_EQ(truth.known_free_cells(map), 49 * 80);
+}
+
+// Coverage follows the map's change journal; it must equal a full recount after every change:
+// random scans, footprints, cells set back to unknown, resets, an assigned map, and a second map
+// asked about in between (which the count must not mix up with the first).
+TEST(GroundTruth, IncrementalCoverageEqualsAFullRecountOverRandomScansAndResets) {
+  const world::World& room = test::paper_room();
+  Costmap map(room, MappingConfig{});
+  Costmap other(room, MappingConfig{});
+  const GroundTruth truth(room, map);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> cx(0, map.width() - 1), cy(0, map.height() - 1);
+  for (int k = 0; k < 500; ++k) {
+    const double event = unit(rng);
+    if (event < 0.03) {
+      map.reset();
+    } else if (event < 0.05) {
+      map.assign(other.cells());
+    } else if (event < 0.15) {
+      for (int i = 0; i < 100; ++i) map.set(cx(rng), cy(rng), Costmap::kUnknown);
+    } else if (event < 0.2) {
+      for (int i = 0; i < 100; ++i) map.set(cx(rng), cy(rng), Costmap::kLethal);
+    }
+    const Eigen::Vector2d at(-5.2 + 10.4 * unit(rng), -5.2 + 10.4 * unit(rng));
+    std::vector<std::pair<double, float>> b;
+    for (int i = 0; i < 80; ++i)
+      b.emplace_back(-0.5 + i / 80.0,
+                     i % 7 == 0 ? test::kNoReturn : static_cast<float>(6.0 * unit(rng)));
+    map.update(at, 2.0 * sar::kPi * unit(rng), test::beams(b, 4.5));
+    map.clear_footprint(at, 0.18);
+    if (k % 4 == 0) {
+      other.update(at, 0.0, test::beams(b, 4.5));
+      ASSERT_EQ(truth.known_free_cells(other), truth.count_known_free_cells(other)) << k;
+    }
+    ASSERT_EQ(truth.known_free_cells(map), truth.count_known_free_cells(map)) << "step " << k;
+    ASSERT_EQ(truth.coverage(map),
+              static_cast<double>(truth.count_known_free_cells(map)) / truth.free_cells());
+  }
+  EXPECT_GT(truth.coverage(map), 0.0);
 }
 
 }  // namespace
