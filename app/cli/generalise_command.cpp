@@ -47,6 +47,7 @@ struct GeneraliseOptions {
   int jobs = 0;
   long max_steps = 0;  // 0: the set's
   long budget = 0;     // 0: the set's
+  int worlds = 0;      // held-out worlds per set, 0: all
   std::string out;
 };
 
@@ -119,6 +120,8 @@ SetPlan plan_set(const std::string& path, const GeneraliseOptions& o, const Conf
     return file;
   };
   for (const std::uint64_t s : p.set.train_seeds) p.train.push_back(generate(s));
+  if (o.worlds > 0 && static_cast<std::size_t>(o.worlds) < p.set.test_seeds.size())
+    p.set.test_seeds.resize(static_cast<std::size_t>(o.worlds));
   for (const std::uint64_t s : p.set.test_seeds) {
     p.eval.push_back(generate(s));
     p.kinds.push_back("held-out");
@@ -351,6 +354,9 @@ void add_generalise_command(CLI::App& experiment) {
   cmd->add_option("--budget", o->budget,
                   "Step at which coverage is compared with frontier's (default: the set's)")
       ->check(CLI::Range(1L, 1000000L));
+  cmd->add_option("--worlds", o->worlds,
+                  "Held-out worlds per set: the first N of its test seeds (default: all)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--out", o->out, "Output directory")->required();
   cmd->callback([o] { run_generalise(*o); });
 }

@@ -56,18 +56,24 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
     const float legend_h =
         ImGui::GetTextLineHeightWithSpacing() * (s.mode == Mode::Frontier ? 2.0f : 1.0f);
     const float side = std::max(16.0f, std::min(avail.x, avail.y - legend_h));
+    // The map keeps its aspect ratio inside the side x side square (a 40 x 20 m world is drawn
+    // twice as wide as high, not stretched).
+    const double span_x = g.width * g.resolution, span_y = g.height * g.resolution;
+    const double longest = std::max(span_x, span_y);
+    const float map_w = g.cells() > 0 ? side * static_cast<float>(span_x / longest) : side;
+    const float map_h = g.cells() > 0 ? side * static_cast<float>(span_y / longest) : side;
     ImVec2 p0 = ImGui::GetCursorScreenPos();
-    p0.x += (avail.x - side) / 2.0f;
+    p0.x += (avail.x - map_w) / 2.0f;
+    p0.y += (side - map_h) / 2.0f;
     if (texture_.width() > 0 && g.cells() > 0) {
       ImDrawList* dl = ImGui::GetWindowDrawList();
       dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture_.id())), p0,
-                   ImVec2(p0.x + side, p0.y + side));
-      const double span_x = g.width * g.resolution, span_y = g.height * g.resolution;
+                   ImVec2(p0.x + map_w, p0.y + map_h));
       auto at = [&](double x, double y) {
-        return ImVec2(p0.x + static_cast<float>((x - g.origin.x()) / span_x) * side,
-                      p0.y + static_cast<float>(1.0 - (y - g.origin.y()) / span_y) * side);
+        return ImVec2(p0.x + static_cast<float>((x - g.origin.x()) / span_x) * map_w,
+                      p0.y + static_cast<float>(1.0 - (y - g.origin.y()) / span_y) * map_h);
       };
-      dl->PushClipRect(p0, ImVec2(p0.x + side, p0.y + side), true);
+      dl->PushClipRect(p0, ImVec2(p0.x + map_w, p0.y + map_h), true);
       // Exploration grid: every cell outlined in the sensing colour, the exploring ring's outer
       // edge in its own.
       const Eigen::Vector2d robot = s.observation.pose.position();
@@ -106,7 +112,7 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
         dl->AddLine(ImVec2(q.x - 5, q.y + 5), ImVec2(q.x + 5, q.y - 5), palette::kFrontier, 2.0f);
       }
       const ImVec2 c = at(s.observation.pose.x, s.observation.pose.y);
-      const float rad = std::max(3.0f, static_cast<float>(0.176 / span_x) * side);
+      const float rad = std::max(3.0f, static_cast<float>(0.176 / span_x) * map_w);
       dl->AddCircleFilled(c, rad, palette::kRobot);
       const Eigen::Vector2d h = s.observation.pose.position() + 0.5 * s.observation.pose.heading();
       dl->AddLine(c, at(h.x(), h.y()), palette::kRobot, 2.0f);

@@ -83,6 +83,7 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
                               #   3 of 10 seeds stall; README "Where the learning stands" has the numbers)
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
+  frontier_progress: 0.0      # the paper's rewards; > 0 with learning.frontier_cue: paid for nearing a frontier (departure 9)
 
 frontier:                     # frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9; ours, not the paper's)
   # Target rule: the reachable, non-blacklisted cluster with the least

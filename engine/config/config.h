@@ -104,6 +104,10 @@ struct RewardConfig {
   double forward = 0.2;  ///< forward otherwise (keeps the policy from spinning, paper §III.III)
   double exploration = 1.0;  ///< per grid cell's worth of (exploring decrease + sensing increase)
   double victim = 1.0;       ///< a valid pair discovered for the first time in the episode
+  /// With learning.frontier_cue: up to this much more exploration reward for a step that
+  /// shortened the path to the nearest frontier, in proportion to how much of
+  /// sim.forward_distance it gained (experiment/reward_model.h). 0: the paper's rewards.
+  double frontier_progress = 0.0;
 };
 
 /// Simbody integration, the action controller and contact (docs/architecture.md §5, §14).

@@ -129,6 +129,7 @@ constexpr ConfigField<W> kRewards[] = {
     {"forward", &W::forward},
     {"exploration", &W::exploration},
     {"victim", &W::victim},
+    {"frontier_progress", &W::frontier_progress, Range::at_least(0.0), AddedLater{"issue 15"}},
 };
 
 using F = FrontierConfig;

@@ -26,7 +26,7 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
       ground_truth_(world, costmap_),
       tracker_(config.mapping),
       encoder_(world, config),
-      rewards_(config.rewards),
+      rewards_(config.rewards, config.sim.forward_distance),
       rng_(seed),
       victims_(world) {
   if (encoder_.wants_cue()) cue_.emplace(costmap_.geometry(), encoder_.cue_params());
@@ -176,12 +176,13 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   // 4. The exploration grid around the new pose, and the next state.
   const mapping::ExplorationStep next_grid =
       tracker_.update(costmap_, world_.bounds, next_obs_.pose.position());
+  const CueReading cue_before = cue_reading_;
   encode(next_obs_, next_grid, next_state_);
   // 5. The pairs in view are tallied; 6. the reward (the victim term on the ground truth: a
   // valid pair's first sighting, whatever the classifier says); 7. the policy learns.
   const Sighting sighting = tally_pairs(step, next_obs_, next_state_);
-  const Reward reward =
-      rewards_.evaluate(choice.action, obs_, next_obs_, next_grid, sighting.new_pairs);
+  const Reward reward = rewards_.evaluate(choice.action, obs_, next_obs_, next_grid,
+                                          sighting.new_pairs, cue_before, cue_reading_);
   {
     const StageScope stage(Stage::Learn);
     const agents::LearningSignal signal = policy_.learning_signal();

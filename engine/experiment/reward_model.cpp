@@ -6,7 +6,8 @@ namespace sar::experiment {
 
 Reward RewardModel::evaluate(sim::Action action, const sensors::Observation& before,
                              const sensors::Observation& after,
-                             const mapping::ExplorationStep& grid, int new_victims) const {
+                             const mapping::ExplorationStep& grid, int new_victims,
+                             const CueReading& cue_before, const CueReading& cue_after) const {
   Reward r;
   if (after.bumps.any()) {
     r.collision = config_.bump;
@@ -23,6 +24,9 @@ Reward RewardModel::evaluate(sim::Action action, const sensors::Observation& bef
   // move near a wall far more than the collision terms do. The state inputs keep the signed deltas.
   r.exploration = config_.exploration *
                   (std::max(0.0, grid.exploring_decrease) + std::max(0.0, grid.sensing_increase));
+  if (config_.frontier_progress > 0.0 && cue_before.found && cue_after.found && step_ > 0.0)
+    r.exploration += config_.frontier_progress *
+                     std::clamp(cue_before.distance - cue_after.distance, 0.0, step_) / step_;
   r.victim = config_.victim * new_victims;
   return r;
 }

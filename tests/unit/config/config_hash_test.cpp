@@ -25,7 +25,7 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x402FAFBB130A67EEULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0xCD473ACB3236FF71ULL);
 }
 
 TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {

@@ -84,6 +84,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.rewards.forward, b.rewards.forward);
   EXPECT_EQ(a.rewards.exploration, b.rewards.exploration);
   EXPECT_EQ(a.rewards.victim, b.rewards.victim);
+  EXPECT_EQ(a.rewards.frontier_progress, b.rewards.frontier_progress);
   EXPECT_EQ(a.frontier.min_cluster_size, b.frontier.min_cluster_size);
   EXPECT_EQ(a.frontier.size_weight, b.frontier.size_weight);
   EXPECT_EQ(a.frontier.inflation_margin, b.frontier.inflation_margin);
@@ -123,7 +124,8 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
         "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
         "contact_friction", "traction"}},
       {"rewards",
-       {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim"}},
+       {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim",
+        "frontier_progress"}},
       {"frontier",
        {"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance",
         "clearance_cost", "lookahead", "heading_tolerance", "target_radius", "no_progress_steps",

@@ -70,6 +70,7 @@ rewards:
   forward: 0.1
   exploration: 1.5
   victim: 2.0
+  frontier_progress: 0.25
 frontier:
   min_cluster_size: 6
   size_weight: 0.5

@@ -42,6 +42,30 @@ TEST(RewardModel, ExplorationRewardsGainsOnlyAndVictimsCountEach) {
   EXPECT_DOUBLE_EQ(r.total(), r.collision + r.exploration + r.victim);
 }
 
+TEST(RewardModel, FrontierProgressPaysForNearingTheNearestFrontierAndNeverPunishes) {
+  RewardConfig c;
+  c.frontier_progress = 0.3;
+  const RewardModel m(c, 0.5);
+  CueReading before, after;
+  before.found = after.found = true;
+  before.distance = 4.0;
+  after.distance = 3.75;  // half a forward step nearer
+  auto exploration = [&](const RewardModel& model) {
+    return model.evaluate(sim::Action::Forward, open_space(), open_space(), {}, 0, before, after)
+        .exploration;
+  };
+  EXPECT_DOUBLE_EQ(exploration(m), 0.15);
+  after.distance = 2.0;  // more than a step nearer (a nearer frontier appeared): capped
+  EXPECT_DOUBLE_EQ(exploration(m), 0.3);
+  after.distance = 6.0;  // the frontier it headed for was explored: the next is farther, no loss
+  EXPECT_DOUBLE_EQ(exploration(m), 0.0);
+  after.found = false;  // nothing left to explore
+  EXPECT_DOUBLE_EQ(exploration(m), 0.0);
+  after.found = true;
+  after.distance = 3.0;
+  EXPECT_DOUBLE_EQ(exploration(RewardModel(RewardConfig{}, 0.5)), 0.0) << "off by default";
+}
+
 }  // namespace
 }  // namespace sar::experiment
 
