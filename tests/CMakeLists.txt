@@ -160,6 +160,12 @@ sar_cli_test(ExperimentNeedsOut 2 "^error: .*--out is required" experiment paper
 sar_cli_test(ExperimentRejectsZeroSeeds 2 "^error: --seeds: .*0" experiment paper --seeds 0 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentRejectsAnUnknownSensor 2 "^error: --sensors: fast not in" experiment paper --sensors fast --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentRunRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" experiment run --arm rl-7 --sensors geometric --out ${SAR_CLI_OUT}/x.json)
+add_test(NAME Cli.ExperimentGeneraliseRunsEndToEnd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generalise.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/generalise)
+sar_cli_test(ExperimentGeneraliseNeedsASet 2 "^error: --set is required" experiment generalise --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentGeneraliseRejectsAMissingSet 2 "^error: .*nosuch.yaml" experiment generalise --set ${SAR_CLI_OUT}/nosuch.yaml --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentGeneraliseRejectsTwoSetsOfOneName 2 "^error: --set: two sets are called 'small'" experiment generalise --set small --set ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/sets/small.yaml --worlds 1 --out ${SAR_CLI_OUT}/twosets)
+sar_cli_test(ExperimentRunAcrossWorldsNeedsATrainingWorld 2 "^error: --eval-world: arm 'rl-mix' trains: give --train-world" experiment run --arm rl-mix --eval-world ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/office.yaml --out ${SAR_CLI_OUT}/x.json)
 # Training, evaluation and the experiment give the CSV rows, JSON and checkpoints recorded before
 # the episode protocol got one owner (engine/experiment), byte for byte.
 add_test(NAME Cli.ProtocolOutputsEqualTheRecordedReference

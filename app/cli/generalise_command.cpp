@@ -111,7 +111,7 @@ long default_max_steps(const world::GeneratorParams& p) {
 
 SetPlan plan_set(const std::string& path, const GeneraliseOptions& o, const Config& config) {
   SetPlan p;
-  p.set = world::load_world_set(path);
+  p.set = world::load_world_set(app::world_set_path(path));
   const std::string dir = o.out + "/worlds";
   auto generate = [&](std::uint64_t seed) {
     const std::string file = dir + "/" + p.set.name + "_" + std::to_string(seed) + ".yaml";
@@ -333,9 +333,9 @@ void add_generalise_command(CLI::App& experiment) {
       "generalise",
       "Train in the paper's room or a mix of generated worlds, evaluate in held-out worlds");
   cmd->add_option("--set", o->sets,
-                  "World set file (repeat for several; assets/worlds/sets/*.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
+                  "World set: small, medium, large (assets/worlds/sets/) or a set file; repeat "
+                  "for several")
+      ->required();
   cmd->add_option("--config", o->config_path, "Config file (default: the paper's)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--seeds", o->seeds, "Agent seeds per arm")

@@ -23,13 +23,6 @@ struct GenerateOptions {
   std::string out;
 };
 
-/// A set name (small, medium, large) is a file in assets/worlds/sets/; anything else is a path.
-std::string set_path(const std::string& set) {
-  if (set.find('/') == std::string::npos && set.find('.') == std::string::npos)
-    return app::asset_dir() + "/worlds/sets/" + set + ".yaml";
-  return set;
-}
-
 /// A non-negative integer, all of text.
 int parse_count(const std::string& text, const std::string& flag, const std::string& what) {
   std::size_t used = 0;
@@ -77,7 +70,7 @@ void parse_size(const std::string& text, double& w, double& h) {
 }
 
 void run_generate(const GenerateOptions& o) {
-  world::GeneratorParams p = world::load_generator_params(set_path(o.set));
+  world::GeneratorParams p = world::load_generator_params(app::world_set_path(o.set));
   p.source = o.set;
   if (!o.size.empty()) parse_size(o.size, p.width, p.height);
   if (!o.rooms.empty()) parse_range(o.rooms, "--rooms", p.rooms_min, p.rooms_max);

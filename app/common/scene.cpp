@@ -19,6 +19,12 @@ std::string asset_dir() {
   return std::string(SAR_SOURCE_DIR) + "/assets";
 }
 
+std::string world_set_path(const std::string& set) {
+  if (set.find('/') == std::string::npos && set.find('.') == std::string::npos)
+    return asset_dir() + "/worlds/sets/" + set + ".yaml";
+  return set;
+}
+
 SceneOptions default_scene_options() {
   return {asset_dir() + "/worlds/paper_room.yaml", asset_dir() + "/config/paper.yaml"};
 }

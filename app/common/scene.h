@@ -23,6 +23,9 @@ struct Scene {
 
 /// The repository's assets directory: $SAR_ASSET_DIR, else the source tree's assets/.
 std::string asset_dir();
+/// A world set named small, medium or large (no '/' or '.') is its file in asset_dir()'s
+/// worlds/sets/; anything else is a path to a set file.
+std::string world_set_path(const std::string& set);
 /// The paper's room and config in asset_dir(), the default scene.
 SceneOptions default_scene_options();
 /// Loads config then world (the world's start check uses the config's robot radius).

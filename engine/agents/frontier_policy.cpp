@@ -56,6 +56,8 @@ void FrontierPolicy::reset_episode() {
   blacklist_.clear();
   commit_forward_ = false;
   done_ = false;
+  followed_ = false;
+  looks_ = 0;
 }
 
 bool FrontierPolicy::blacklisted(const Eigen::Vector2i& goal) const {
@@ -212,9 +214,15 @@ Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/
     target_->last_cost = path->cost;
   }
   if (!path) {
-    done_ = true;
-    choice.action = sim::Action::L60;  // nothing left: one last look
+    // Nothing left: one last look. Nothing seen yet but the footprint: look around first (a
+    // full turn at most).
+    bool at_feet = !followed_ && !finder_.frontiers().empty();
+    for (const mapping::Frontier& f : finder_.frontiers())
+      if ((f.centroid - pose.position()).norm() >= kMinGoalDistance) at_feet = false;
+    if (!at_feet || ++looks_ > kLooks) done_ = true;
+    choice.action = sim::Action::L60;
   } else {
+    followed_ = true;
     path_ = std::move(path->cells);
     choice.action = steer(map, pose);
   }

@@ -24,7 +24,10 @@
 ///    (0.5 m) when that stretch keeps clear of obstacles, else the turn nearest the waypoint
 ///    after which it does.
 /// 5. done() turns true on the step that finds no target left; that step turns in place (a last
-///    look, L60) and the episode loop stops.
+///    look, L60) and the episode loop stops. Except at the start: when it has followed no path
+///    yet this episode and every frontier lies at its feet (a start facing a wall inside the
+///    Kinect's 0.45 m blind zone sees nothing but the robot's own footprint), it turns L60 and
+///    is not done, up to a full turn (kLooks steps).
 ///
 /// A bumper press also makes the cells just beyond the pressed arc obstacles for the planner.
 /// The policy never writes the costmap: unknown space stays unknown.
@@ -90,6 +93,9 @@ class FrontierPolicy : public Policy {
   std::vector<Eigen::Vector2i> blacklist_;
   bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
   bool done_ = false;
+  bool followed_ = false;  ///< a path was followed this episode
+  int looks_ = 0;          ///< turns in place with no target before any path was followed
+  static constexpr int kLooks = 6;  ///< L60 turns: a full circle
 };
 
 }  // namespace sar::agents

@@ -170,6 +170,17 @@ TEST(FrontierPolicy, IsDoneWhenTheOnlyFrontierLiesBehindAWall) {
   EXPECT_FALSE(policy.done());
 }
 
+TEST(FrontierPolicy, AStartFacingAWallInsideTheBlindZoneLooksAroundInsteadOfGivingUp) {
+  // 0.3 m from the east wall, facing it: the Kinect (0.087 m behind the centre) sees the wall
+  // nearer than its 0.45 m minimum, so the first map is only the robot's footprint, whose rim is
+  // a frontier at its feet. (Generated worlds start like this: world set small, seed 2001.)
+  world::World w = load("paper_room.yaml");
+  w.start = {4.7, 0.0, 0.0};
+  const Episode run = explore(w, Config{}, 1);
+  EXPECT_GT(run.steps, 6) << "it gave up after " << run.steps << " steps";
+  EXPECT_GT(run.explored_at, 0) << "coverage only " << run.coverage;
+}
+
 TEST(FrontierPolicy, IsDoneOnAFullyKnownMap) {
   const mapping::Costmap map = half_known_map(5.0);
   FrontierPolicy policy{Config{}};
