@@ -49,7 +49,7 @@ learning:                     # Q-learning with a neural network (paper §II, §
   tag_inputs: onehot          # NOT the paper's: the tag inputs are 10 pair slots (52 inputs), 1 for the nearest pair
                               #   in view; index = the paper's two inputs (pair + 1) / n per role, from which the
                               #   victim output did not learn the valid pairs (docs/architecture.md §11); none = blind
-  frontier_cue: false         # the paper's state; true adds 3 inputs, the way to the nearest frontier (departure 9)
+  frontier_cue: false         # the paper's state; true adds 3 inputs, the way to the nearest frontier (departure 10)
 
 episode:                      # episode protocol (docs/architecture.md §9)
   coverage_complete: 0.98     # coverage fraction at which exploration counts as complete
@@ -83,7 +83,7 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
                               #   3 of 10 seeds stall; README "Where the learning stands" has the numbers)
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
-  frontier_progress: 0.0      # the paper's rewards; > 0 with learning.frontier_cue: paid for nearing a frontier (departure 9)
+  frontier_progress: 0.0      # the paper's rewards; > 0 with learning.frontier_cue: paid for nearing a frontier (departure 10)
 
 frontier:                     # frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9; ours, not the paper's)
   # Target rule: the reachable, non-blacklisted cluster with the least

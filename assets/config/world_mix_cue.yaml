@@ -1,4 +1,4 @@
-# world_mix.yaml with the frontier cue (learning.frontier_cue, departure 9): three more state
+# world_mix.yaml with the frontier cue (learning.frontier_cue, departure 10): three more state
 # inputs, the way through the known free space to the nearest frontier and how far it is.
 # Everything not given here is the paper's default.
 learning:

@@ -64,7 +64,7 @@ struct LearningConfig {
   /// layout with every slot held at 0: the blind ablation).
   std::string tag_inputs = "onehot";
   /// Three more inputs: which way the nearest frontier lies through the known free space, and
-  /// how far (experiment/frontier_cue.h; departure 9). Off: the paper's state.
+  /// how far (experiment/frontier_cue.h; departure 10). Off: the paper's state.
   bool frontier_cue = false;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 /// FrontierCue: which way the nearest frontier lies through the known free space — the three
-/// state inputs of learning.frontier_cue (docs/architecture.md §11, departure 9).
+/// state inputs of learning.frontier_cue (docs/architecture.md §11, departure 10).
 ///
 /// The paper's state sees the map only through the 10 × 10 m exploration grid that moves with
 /// the robot; once the space around it is explored, every input reads the same in every

@@ -87,6 +87,13 @@ TEST(FrontierPolicy, ExploresTheTwoRoomWorldToCompletion) {
   expect_complete("two_rooms.yaml", Config{}, 1);
 }
 
+TEST(FrontierPolicy, ExploresAGeneratedMediumWorldToCompletion) {
+  // 20 x 20 m, 7 rooms joined by doors in a tree, 5 boxes (world set medium, seed 1000).
+  Config config;
+  config.episode.eval_max_steps = 3000;
+  expect_complete("generated/medium_example.yaml", config, 1);
+}
+
 TEST(FrontierPolicy, ExploresBothWorldsWithNoisyDepthForSeveralSeeds) {
   Config config;
   config.kinect.noise = true;  // the seed drives the depth noise: each seed is another run
