@@ -93,8 +93,8 @@ class FrontierPolicy : public Policy {
   std::vector<Eigen::Vector2i> blacklist_;
   bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
   bool done_ = false;
-  bool followed_ = false;  ///< a path was followed this episode
-  int looks_ = 0;          ///< turns in place with no target before any path was followed
+  bool followed_ = false;           ///< a path was followed this episode
+  int looks_ = 0;                   ///< turns in place with no target before any path was followed
   static constexpr int kLooks = 6;  ///< L60 turns: a full circle
 };
 
