@@ -164,6 +164,7 @@ add_test(NAME Cli.ExperimentGeneraliseRunsEndToEnd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generalise.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/generalise)
 sar_cli_test(ExperimentGeneraliseNeedsASet 2 "^error: --set is required" experiment generalise --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentGeneraliseRejectsAMissingSet 2 "^error: .*nosuch.yaml" experiment generalise --set ${SAR_CLI_OUT}/nosuch.yaml --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentGeneraliseNeedsTestSeeds 2 "^error: --set .*set_without_test_seeds.yaml: the set needs train_seeds and test_seeds" experiment generalise --set ${CMAKE_CURRENT_SOURCE_DIR}/cli/set_without_test_seeds.yaml --out ${SAR_CLI_OUT}/noseeds)
 sar_cli_test(ExperimentGeneraliseRejectsTwoSetsOfOneName 2 "^error: --set: two sets are called 'small'" experiment generalise --set small --set ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/sets/small.yaml --worlds 1 --out ${SAR_CLI_OUT}/twosets)
 sar_cli_test(ExperimentRunAcrossWorldsNeedsATrainingWorld 2 "^error: --eval-world: arm 'rl-mix' trains: give --train-world" experiment run --arm rl-mix --eval-world ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/office.yaml --out ${SAR_CLI_OUT}/x.json)
 # Training, evaluation and the experiment give the CSV rows, JSON and checkpoints recorded before

@@ -112,6 +112,10 @@ long default_max_steps(const world::GeneratorParams& p) {
 SetPlan plan_set(const std::string& path, const GeneraliseOptions& o, const Config& config) {
   SetPlan p;
   p.set = world::load_world_set(app::world_set_path(path));
+  if (p.set.train_seeds.empty() || p.set.test_seeds.empty())
+    throw InputError("--set " + path +
+                     ": the set needs train_seeds and test_seeds (rl-mix trains " +
+                     "in the one, every arm is evaluated in the other)");
   const std::string dir = o.out + "/worlds";
   auto generate = [&](std::uint64_t seed) {
     const std::string file = dir + "/" + p.set.name + "_" + std::to_string(seed) + ".yaml";
@@ -131,7 +135,7 @@ SetPlan plan_set(const std::string& path, const GeneraliseOptions& o, const Conf
     p.kinds.push_back("shipped");
   }
   p.max_steps = o.max_steps > 0 ? o.max_steps : default_max_steps(p.set.params);
-  p.budget = std::min(p.max_steps, o.budget > 0 ? o.budget : p.max_steps / 4);
+  p.budget = std::min(p.max_steps, o.budget > 0 ? o.budget : std::max(1L, p.max_steps / 4));
   return p;
 }
 
