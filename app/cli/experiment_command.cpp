@@ -193,17 +193,8 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
               "steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,sightings,"
               "precision,recall,first_seen,confirmed_at,bumped_steps,physics_resets\n";
   for (const Job& job : jobs) {
-    std::ifstream in(job.result);
-    nlohmann::json j;
-    try {
-      in >> j;
-    } catch (const nlohmann::json::exception& e) {
-      throw RuntimeFailure(job.result + ": unreadable run result: " + e.what());
-    }
-    auto steps = [&](const char* key) {
-      const long v = j.at(key).get<long>();
-      return v >= 0 ? std::to_string(v) : std::string();
-    };
+    nlohmann::json j = read_run_result(job.result);
+    auto steps = [&](const char* key) { return steps_cell(j, key); };
     auto number = [](const nlohmann::json& v) {
       if (v.is_null()) return std::string();
       char buf[32];

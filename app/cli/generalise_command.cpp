@@ -24,6 +24,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/json_output.h"
 #include "app/cli/worker_pool.h"
 #include "app/report/line_plot.h"
 #include "engine/core/atomic_file.h"
@@ -143,13 +144,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<SetPlan>& pla
                    const std::vector<experiment::Arm>& arms, const GeneraliseOptions& o) {
   std::vector<Row> rows;
   for (const Job& job : jobs) {
-    std::ifstream in(job.result);
-    nlohmann::json j;
-    try {
-      in >> j;
-    } catch (const nlohmann::json::exception& e) {
-      throw RuntimeFailure(job.result + ": unreadable run result: " + e.what());
-    }
+    const nlohmann::json j = read_run_result(job.result);
     const nlohmann::json& results = j.at("results");
     for (std::size_t i = 0; i < results.size(); ++i) {
       Row r{&job, results[i].at("world").get<std::string>(), job.plan->kinds.at(i), results[i]};
@@ -170,17 +165,13 @@ void write_results(const std::vector<Job>& jobs, const std::vector<SetPlan>& pla
   for (const Row& r : rows) {
     const auto f = frontier.find({r.job->plan, r.world, r.job->seed});
     const Row* fr = f == frontier.end() ? nullptr : f->second;
-    auto steps = [](const nlohmann::json& j, const char* key) {
-      const long v = j.at(key).get<long>();
-      return v >= 0 ? std::to_string(v) : std::string();
-    };
     runs << r.job->plan->set.name << "," << r.job->arm.name << "," << r.job->seed << "," << r.world
          << "," << r.kind << "," << r.job->arm.train_steps << "," << r.j.at("steps").get<long>()
-         << "," << steps(r.j, "steps_to_explore") << ","
-         << (fr ? steps(fr->j, "steps_to_explore") : std::string()) << ","
-         << steps(r.j, "steps_to_all_pairs") << "," << fixed(r.j.at("coverage").get<double>(), 4)
-         << "," << r.job->plan->budget << "," << fixed(r.at_budget, 4) << ","
-         << (fr ? fixed(fr->at_budget, 4) : std::string()) << ","
+         << "," << steps_cell(r.j, "steps_to_explore") << ","
+         << (fr ? steps_cell(fr->j, "steps_to_explore") : std::string()) << ","
+         << steps_cell(r.j, "steps_to_all_pairs") << ","
+         << fixed(r.j.at("coverage").get<double>(), 4) << "," << r.job->plan->budget << ","
+         << fixed(r.at_budget, 4) << "," << (fr ? fixed(fr->at_budget, 4) : std::string()) << ","
          << (fr && fr->at_budget > 0 ? fixed(r.at_budget / fr->at_budget, 4) : std::string()) << ","
          << r.j.at("pairs_found").get<int>() << "," << r.j.at("valid_pairs").get<int>() << ","
          << r.j.at("bumped_steps").get<int>() << "," << r.j.at("physics_resets").get<int>() << "\n";

@@ -2,6 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <string>
+
+#include "engine/core/error.h"
 
 namespace sar::cli {
 
@@ -97,6 +101,22 @@ json to_json(const sim::ActionResult& r) {
           {"sim_time", r.sim_time},
           {"bumped", to_json(r.bumped)},
           {"timed_out", r.timed_out}};
+}
+
+nlohmann::json read_run_result(const std::string& path) {
+  std::ifstream in(path);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw RuntimeFailure(path + ": unreadable run result: " + e.what());
+  }
+  return j;
+}
+
+std::string steps_cell(const nlohmann::json& result, const char* key) {
+  const long v = result.at(key).get<long>();
+  return v >= 0 ? std::to_string(v) : std::string();
 }
 
 }  // namespace sar::cli

@@ -31,4 +31,10 @@ void add_victims_json(nlohmann::json& out, const experiment::VictimTally& victim
 /// {action, distance, turned, sim_time, bumped, timed_out}
 nlohmann::json to_json(const sim::ActionResult& r);
 
+/// A worker's result file (sar experiment run --out); throws sar::RuntimeFailure naming the path
+/// when it is not JSON.
+nlohmann::json read_run_result(const std::string& path);
+/// A "steps to a goal" field of a result as a CSV cell: the number, or empty for never (-1).
+std::string steps_cell(const nlohmann::json& result, const char* key);
+
 }  // namespace sar::cli
