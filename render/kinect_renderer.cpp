@@ -22,7 +22,7 @@ void KinectRenderer::draw(const Pose2& base) {
   target_.begin(kBackground[0], kBackground[1], kBackground[2]);
   // The robot does not see itself: its own body is left out of the Kinect's view. From inside
   // the room no back face is ever visible, so they are culled.
-  scene_.draw(kinect_camera(camera_, base), std::nullopt, true);
+  scene_.draw(kinect_camera(camera_, base), std::nullopt, true, shaded_);
 }
 
 void KinectRenderer::read_color(sensors::RgbdFrame& frame) {

@@ -34,6 +34,9 @@ class KinectRenderer : public sensors::RgbdSource {
 
   /// The camera it renders for.
   const sensors::CameraModel& camera() const { return camera_; }
+  /// Lights the frames from a lamp at the camera (kinect.rgb shading; SceneRenderer::draw).
+  void set_shaded(bool shaded) { shaded_ = shaded; }
+  bool shaded() const { return shaded_; }
 
  private:
   /// Draws the Kinect's view of a base at `base` into target_.
@@ -53,6 +56,7 @@ class KinectRenderer : public sensors::RgbdSource {
   std::vector<std::uint8_t> rgba_;  ///< the last frame's colour as read back, bottom row first
   std::uint64_t serial_ = 0;        ///< draws so far: the framebuffer holds draw number serial_
   bool rows_only_ = false;          ///< draw serial_ was read back only in part
+  bool shaded_ = false;
 };
 
 }  // namespace sar::render

@@ -82,9 +82,12 @@ void SceneRenderer::destroy(Mesh& m) {
 SceneRenderer::SceneRenderer(const world::World& world, const RobotConfig& robot,
                              const sensors::CameraModel& camera)
     : world_(world),
-      flat_program_("scene.vert", "scene.frag", "#define SURFACE 1\n"),
-      floor_program_("scene.vert", "scene.frag", "#define SURFACE 2\n"),
-      tag_program_("scene.vert", "scene.frag", "#define SURFACE 3\n") {
+      flat_program_{{"scene.vert", "scene.frag", "#define SURFACE 1\n"},
+                    {"scene.vert", "scene.frag", "#define SURFACE 1\n#define SHADED 1\n"}},
+      floor_program_{{"scene.vert", "scene.frag", "#define SURFACE 2\n"},
+                     {"scene.vert", "scene.frag", "#define SURFACE 2\n#define SHADED 1\n"}},
+      tag_program_{{"scene.vert", "scene.frag", "#define SURFACE 3\n"},
+                   {"scene.vert", "scene.frag", "#define SURFACE 3\n#define SHADED 1\n"}} {
   MeshBuilder floor, obstacles, tags;
   add_floor(floor, world);
   add_obstacles(obstacles, world);
@@ -131,6 +134,10 @@ void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& came
   program.set("u_projection", camera.projection);
   program.set("u_light_dir", Eigen::Vector3f(0.35f, 0.55f, 0.76f).normalized().eval());
   program.set("u_tags", 0);
+  const Eigen::Matrix4f eye_from_world = camera.view;
+  const Eigen::Vector3f eye =
+      -eye_from_world.topLeftCorner<3, 3>().transpose() * eye_from_world.topRightCorner<3, 1>();
+  program.set("u_eye", eye);
 }
 
 void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh,
@@ -142,7 +149,11 @@ void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh,
 }
 
 void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& robot,
-                         bool cull_back_faces) const {
+                         bool cull_back_faces, bool shaded) const {
+  const int lit = shaded ? 1 : 0;
+  const ShaderProgram& flat = flat_program_[lit];
+  const ShaderProgram& floor = floor_program_[lit];
+  const ShaderProgram& tags = tag_program_[lit];
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   if (cull_back_faces) {
@@ -159,18 +170,18 @@ void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& r
   // The order of the single mesh this once was (floor, obstacles, tags), so that depth ties
   // resolve as they always did.
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
-  prepare(floor_program_, camera);
-  draw_mesh(floor_program_, floor_mesh_, identity);
-  prepare(flat_program_, camera);
-  draw_mesh(flat_program_, obstacle_mesh_, identity);
-  prepare(tag_program_, camera);
-  draw_mesh(tag_program_, tag_mesh_, identity);
+  prepare(floor, camera);
+  draw_mesh(floor, floor_mesh_, identity);
+  prepare(flat, camera);
+  draw_mesh(flat, obstacle_mesh_, identity);
+  prepare(tags, camera);
+  draw_mesh(tags, tag_mesh_, identity);
   if (robot) {
     Eigen::Affine3f model = Eigen::Affine3f::Identity();
     model.translate(Eigen::Vector3f(static_cast<float>(robot->x), static_cast<float>(robot->y), 0));
     model.rotate(Eigen::AngleAxisf(static_cast<float>(robot->yaw), Eigen::Vector3f::UnitZ()));
-    flat_program_.use();  // its view and projection are set above
-    draw_mesh(flat_program_, robot_mesh_, model.matrix());
+    flat.use();  // its view and projection are set above
+    draw_mesh(flat, robot_mesh_, model.matrix());
   }
   glBindVertexArray(0);
   glDisable(GL_CULL_FACE);

@@ -32,8 +32,10 @@ class SceneRenderer {
   /// Draws the world, and the robot at `robot` when given, into the bound framebuffer.
   /// cull_back_faces skips faces seen from behind (every closed mesh's far side); a view from
   /// inside the room, as the Kinect's, looks the same either way and draws a quarter faster.
+  /// shaded lights the scene from a lamp at the eye (shaders/scene.frag's SHADED): faces and
+  /// distance change brightness, as in a camera's image.
   void draw(const ViewCamera& camera, const std::optional<Pose2>& robot,
-            bool cull_back_faces = false) const;
+            bool cull_back_faces = false, bool shaded = false) const;
 
   /// The world this renderer was built for.
   const world::World& world() const { return world_; }
@@ -55,9 +57,10 @@ class SceneRenderer {
   const world::World& world_;
   // One program per kind of surface (shaders/scene.frag's SURFACE), each drawing its own batch,
   // so no fragment pays for another kind's shading.
-  ShaderProgram flat_program_;
-  ShaderProgram floor_program_;
-  ShaderProgram tag_program_;
+  // The same three with SHADED lighting, index 1 of each.
+  ShaderProgram flat_program_[2];
+  ShaderProgram floor_program_[2];
+  ShaderProgram tag_program_[2];
   Mesh floor_mesh_;
   Mesh obstacle_mesh_;
   Mesh tag_mesh_;

@@ -9,6 +9,13 @@
 #ifndef SURFACE
 #define SURFACE 0
 #endif
+// SHADED 1 lights the scene as a camera sees it (kinect.rgb shading, engine/sensors/
+// camera_effects.h): a lamp at the eye whose light falls off with distance and with the angle of
+// the face, over a dim room light from u_light_dir; tags are lit like everything else, so a far
+// or oblique tag loses contrast. SHADED 0 is the flat look of before, bit for bit.
+#ifndef SHADED
+#define SHADED 0
+#endif
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -19,6 +26,7 @@ in float v_depth;
 
 uniform sampler2DArray u_tags;
 uniform vec3 u_light_dir;  // unit vector towards the light
+uniform vec3 u_eye;        // the camera's position (SHADED: where the lamp is)
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
@@ -35,6 +43,17 @@ void shade_floor(inout vec3 base) {
   base = v_color * mix(1.0, 0.9, odd);
 }
 
+// The lamp's reach: at this distance its light has fallen to half.
+const float kLampReach = 2.5;
+
+float camera_light(vec3 n, float wrap) {
+  vec3 to_eye = u_eye - v_world;
+  float d2 = dot(to_eye, to_eye);
+  float facing = max(dot(n, to_eye * inversesqrt(max(d2, 1e-6))), 0.0);
+  float lamp = facing * kLampReach * kLampReach / (kLampReach * kLampReach + d2);
+  return 0.15 + 0.3 * wrap + 0.75 * lamp;
+}
+
 void main() {
   vec3 n = normalize(v_normal);
   float wrap = 0.5 + 0.5 * dot(n, u_light_dir);
@@ -48,6 +67,10 @@ void main() {
 #elif SURFACE == 3
   shade_tag(wrap, base, light);
 #endif
+#if SHADED
+  o_color = vec4(min(base * camera_light(n, wrap), vec3(1.0)), 1.0);
+#else
   o_color = vec4(base * light, 1.0);
+#endif
   o_depth = v_depth;
 }

@@ -77,6 +77,7 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
   b.backend = backend;
   std::optional<RenderSession> session;
   std::unique_ptr<sensors::Sensors> sensors;
+  std::shared_ptr<const sensors::DetectionRates> rates;
   if (backend == "rendered") {
     session.emplace(scene);
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -84,8 +85,10 @@ BackendBench bench_backend(const Scene& scene, const std::string& backend, long 
     sensors = std::make_unique<sensors::RenderedSensors>(session->kinect_source(), scene.world,
                                                          session->camera(), scene.config, seed);
   } else {
+    rates = app::detection_rates_for(scene.config);
     sensors = std::make_unique<sensors::GeometricSensors>(
-        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, seed);
+        scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config, seed,
+        rates.get());
   }
   experiment::Agent agent = experiment::make_agent("rl", scene.world, scene.config, seed, true);
   experiment::EpisodeRunner runner(scene.world, scene.config, *sensors, *agent.policy, seed);

@@ -26,6 +26,7 @@ int run(int argc, char** argv) {
   add_experiment_command(app);
   add_gui_command(app);
   add_world_command(app);
+  add_calibrate_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

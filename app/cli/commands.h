@@ -27,5 +27,7 @@ void add_bench_command(CLI::App& app);
 void add_gui_command(CLI::App& app);
 /// sar world generate
 void add_world_command(CLI::App& app);
+/// sar calibrate detector.
+void add_calibrate_command(CLI::App& app);
 
 }  // namespace sar::cli

@@ -368,6 +368,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
 void run_paper(const PaperOptions& o) {
   const Scene scene = load_scene(o.scene);  // bad files fail here, before any worker starts
   if (o.sensors == "rendered") SensorStack probe(scene, {o.sensors, 1});  // and a missing GL, too
+  app::detection_rates_for(scene.config);  // and a missing detection rate table
   for (const char* sub : {"", "/runs", "/costmaps", "/logs"})
     ensure_writable_dir(o.out + sub, "--out");
   const long max_steps = o.max_steps > 0 ? o.max_steps : scene.config.episode.eval_max_steps;

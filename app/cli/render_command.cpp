@@ -1,4 +1,6 @@
 // sar render: one Kinect RGB, depth or overview image of the world, headless, to PNG.
+#include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 
@@ -19,23 +21,46 @@ struct RenderOptions {
   bool raw = false;
   int width = 0;
   int height = 0;
+  std::string motion;
+  std::uint64_t seed = 1;
   std::string out;
 };
+
+/// --motion FORWARD,YAW_RATE: two finite numbers.
+sensors::Motion parse_motion(const std::string& text) {
+  const auto comma = text.find(',');
+  double v[2] = {0, 0};
+  bool ok = comma != std::string::npos && text.find(',', comma + 1) == std::string::npos;
+  for (int i = 0; ok && i < 2; ++i) {
+    const std::string part = i == 0 ? text.substr(0, comma) : text.substr(comma + 1);
+    try {
+      std::size_t used = 0;
+      v[i] = std::stod(part, &used);
+      ok = used == part.size() && std::isfinite(v[i]);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok)
+    throw InputError("--motion: expected FORWARD,YAW_RATE (m/s, rad/s), got '" + text + "'");
+  return {v[0], v[1]};
+}
 
 void run_render(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   const Pose2 pose = o.pose.empty() ? scene.world.start : parse_pose(o.pose, "--pose");
   check_pose_free(scene, pose, "--pose");
   if (o.raw && o.view != "depth") throw InputError("--raw: only applies to --view depth");
+  const sensors::Motion motion = o.motion.empty() ? sensors::Motion{} : parse_motion(o.motion);
   ensure_writable_file(o.out, "--out");
 
   const bool kinect_view = o.view != "overview";
-  RenderSession session(scene, kinect_view ? o.width : 0, kinect_view ? o.height : 0);
+  RenderSession session(scene, kinect_view ? o.width : 0, kinect_view ? o.height : 0, o.seed);
   if (o.view == "overview") {
     const int w = o.width > 0 ? o.width : 1024, h = o.height > 0 ? o.height : 768;
     image::write_png(o.out, session.overview(pose, w, h));
   } else {
-    const sensors::RgbdFrame& f = session.kinect(pose);
+    const sensors::RgbdFrame& f = session.kinect(pose, motion);
     if (o.view == "rgb") {
       image::write_png(o.out, image::Image{f.width, f.height, 3, f.rgb});
     } else if (o.raw) {
@@ -64,6 +89,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", o->width, "Image width in px (Kinect views keep their 57 deg FOV)")
       ->check(CLI::Range(16, 8192));
   cmd->add_option("--height", o->height, "Image height in px")->check(CLI::Range(16, 8192));
+  cmd->add_option("--motion", o->motion,
+                  "The base's motion FORWARD,YAW_RATE (m/s, rad/s) during the exposure: blurs the "
+                  "RGB when kinect.rgb has an exposure time");
+  cmd->add_option("--seed", o->seed, "Seed of the camera effects' noise and exposure (kinect.rgb)")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Output PNG")->required();
   cmd->callback([o] { run_render(*o); });
 }

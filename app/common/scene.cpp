@@ -7,9 +7,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 #include "engine/config/config_loader.h"
 #include "engine/core/error.h"
+#include "engine/sensors/camera_effects.h"
 #include "engine/world/world_loader.h"
 
 namespace sar::app {
@@ -34,6 +37,30 @@ Scene load_scene(const SceneOptions& options) {
   s.config = load_config(options.config_path);
   s.world = world::load_world(options.world_path, s.config.robot.radius);
   return s;
+}
+
+std::string detection_rates_path(const Config& config) {
+  return config.detection.rate_table.empty() ? asset_dir() + "/calibration/detector_rates.csv"
+                                             : config.detection.rate_table;
+}
+
+std::shared_ptr<const sensors::DetectionRates> detection_rates_for(const Config& config) {
+  if (sensors::resolve_rgb_effects(config.kinect_rgb).clean()) return nullptr;
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const sensors::DetectionRates>> loaded;
+  const std::string path = detection_rates_path(config);
+  std::shared_ptr<const sensors::DetectionRates> rates;
+  {
+    const std::lock_guard lock(mutex);
+    auto& slot = loaded[path];
+    if (!slot)
+      slot = std::make_shared<const sensors::DetectionRates>(sensors::DetectionRates::load(path));
+    rates = slot;
+  }
+  if (!rates->has_level(config.kinect_rgb.level))
+    throw InputError(path + ": kinect.rgb.level '" + config.kinect_rgb.level +
+                     "' was not measured (sar calibrate detector --levels)");
+  return rates;
 }
 
 namespace {

@@ -2,9 +2,11 @@
 /// Scene: the world and config a run works on, loaded from their files, and the checks of the
 /// outputs a run will write — what the CLI subcommands and the GUI share.
 
+#include <memory>
 #include <string>
 
 #include "engine/config/config.h"
+#include "engine/sensors/detection_rates.h"
 #include "engine/world/world.h"
 
 namespace sar::app {
@@ -20,6 +22,14 @@ struct Scene {
   Config config;
   world::World world;
 };
+
+/// The rate table a config names: detection.rate_table, else the shipped
+/// asset_dir()/calibration/detector_rates.csv.
+std::string detection_rates_path(const Config& config);
+/// The measured detection rates the geometric backend draws on under this config: null when
+/// kinect.rgb's level is clean, else the table of detection_rates_path() (loaded once per path
+/// and process); throws sar::InputError when it is missing, malformed or lacks the level.
+std::shared_ptr<const sensors::DetectionRates> detection_rates_for(const Config& config);
 
 /// The repository's assets directory: $SAR_ASSET_DIR, else the source tree's assets/.
 std::string asset_dir();

@@ -13,9 +13,10 @@ SensorStack::SensorStack(const Scene& scene, const SimOptions& options) {
     rendered_ = rendered.get();
     sensors_ = std::move(rendered);
   } else {
+    rates_ = detection_rates_for(scene.config);
     sensors_ = std::make_unique<sensors::GeometricSensors>(
         scene.world, sensors::CameraModel::from_config(scene.config.kinect), scene.config,
-        options.seed);
+        options.seed, rates_.get());
   }
 }
 

@@ -34,6 +34,7 @@ class SensorStack {
 
  private:
   std::optional<RenderSession> render_;
+  std::shared_ptr<const sensors::DetectionRates> rates_;  ///< the geometric backend's
   std::unique_ptr<sensors::Sensors> sensors_;
   const sensors::RenderedSensors* rendered_ = nullptr;
 };

@@ -29,6 +29,36 @@ struct KinectConfig {
   bool noise = false;       ///< axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2
 };
 
+/// The Kinect's RGB image as a camera makes it (engine/sensors/camera_effects.h; the YAML section
+/// kinect.rgb). `level` picks a preset of the effects below (clean, low, medium, high); a field
+/// set to a value of 0 or more overrides the level's, -1 keeps it. clean reproduces the flat,
+/// noise-free frames of before (and their goldens) exactly.
+struct KinectRgbConfig {
+  std::string level = "clean";
+  double shading = -1;          ///< 0 or 1: lamp and room-light shading with distance fall-off
+  double read_noise = -1;       ///< DN (of 255), Gaussian standard deviation per pixel
+  double shot_noise = -1;       ///< DN per photo-electron: variance = shot_noise x signal
+  double exposure_time = -1;    ///< s the shutter is open: motion blur from the robot's motion
+  double exposure_jitter = -1;  ///< standard deviation of the frame's log exposure gain
+};
+
+/// Faults of tag detection on top of what the camera sees, in both backends
+/// (engine/sensors/detection_faults.h), and the remedy that waits for a pair to persist.
+struct DetectionConfig {
+  double miss_rate = 0.0;  ///< each detected tag is dropped with this probability
+  /// Per frame, the probability of one false detection at a random image position.
+  double false_positive_rate = 0.0;
+  std::string false_positive_ids = "world";  ///< "world": a tag of the world; "any": any tag36h11 id
+  double misclassification_rate = 0.0;  ///< each detected tag is reported as another world id
+  double dropout_rate = 0.0;  ///< per frame outside a dropout, the chance one starts
+  int dropout_frames = 3;     ///< frames a dropout lasts (nothing is detected)
+  /// A pair counts as in view only after this many consecutive frames showed it (1: at once).
+  int confirm_frames = 1;
+  /// The measured detection rates the geometric backend draws on when kinect.rgb.level is not
+  /// clean (sar calibrate detector); "" = assets/calibration/detector_rates.csv.
+  std::string rate_table;
+};
+
 /// depthimage_to_laserscan settings and the sector summary fed to the learner.
 struct ScanConfig {
   int scan_height = 10;     ///< rows centred on cy
@@ -157,8 +187,10 @@ struct Config {
   std::string source;  ///< path it was loaded from ("" for built-in defaults)
   RobotConfig robot;
   KinectConfig kinect;
+  KinectRgbConfig kinect_rgb;
   ScanConfig scan;
   DetectorConfig detector;
+  DetectionConfig detection;
   LearningConfig learning;
   EpisodeConfig episode;
   MappingConfig mapping;

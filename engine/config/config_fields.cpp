@@ -33,6 +33,23 @@ constexpr ConfigField<K> kKinect[] = {
     {"noise", &K::noise},
 };
 
+using KR = KinectRgbConfig;
+/// -1 (the level's value) or a value of 0 or more.
+constexpr Range kOverride = Range::at_least(-1.0);
+constexpr ConfigField<KR> kKinectRgb[] = {
+    {"level", &KR::level, Range::any(),
+     [](const YamlValue& value, const KR& k) {
+       if (k.level != "clean" && k.level != "low" && k.level != "medium" && k.level != "high")
+         value.fail("'" + k.level + "' is not one of clean, low, medium, high");
+     },
+     AddedLater{"issue 16"}},
+    {"shading", &KR::shading, Range::closed(-1.0, 1.0), AddedLater{"issue 16"}},
+    {"read_noise", &KR::read_noise, kOverride, AddedLater{"issue 16"}},
+    {"shot_noise", &KR::shot_noise, kOverride, AddedLater{"issue 16"}},
+    {"exposure_time", &KR::exposure_time, Range::closed(-1.0, 1.0), AddedLater{"issue 16"}},
+    {"exposure_jitter", &KR::exposure_jitter, Range::closed(-1.0, 3.0), AddedLater{"issue 16"}},
+};
+
 using Sc = ScanConfig;
 constexpr ConfigField<Sc> kScan[] = {
     {"scan_height", &Sc::scan_height, Range::at_least(1.0)},
@@ -55,6 +72,24 @@ constexpr ConfigField<D> kDetector[] = {
      Unhashed{"the detector finds the same tags with any number of threads, so a checkpoint "
               "resumes under another thread count unchanged"}},
     {"refine_edges", &D::refine_edges},
+};
+
+using DF = DetectionConfig;
+constexpr Range kProbability = Range::closed(0.0, 1.0);
+constexpr ConfigField<DF> kDetection[] = {
+    {"miss_rate", &DF::miss_rate, kProbability, AddedLater{"issue 16"}},
+    {"false_positive_rate", &DF::false_positive_rate, kProbability, AddedLater{"issue 16"}},
+    {"false_positive_ids", &DF::false_positive_ids, Range::any(),
+     [](const YamlValue& value, const DF& d) {
+       if (d.false_positive_ids != "world" && d.false_positive_ids != "any")
+         value.fail("'" + d.false_positive_ids + "' is not one of world, any");
+     },
+     AddedLater{"issue 16"}},
+    {"misclassification_rate", &DF::misclassification_rate, kProbability, AddedLater{"issue 16"}},
+    {"dropout_rate", &DF::dropout_rate, kProbability, AddedLater{"issue 16"}},
+    {"dropout_frames", &DF::dropout_frames, Range::closed(1.0, 1000.0), AddedLater{"issue 16"}},
+    {"confirm_frames", &DF::confirm_frames, Range::closed(1.0, 100.0), AddedLater{"issue 16"}},
+    {"rate_table", &DF::rate_table, Range::any(), AddedLater{"issue 16"}},
 };
 
 using L = LearningConfig;
@@ -151,7 +186,9 @@ constexpr ConfigField<F> kFrontier[] = {
 // checks that no entry names a member twice, which would let one go missing unnoticed).
 static_assert(aggregate_field_count<R>() == std::size(kRobot));
 static_assert(aggregate_field_count<K>() == std::size(kKinect));
+static_assert(aggregate_field_count<KR>() == std::size(kKinectRgb));
 static_assert(aggregate_field_count<Sc>() == std::size(kScan));
+static_assert(aggregate_field_count<DF>() == std::size(kDetection));
 static_assert(aggregate_field_count<D>() == std::size(kDetector));
 static_assert(aggregate_field_count<L>() == std::size(kLearning));
 static_assert(aggregate_field_count<E>() == std::size(kEpisode));
@@ -168,8 +205,10 @@ const ConfigSections& config_sections() {
   static const ConfigSections sections{
       ConfigSection<R>{"robot", &Config::robot, kRobot},
       ConfigSection<K>{"kinect", &Config::kinect, kKinect},
+      ConfigSection<KR>{"kinect.rgb", &Config::kinect_rgb, kKinectRgb},
       ConfigSection<Sc>{"scan", &Config::scan, kScan},
       ConfigSection<D>{"detector", &Config::detector, kDetector},
+      ConfigSection<DF>{"detection", &Config::detection, kDetection},
       ConfigSection<L>{"learning", &Config::learning, kLearning},
       ConfigSection<E>{"episode", &Config::episode, kEpisode},
       ConfigSection<M>{"mapping", &Config::mapping, kMapping},

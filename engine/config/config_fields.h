@@ -52,6 +52,10 @@ struct ConfigField {
   /// A field hashed only when it differs from its default.
   constexpr ConfigField(std::string_view name, FieldMember<S> where, Range accepted, AddedLater)
       : key(name), member(where), range(accepted), hashed_at_default(false) {}
+  /// A field hashed only when it differs from its default, checked by `check` after reading.
+  constexpr ConfigField(std::string_view name, FieldMember<S> where, Range accepted,
+                        FieldCheck<S> then, AddedLater)
+      : key(name), member(where), range(accepted), check(then), hashed_at_default(false) {}
 
   std::string_view key;               ///< the YAML key, also the name in canonical_text
   FieldMember<S> member;              ///< where the value lives in the section struct
@@ -64,7 +68,8 @@ struct ConfigField {
   constexpr bool hashed() const { return unhashed_because.empty(); }
 };
 
-/// One section of Config ("kinect") with its fields, in file and canonical_text order.
+/// One section of Config ("kinect") with its fields, in file and canonical_text order. A dotted
+/// name ("kinect.rgb") is a map under its parent section's key.
 template <class S>
 struct ConfigSection {
   std::string_view name;                   ///< the YAML section, prefix in canonical_text
@@ -74,8 +79,10 @@ struct ConfigSection {
 
 /// Every section of Config, in the order of the file, the loader and canonical_text.
 using ConfigSections =
-    std::tuple<ConfigSection<RobotConfig>, ConfigSection<KinectConfig>, ConfigSection<ScanConfig>,
-               ConfigSection<DetectorConfig>, ConfigSection<LearningConfig>,
+    std::tuple<ConfigSection<RobotConfig>, ConfigSection<KinectConfig>,
+               ConfigSection<KinectRgbConfig>, ConfigSection<ScanConfig>,
+               ConfigSection<DetectorConfig>, ConfigSection<DetectionConfig>,
+               ConfigSection<LearningConfig>,
                ConfigSection<EpisodeConfig>, ConfigSection<MappingConfig>, ConfigSection<SimConfig>,
                ConfigSection<RewardConfig>, ConfigSection<FrontierConfig>>;
 

@@ -42,11 +42,34 @@ void read_value(const YamlValue& v, Range range, std::vector<int>& out) {
   for (const YamlValue& item : v.items()) out.push_back(item.as_int(range));
 }
 
+/// The names of the sections nested in `parent` ("rgb" of "kinect.rgb"); of the top-level
+/// sections for "".
+std::vector<std::string_view> child_sections(std::string_view parent) {
+  std::vector<std::string_view> out;
+  for_each_config_section([&](const auto& table) {
+    const std::string_view name = table.name;
+    const auto dot = name.rfind('.');
+    const std::string_view up = dot == std::string_view::npos ? "" : name.substr(0, dot);
+    if (up == parent) out.push_back(dot == std::string_view::npos ? name : name.substr(dot + 1));
+  });
+  return out;
+}
+
+/// The map of a section, dotted names walked from `at`; none when the file leaves it out.
+/// (Recursive: assigning a YamlValue would assign yaml-cpp's node, in the tree, not rebind it.)
+std::optional<YamlValue> find_section(const YamlValue& at, std::string_view name) {
+  const auto dot = name.find('.');
+  const auto next = at.find(std::string(name.substr(0, dot)));
+  if (!next || dot == std::string_view::npos) return next;
+  return find_section(*next, name.substr(dot + 1));
+}
+
 /// Reads the keys a section gives, in the table's order, over the defaults in `out`.
 template <class S>
 void read_section(const YamlValue& s, const ConfigSection<S>& table, S& out) {
   std::vector<std::string_view> keys;
   for (const ConfigField<S>& field : table.fields) keys.push_back(field.key);
+  for (const std::string_view child : child_sections(table.name)) keys.push_back(child);
   s.expect_keys(keys);
   for (const ConfigField<S>& field : table.fields) {
     const auto value = s.find(std::string(field.key));
@@ -58,13 +81,11 @@ void read_section(const YamlValue& s, const ConfigSection<S>& table, S& out) {
 
 Config parse(const std::string& text, const std::string& source) {
   const YamlValue root = parse_yaml(text, source);
-  std::vector<std::string_view> sections;
-  for_each_config_section([&](const auto& table) { sections.push_back(table.name); });
-  root.expect_keys(sections);
+  root.expect_keys(child_sections(""));
   Config c;
   c.source = source;
   for_each_config_section([&](const auto& table) {
-    if (const auto s = root.find(std::string(table.name))) read_section(*s, table, c.*table.member);
+    if (const auto s = find_section(root, table.name)) read_section(*s, table, c.*table.member);
   });
 
   const KinectConfig& k = c.kinect;

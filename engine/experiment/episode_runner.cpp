@@ -144,7 +144,7 @@ EpisodeRunner::Sighting EpisodeRunner::tally_pairs(long step, const sensors::Obs
     const StageScope stage(Stage::Learn);
     s.output = policy_.victim_output(state);
   }
-  s.new_pairs = victims_.observe(step, obs.pairs, s.judged, s.output);
+  s.new_pairs = victims_.observe(step, obs.pairs, obs.genuine_pairs, s.judged, s.output);
   return s;
 }
 
@@ -215,6 +215,7 @@ StepRecord EpisodeRunner::record(long step, double tau, agents::Choice choice, c
   r.coverage = coverage_;
   r.pairs_found = pairs_found();
   r.pairs_in_view = obs_.pairs;
+  r.genuine_pairs = obs_.genuine_pairs;
   r.pose = obs_.pose;
   r.bumps = obs_.bumps;
   r.frames = obs_.frames;

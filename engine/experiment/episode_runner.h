@@ -42,6 +42,7 @@ struct StepRecord {
   double coverage = 0.0;           ///< after the step
   int pairs_found = 0;             ///< valid pairs found so far this episode
   std::vector<int> pairs_in_view;  ///< pairs with both tags in one frame of the step
+  std::vector<int> genuine_pairs;  ///< those of them no detection fault made up
   int judged_pair = -1;  ///< the one the classifier judged (sensors::nearest_pair), -1 none
   /// The victim classifier's output on the state after the step, when pairs were in view and
   /// the policy has a classifier (what VictimTally judged those sightings by).

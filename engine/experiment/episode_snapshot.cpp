@@ -105,6 +105,8 @@ sensors::Observation read_observation(BinaryReader& in) {
   obs.tags.resize(in.count("tags", kTagBytes));
   for (sensors::TagDetection& t : obs.tags) t = read_tag(in);
   obs.pairs = in.ints("pairs");
+  // Which pairs were genuine only matters to the step that sensed them, which is over.
+  obs.genuine_pairs = obs.pairs;
   obs.frames = in.i32("frames");
   if (obs.frames < 0) in.fail("a negative frame count");
   return obs;

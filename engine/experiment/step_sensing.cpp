@@ -12,6 +12,7 @@ StepSensing::StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Con
 void StepSensing::begin(sensors::Observation& out) {
   out.tags.clear();
   out.pairs.clear();
+  out.genuine_pairs.clear();
   out.frames = 0;
   out.bumps = {};
   taken_ = 0;
@@ -19,6 +20,8 @@ void StepSensing::begin(sensors::Observation& out) {
 
 void StepSensing::take_frame(const Pose2& pose, sensors::Observation& out, const FrameSink& sink) {
   const StageScope not_physics(Stage::Other);  // a frame taken inside Robot::execute
+  const Eigen::Vector3d v = robot_.velocity();  // forward, lateral, yaw rate
+  sensors_.set_motion({v.x(), v.z()});
   sensors_.submit(pose);
   ++pending_;
   if (pending_ == sensors::Sensors::kMaxPending) collect(out, sink);
@@ -40,6 +43,10 @@ void StepSensing::collect(sensors::Observation& out, const FrameSink& sink) {
   }
   for (int p : frame.pairs)
     if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
+  for (int p : frame.genuine_pairs)
+    if (std::find(out.genuine_pairs.begin(), out.genuine_pairs.end(), p) ==
+        out.genuine_pairs.end())
+      out.genuine_pairs.push_back(p);
   if (sink) sink(frame);
 }
 
@@ -54,6 +61,7 @@ void StepSensing::finish(sensors::Observation& out, const FrameSink& sink) {
   std::sort(out.tags.begin(), out.tags.end(),
             [](const auto& a, const auto& b) { return a.id < b.id; });
   std::sort(out.pairs.begin(), out.pairs.end());
+  std::sort(out.genuine_pairs.begin(), out.genuine_pairs.end());
 }
 
 sim::ActionResult StepSensing::step(sim::Action action, sensors::Observation& out,

@@ -1,5 +1,7 @@
 #include "engine/experiment/victim_tally.h"
 
+#include <algorithm>
+
 #include "engine/core/error.h"
 
 namespace sar::experiment {
@@ -46,26 +48,43 @@ void VictimTally::reset() {
   found_.clear();
   confirmed_ = 0;
   counts_ = ClassifierCounts{};
+  reports_ = 0;
+  false_reports_ = 0;
 }
 
-int VictimTally::observe(long step, const std::vector<int>& pairs, int judged,
+int VictimTally::observe(long step, const std::vector<int>& pairs,
+                         const std::vector<int>& genuine, int judged,
                          std::optional<double> victim_output) {
   int found = 0;
   for (int p : pairs) {
     if (p < 0 || p >= static_cast<int>(records_.size()))
       throw LogicError("VictimTally: pair " + std::to_string(p) + " is not a pair of the world");
     PairRecord& r = records_[static_cast<std::size_t>(p)];
-    if (r.first_seen < 0 && !r.found) r.first_seen = step;
+    const bool real = std::binary_search(genuine.begin(), genuine.end(), p);
+    const bool victim = r.valid && real;
+    if (r.first_seen < 0 && !r.found && real) r.first_seen = step;
     ++r.sightings;
-    if (r.valid && !r.found) {
+    if (victim && !r.found) {
       r.found = true;
       found_.push_back(p);
       ++found;
     }
-    if (!victim_output || p != judged) continue;
+    if (!victim_output) {
+      // No classifier: every pair the world lists as valid is reported.
+      if (r.valid) {
+        ++reports_;
+        if (!victim) ++false_reports_;
+      }
+      continue;
+    }
+    if (p != judged) continue;
     ++r.judged;
-    counts_.add(r.valid, *victim_output);
-    if (r.valid && r.confirmed_at < 0 && *victim_output > kVictimThreshold) {
+    counts_.add(victim, *victim_output);
+    if (*victim_output > kVictimThreshold) {
+      ++reports_;
+      if (!victim) ++false_reports_;
+    }
+    if (victim && r.confirmed_at < 0 && *victim_output > kVictimThreshold) {
       r.confirmed_at = step;
       ++confirmed_;
     }

@@ -13,6 +13,15 @@
 ///   output is one number, so a second pair in view in the same step is sighted, not judged.
 /// - A valid pair is **confirmed** when the output said "victim" at one of its sightings, so a
 ///   victim missed by the classifier says whether it was never seen or seen and not confirmed.
+/// - With detection faults (sensors/detection_faults.h) a pair in view may be made up: a tag
+///   misclassified or a false positive completes it. Only a **genuine** sighting (both
+///   detections real) finds a pair, and the classifier is judged against the truth: the judged
+///   pair is a victim when it is valid and genuine.
+/// - A **victim report** is an agent's claim that a pair in view is a victim: for an agent with a
+///   classifier, its output above 0.5 on the judged pair; for one without, every pair in view
+///   the world lists as valid (it reads the ids and trusts them). A report is **false** when its
+///   pair is not a valid pair genuinely in view (an invalid pair, or one a fault made up). One
+///   rule for every arm; without faults only a classifier can report falsely.
 
 #include <optional>
 #include <vector>
@@ -65,6 +74,11 @@ class VictimTally {
   /// them the classifier judged (-1 none) and its output for the step's state (none: the agent
   /// has no classifier). Returns how many valid pairs were found for the first time.
   int observe(long step, const std::vector<int>& pairs, int judged,
+              std::optional<double> victim_output) {
+    return observe(step, pairs, pairs, judged, victim_output);
+  }
+  /// The same, with `genuine` (ascending) the pairs of `pairs` that were genuinely in view.
+  int observe(long step, const std::vector<int>& pairs, const std::vector<int>& genuine, int judged,
               std::optional<double> victim_output);
   /// Continues an episode whose valid pairs `found` (in order of discovery) were found before a
   /// snapshot; their first sighting is unknown (-1). Pairs must be valid pairs of the world.
@@ -80,6 +94,9 @@ class VictimTally {
   const std::vector<PairRecord>& pairs() const { return records_; }
   /// The classifier over this episode's sightings (all zero for an agent without one).
   const ClassifierCounts& classifier() const { return counts_; }
+  /// Victim reports (one per pair per step) and the false ones among them.
+  long victim_reports() const { return reports_; }
+  long false_reports() const { return false_reports_; }
   /// True once a classifier output was given for a judged sighting.
   bool has_classifier() const { return counts_.sightings() > 0; }
   const world::World& world() const { return *world_; }
@@ -91,6 +108,8 @@ class VictimTally {
   std::vector<int> found_;
   int confirmed_ = 0;
   ClassifierCounts counts_;
+  long reports_ = 0;
+  long false_reports_ = 0;
 };
 
 }  // namespace sar::experiment

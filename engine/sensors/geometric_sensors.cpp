@@ -4,17 +4,45 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/error.h"
 #include "engine/core/stage_clock.h"
+#include "engine/sensors/camera_effects.h"
 
 namespace sar::sensors {
 
+namespace {
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
 GeometricSensors::GeometricSensors(const world::World& world, const CameraModel& camera,
-                                   const Config& config, std::uint64_t noise_seed)
+                                   const Config& config, std::uint64_t noise_seed,
+                                   const DetectionRates* rates)
     : world_(world),
       camera_(camera),
       scan_config_(config.scan),
       scan_(camera, config.scan),
-      caster_(world) {
+      caster_(world),
+      level_(config.kinect_rgb.level),
+      draw_seed_(mix(noise_seed ^ 0xD7A3D7A3ull)),
+      faults_(config.detection, world, camera, noise_seed) {
+  if (!resolve_rgb_effects(config.kinect_rgb).clean()) {
+    if (rates == nullptr)
+      throw InputError("kinect.rgb.level " + level_ +
+                       ": the geometric backend needs the measured detection rates (sar "
+                       "calibrate detector)");
+    if (!rates->has_level(level_))
+      throw InputError(rates->source() + ": level '" + level_ +
+                       "' was not measured (sar calibrate detector --levels)");
+    rates_ = rates;
+    clean_measured_ = rates->has_level("clean");
+  }
   visibility_.min_side_px = min_side_px_for(config.detector);
   decision_ = decision_params_for(config.detector);
   if (config.kinect.noise) noise_.emplace(noise_seed);
@@ -54,14 +82,60 @@ void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
   }
   const StageScope tag_stage(Stage::Detect);
   detect_tags(pose, frame.tags);
-  pairs_in_view(frame.tags, world_, frame.pairs);
+  faults_.finish(frame);
 }
 
-void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>& out) const {
+std::string GeometricSensors::random_state() const {
+  return SensorStreams{noise_state(noise_), rates_ ? std::to_string(frames_) : "",
+                       faults_.active() ? faults_.state() : ""}
+      .join();
+}
+
+void GeometricSensors::restore_random_state(const std::string& state) {
+  const SensorStreams s = SensorStreams::split(state);
+  if (s.camera.empty() != (rates_ == nullptr))
+    throw InputError("sensors: the saved state's detection draws do not fit kinect.rgb here");
+  if (s.faults.empty() == faults_.active())
+    throw InputError("sensors: the saved state's detection faults do not fit the config here");
+  std::uint64_t frames = 0;
+  if (rates_) {
+    std::size_t used = 0;
+    try {
+      frames = std::stoull(s.camera, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != s.camera.size())
+      throw InputError("sensors: '" + s.camera + "' is not a frame count");
+  }
+  DetectionFaults faults = faults_;
+  if (faults_.active()) faults.restore(s.faults);
+  restore_noise_state(noise_, s.noise);
+  frames_ = frames;
+  faults_ = faults;
+}
+
+void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>& out) {
   out.clear();
   const Eigen::Isometry3d optical_from_world = camera_.world_from_optical(pose).inverse();
+  const std::uint64_t frame = rates_ ? frames_++ : 0;
+  const MotionKind motion = motion_kind(this->motion());
   for (const world::Tag& tag : world_.tags) {
-    if (!expect_decoded(inspect_tag(world_, camera_, pose, tag, visibility_), decision_)) continue;
+    const TagViewDetail detail = inspect_tag(world_, camera_, pose, tag, visibility_);
+    if (!expect_decoded(detail, decision_)) continue;
+    if (rates_) {
+      // Decoded with the rendered detector's measured rate, one draw per tag and frame. The
+      // decision rule above stands for the clean camera, so where the table measured clean
+      // frames too the draw is the level's rate given a clean detection.
+      double p = rates_->rate(level_, motion, detail.distance, detail.facing_angle, tag.size);
+      if (clean_measured_) {
+        const double clean =
+            rates_->rate("clean", motion, detail.distance, detail.facing_angle, tag.size);
+        if (clean > kMinCleanRate) p = std::min(1.0, p / clean);
+      }
+      const std::uint64_t bits = mix(draw_seed_ ^ mix(frame * 1024 + static_cast<std::uint64_t>(tag.id)));
+      if (static_cast<double>(bits >> 11) * 0x1.0p-53 >= p) continue;
+    }
     TagDetection d;
     d.id = tag.id;
     d.pair = tag.pair;

@@ -22,6 +22,9 @@ struct Observation {
   std::vector<double> sectors;     ///< its sector means (config.scan.sectors)
   std::vector<TagDetection> tags;  ///< tags seen in any frame of the step (latest sighting)
   std::vector<int> pairs;          ///< pairs with both tags in one frame, ascending
+  /// Those pairs that one frame showed with both detections genuine (no detection fault made
+  /// them up), ascending; equal to pairs without detection faults.
+  std::vector<int> genuine_pairs;
   int frames = 0;                  ///< Kinect frames taken during the step
 };
 

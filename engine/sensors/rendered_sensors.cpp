@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "engine/core/error.h"
 #include "engine/core/stage_clock.h"
 
 namespace sar::sensors {
@@ -14,8 +15,32 @@ RenderedSensors::RenderedSensors(RgbdSource& source, const world::World& world,
       world_(world),
       camera_(camera),
       scan_(camera, config.scan),
-      detector_(config.detector) {
+      detector_(config.detector),
+      faults_(config.detection, world, camera, noise_seed) {
   if (config.kinect.noise) noise_.emplace(noise_seed);
+  const RgbEffects effects = resolve_rgb_effects(config.kinect_rgb);
+  if (effects.post_process()) effects_.emplace(effects, camera, noise_seed);
+}
+
+std::string RenderedSensors::random_state() const {
+  return SensorStreams{noise_state(noise_), effects_ ? effects_->state() : "",
+                       faults_.active() ? faults_.state() : ""}
+      .join();
+}
+
+void RenderedSensors::restore_random_state(const std::string& state) {
+  const SensorStreams s = SensorStreams::split(state);
+  if (s.camera.empty() == effects_.has_value())
+    throw InputError("sensors: the saved state's camera effects do not fit kinect.rgb here");
+  if (s.faults.empty() == faults_.active())
+    throw InputError("sensors: the saved state's detection faults do not fit the config here");
+  std::optional<CameraEffects> effects = effects_;
+  if (effects) effects->restore(s.camera);
+  DetectionFaults faults = faults_;
+  if (faults_.active()) faults.restore(s.faults);
+  restore_noise_state(noise_, s.noise);
+  effects_ = effects;
+  faults_ = faults;
 }
 
 void RenderedSensors::read_in_flight() const {
@@ -33,10 +58,12 @@ void RenderedSensors::submit(const Pose2& pose) {
   read_in_flight();  // the source draws one frame at a time
   Slot& s = slot(submitted_);
   s.pose = pose;
+  s.motion = motion();
   ++submitted_;
-  if (noise_) {
+  if (noise_ || effects_) {
     source_.capture(pose, s.rgbd);
-    noise_->apply(s.rgbd.depth);
+    if (noise_) noise_->apply(s.rgbd.depth);
+    if (effects_) effects_->apply(s.rgbd, s.motion);
     s.partial = false;
     read_ = submitted_;
   } else {
@@ -60,7 +87,7 @@ void RenderedSensors::collect(SensorFrame& frame) {
   detector_.detect(s.rgbd, camera_, world_, frame.tags);
   std::sort(frame.tags.begin(), frame.tags.end(),
             [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
-  pairs_in_view(frame.tags, world_, frame.pairs);
+  faults_.finish(frame);
 }
 
 void RenderedSensors::capture(const Pose2& pose, SensorFrame& frame) {

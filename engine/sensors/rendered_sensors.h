@@ -7,6 +7,8 @@
 #include <optional>
 
 #include "engine/config/config.h"
+#include "engine/sensors/camera_effects.h"
+#include "engine/sensors/detection_faults.h"
 #include "engine/sensors/kinect_noise.h"
 #include "engine/sensors/rgbd_source.h"
 #include "engine/sensors/sensor_frame.h"
@@ -20,11 +22,13 @@ namespace sar::sensors {
 /// if any, and starts drawing the new one; collect() scans and searches the oldest frame, so that
 /// llvmpipe's threads draw frame k + 1 while the detector reads frame k (and while Simbody runs).
 /// Only what sensing needs is read back (the grey image and the scan band of depth); last_frame()
-/// completes the frame for display. With Kinect noise on, every frame is read back whole, at once
-/// (the noise runs over the whole image, in frame order).
+/// completes the frame for display. With Kinect noise or camera effects on, every frame is read back
+/// whole, at once (the noise runs over the whole image, in frame order).
 class RenderedSensors : public Sensors {
  public:
-  /// noise_seed is used when config.kinect.noise is on.
+  /// noise_seed seeds the Kinect noise, the camera effects (kinect.rgb) and the detection
+  /// faults. The source draws the shading itself (KinectRenderer::set_shaded); the rest of the
+  /// camera effects are applied here, to every frame read back whole.
   RenderedSensors(RgbdSource& source, const world::World& world, const CameraModel& camera,
                   const Config& config, std::uint64_t noise_seed);
 
@@ -32,10 +36,8 @@ class RenderedSensors : public Sensors {
   void submit(const Pose2& pose) override;
   void collect(SensorFrame& frame) override;
   const char* name() const override { return "rendered"; }
-  std::string random_state() const override { return noise_state(noise_); }
-  void restore_random_state(const std::string& state) override {
-    restore_noise_state(noise_, state);
-  }
+  std::string random_state() const override;
+  void restore_random_state(const std::string& state) override;
 
   /// The frame last collected (after noise), whole, for display and PNG output. Completes it from
   /// the source on first use (drawing it again when the source has drawn another frame since),
@@ -46,6 +48,7 @@ class RenderedSensors : public Sensors {
   /// One frame on its way through the pipeline.
   struct Slot {
     Pose2 pose;
+    Motion motion;
     RgbdFrame rgbd;
     bool partial = false;  ///< rgbd holds only what sensing needs
   };
@@ -61,6 +64,8 @@ class RenderedSensors : public Sensors {
   ScanGeometry scan_;
   TagDetector detector_;
   std::optional<KinectNoise> noise_;
+  std::optional<CameraEffects> effects_;  ///< when kinect.rgb post-processes frames
+  DetectionFaults faults_;
 
   // Frame counters: collected_ <= read_ <= submitted_ <= collected_ + kMaxPending; at most one
   // frame (read_, when read_ < submitted_) is being drawn. Mutable because last_frame(), which

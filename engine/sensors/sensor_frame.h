@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -13,12 +14,22 @@
 
 namespace sar::sensors {
 
+/// How the base moves while a frame is exposed (its own frame): what blurs a rendered image and
+/// what the geometric backend's measured detection rates are looked up by.
+struct Motion {
+  double forward = 0.0;   ///< m/s
+  double yaw_rate = 0.0;  ///< rad/s, left positive
+};
+
 /// The sensing results of one Kinect frame.
 struct SensorFrame {
   Pose2 pose;                      ///< base pose the frame was taken from
   LaserScan scan;                  ///< depth -> scan
   std::vector<TagDetection> tags;  ///< world tags seen, ascending id
   std::vector<int> pairs;          ///< pairs with both tags in this frame, ascending
+  /// Those of pairs whose two detections are genuine (detection_faults.h); equal to pairs
+  /// without detection faults.
+  std::vector<int> genuine_pairs;
 };
 
 /// A sensor backend. Implementations reuse the frame's buffers between calls.
@@ -48,21 +59,31 @@ class Sensors {
       throw InputError("sensors: a random state was saved, but this backend has none");
   }
 
-  /// Starts a frame from a base at pose. By default it only remembers the pose.
+  /// The base's motion for the frames submitted or captured from now on (at rest until set).
+  void set_motion(const Motion& motion) { motion_ = motion; }
+  /// The motion set last.
+  const Motion& motion() const { return motion_; }
+
+  /// Starts a frame from a base at pose. By default it only remembers the pose and the motion.
   virtual void submit(const Pose2& pose) {
-    queued_[static_cast<std::size_t>((first_ + pending_) % kMaxPending)] = pose;
+    queued_[static_cast<std::size_t>((first_ + pending_) % kMaxPending)] = {pose, motion_};
     ++pending_;
   }
-  /// Finishes the oldest pending frame into frame. By default: capture() at its pose.
+  /// Finishes the oldest pending frame into frame. By default: capture() at its pose, with the
+  /// motion it was submitted with.
   virtual void collect(SensorFrame& frame) {
-    const Pose2 pose = queued_[static_cast<std::size_t>(first_)];
+    const auto [pose, motion] = queued_[static_cast<std::size_t>(first_)];
     first_ = (first_ + 1) % kMaxPending;
     --pending_;
+    const Motion now = motion_;
+    motion_ = motion;
     capture(pose, frame);
+    motion_ = now;
   }
 
  private:
-  std::array<Pose2, kMaxPending> queued_{};
+  Motion motion_;
+  std::array<std::pair<Pose2, Motion>, kMaxPending> queued_{};
   int first_ = 0;
   int pending_ = 0;
 };

@@ -50,6 +50,9 @@ struct TagDetection {
   Eigen::Vector3d position_optical{0.0, 0.0, 0.0};  ///< tag centre in the optical frame, m
   double decision_margin = 0.0;                     ///< apriltag's mean bit contrast of the decode
   int hamming = 0;                                  ///< bits corrected
+  /// False when a fault made it (a false positive, or a tag reported by another id;
+  /// detection_faults.h): the tag with this id is not where it is reported.
+  bool genuine = true;
 };
 
 /// Acceptance limits applied after decoding.

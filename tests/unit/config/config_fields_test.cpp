@@ -57,12 +57,25 @@ TEST(ConfigFields, ThereIsOneSectionPerMemberOfConfigBesidesSource) {
   EXPECT_EQ(names.size() + 1, aggregate_field_count<Config>());
 }
 
+/// The node of a section, a dotted name ("kinect.rgb") walked down from the file's root.
+YAML::Node section_node(const YAML::Node& root, std::string_view name) {
+  YAML::Node at = YAML::Clone(root);
+  std::size_t from = 0;
+  while (true) {
+    const auto dot = name.find('.', from);
+    const YAML::Node next = at[std::string(name.substr(from, dot - from))];
+    if (!next || dot == std::string_view::npos) return next;
+    at.reset(next);  // rebinds at (assigning would write into the tree)
+    from = dot + 1;
+  }
+}
+
 TEST(ConfigFields, TheLoaderReadsEveryField) {
   const YAML::Node file = YAML::LoadFile(kEveryField);
   const Config loaded = load_config(kEveryField);
   const Config defaults;
   for_each_field([&](const std::string& path, const auto& field, const auto& table) {
-    ASSERT_TRUE(file[std::string(table.name)][std::string(field.key)])
+    ASSERT_TRUE(section_node(file, table.name)[std::string(field.key)])
         << path << " is missing from " << kEveryField;
     // tag36h11 is the only family the loader accepts, and it is the default.
     if (path == "detector.family") return;

@@ -25,7 +25,7 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0xCD473ACB3236FF71ULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x136DE101B510B508ULL);
 }
 
 TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {

@@ -190,14 +190,38 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
             "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, "
-            "learning, episode, mapping, sim, rewards, frontier)");
+            "detection, learning, episode, mapping, sim, rewards, frontier)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {
   EXPECT_EQ(error_of("kinect:\n  width: 640\n  fov: 57\n"),
             "c.yaml:3: kinect: unknown key 'fov' (expected one of: width, height, "
             "horizontal_fov_deg, mount_x, "
-            "mount_y, mount_z, depth_min, depth_max, noise)");
+            "mount_y, mount_z, depth_min, depth_max, noise, rgb)");
+}
+
+TEST(ConfigLoader, ReadsTheKinectRgbSectionNestedInKinect) {
+  const Config c = parse_config("kinect:\n  width: 320\n  rgb:\n    level: medium\n    read_noise: 2\n",
+                                "c.yaml");
+  EXPECT_EQ(c.kinect.width, 320);
+  EXPECT_EQ(c.kinect_rgb.level, "medium");
+  EXPECT_EQ(c.kinect_rgb.read_noise, 2.0);
+}
+
+TEST(ConfigLoader, RejectsAnUnknownCameraLevelWithItsLine) {
+  EXPECT_EQ(error_of("kinect:\n  rgb:\n    level: blurry\n"),
+            "c.yaml:3: kinect.rgb.level: 'blurry' is not one of clean, low, medium, high");
+}
+
+TEST(ConfigLoader, RejectsAnUnknownKeyOfTheKinectRgbSection) {
+  EXPECT_EQ(error_of("kinect:\n  rgb:\n    noise: 3\n"),
+            "c.yaml:3: kinect.rgb: unknown key 'noise' (expected one of: level, shading, "
+            "read_noise, shot_noise, exposure_time, exposure_jitter)");
+}
+
+TEST(ConfigLoader, RejectsAFaultRateAboveOne) {
+  EXPECT_EQ(error_of("detection:\n  miss_rate: 1.5\n"),
+            "c.yaml:2: detection.miss_rate must be in [0, 1], got 1.5");
 }
 
 TEST(ConfigLoader, RejectsADuplicateKey) {

@@ -17,6 +17,13 @@ kinect:
   depth_min: 0.5
   depth_max: 4.5
   noise: true
+  rgb:
+    level: low
+    shading: 1
+    read_noise: 2.5
+    shot_noise: 0.1
+    exposure_time: 0.01
+    exposure_jitter: 0.1
 scan:
   scan_height: 8
   range_min: 0.5
@@ -28,6 +35,15 @@ detector:
   sigma: 0.8
   threads: 4
   refine_edges: false
+detection:
+  miss_rate: 0.1
+  false_positive_rate: 0.05
+  false_positive_ids: any
+  misclassification_rate: 0.1
+  dropout_rate: 0.02
+  dropout_frames: 4
+  confirm_frames: 2
+  rate_table: /tmp/rates.csv
 learning:
   hidden: [64, 32]
   alpha_nn: 0.25
