@@ -21,6 +21,8 @@ void add_demo_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 /// sar experiment generalise (app/cli/generalise_command.cpp), under `experiment`
 void add_generalise_command(CLI::App& experiment);
+/// sar experiment noise (a subcommand of experiment).
+void add_noise_command(CLI::App& experiment);
 /// sar bench
 void add_bench_command(CLI::App& app);
 /// sar gui (app/gui/gui_command.cpp)

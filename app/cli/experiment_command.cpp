@@ -58,6 +58,7 @@ struct RunOptions {
   std::vector<std::string> train_worlds;
   std::vector<std::string> eval_worlds;
   long train_steps = -1;  // -1: the arm's own
+  std::string eval_config;  // "": --config
   std::string costmaps;   // directory: one PNG per eval world
 };
 
@@ -99,7 +100,10 @@ void print_progress(long done, long total) {
 void run_across(const RunOptions& o, const experiment::Arm& arm) {
   std::vector<Scene> train, eval;
   for (const std::string& w : o.train_worlds) train.push_back(load_scene({w, o.scene.config_path}));
-  for (const std::string& w : o.eval_worlds) eval.push_back(load_scene({w, o.scene.config_path}));
+  // --eval-config: the evaluation's sensing may differ from training's (sar experiment noise
+  // trains under a clean camera and evaluates under a noisy one); the agent is the same.
+  const std::string eval_config = o.eval_config.empty() ? o.scene.config_path : o.eval_config;
+  for (const std::string& w : o.eval_worlds) eval.push_back(load_scene({w, eval_config}));
   if (!o.costmaps.empty()) ensure_writable_dir(o.costmaps, "--costmaps");
   std::vector<std::unique_ptr<SensorStack>> stacks;
   auto slots = [&](const std::vector<Scene>& scenes) {
@@ -139,6 +143,7 @@ void run_one(const RunOptions& o) {
     return run_across(o, arm);
   }
   if (!o.train_worlds.empty()) throw InputError("--train-world needs --eval-world");
+  if (!o.eval_config.empty()) throw InputError("--eval-config needs --eval-world");
   const Scene scene = load_scene(o.scene);
   if (!o.costmap.empty()) ensure_writable_file(o.costmap, "--costmap");
   SensorStack stack(scene, o.sim);
@@ -440,6 +445,7 @@ void add_experiment_command(CLI::App& app) {
   paper->callback([p] { run_paper(*p); });
 
   add_generalise_command(*cmd);
+  add_noise_command(*cmd);
 
   auto r = std::make_shared<RunOptions>();
   CLI::App* run =
@@ -457,6 +463,8 @@ void add_experiment_command(CLI::App& app) {
   run->add_option("--train-steps", r->train_steps, "Training steps (default: the arm's)")
       ->check(CLI::Range(0L, 100000000L));
   run->add_option("--costmaps", r->costmaps, "Directory for one final costmap PNG per eval world");
+  run->add_option("--eval-config", r->eval_config,
+                  "Config of the evaluation worlds (default: --config); with --eval-world");
   run->callback([r] { run_one(*r); });
 }
 

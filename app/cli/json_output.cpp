@@ -70,6 +70,8 @@ void add_victims_json(json& out, const experiment::VictimTally& victims, bool cl
   auto step = [](long s) { return s >= 0 ? json(s) : json(nullptr); };
   auto maybe = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   out["pairs_found"] = victims.pairs_found();
+  out["victim_reports"] = victims.victim_reports();
+  out["false_reports"] = victims.false_reports();
   if (classifier) {
     const experiment::ClassifierCounts& c = victims.classifier();
     out["victims_confirmed"] = victims.victims_confirmed();

@@ -1,5 +1,6 @@
 #include "engine/config/config_loader.h"
 
+#include <cstdio>
 #include <optional>
 #include <string_view>
 #include <variant>
@@ -120,6 +121,59 @@ Config parse_config(const std::string& yaml_text, const std::string& source_name
   } catch (const YAML::Exception& e) {
     throw yaml_error(source_name, e);
   }
+}
+
+namespace {
+
+std::string yaml_value(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string yaml_value(int v) { return std::to_string(v); }
+std::string yaml_value(bool v) { return v ? "true" : "false"; }
+std::string yaml_value(const std::string& v) {
+  std::string out = "\"";
+  for (const char ch : v) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+std::string yaml_value(const std::vector<int>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
+  return out + "]";
+}
+
+/// Appends one section's fields at `indent`, then its nested sections.
+void append_section(const Config& c, std::string_view name, const std::string& indent,
+                    std::string& out) {
+  for_each_config_section([&](const auto& table) {
+    if (table.name != name) return;
+    const auto& section = c.*table.member;
+    for (const auto& field : table.fields)
+      std::visit(
+          [&](auto member) {
+            out += indent + std::string(field.key) + ": " + yaml_value(section.*member) + "\n";
+          },
+          field.member);
+  });
+  for (const std::string_view child : child_sections(name)) {
+    out += indent + std::string(child) + ":\n";
+    append_section(c, std::string(name) + "." + std::string(child), indent + "  ", out);
+  }
+}
+
+}  // namespace
+
+std::string config_yaml(const Config& config) {
+  std::string out;
+  for (const std::string_view top : child_sections("")) {
+    out += std::string(top) + ":\n";
+    append_section(config, top, "  ", out);
+  }
+  return out;
 }
 
 Config load_config(const std::string& path) {

@@ -16,5 +16,8 @@ namespace sar {
 Config load_config(const std::string& path);
 /// Parses config YAML text; source_name is used in messages and stored as Config::source.
 Config parse_config(const std::string& yaml_text, const std::string& source_name);
+/// Every field of config as YAML that parse_config() reads back to the same values (numbers
+/// with 17 significant digits), sections in the table's order, nested ones inside their parent.
+std::string config_yaml(const Config& config);
 
 }  // namespace sar

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "engine/config/config_hash.h"
 #include "engine/core/error.h"
 #include "tests/support/error_message.h"
 #include "tests/support/fuzz_inputs.h"
@@ -198,6 +199,15 @@ TEST(ConfigLoader, RejectsAnUnknownKey) {
             "c.yaml:3: kinect: unknown key 'fov' (expected one of: width, height, "
             "horizontal_fov_deg, mount_x, "
             "mount_y, mount_z, depth_min, depth_max, noise, rgb)");
+}
+
+TEST(ConfigLoader, AConfigWrittenAsYamlReadsBackToTheSameConfig) {
+  const Config every = load_config(std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml");
+  const Config back = parse_config(config_yaml(every), "written.yaml");
+  EXPECT_EQ(canonical_text(back), canonical_text(every));
+  EXPECT_EQ(back.detector.threads, every.detector.threads) << "unhashed fields too";
+  EXPECT_EQ(back.detection.rate_table, every.detection.rate_table);
+  EXPECT_EQ(canonical_text(parse_config(config_yaml(Config{}), "d.yaml")), canonical_text(Config{}));
 }
 
 TEST(ConfigLoader, ReadsTheKinectRgbSectionNestedInKinect) {
