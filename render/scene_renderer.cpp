@@ -128,7 +128,8 @@ SceneRenderer::~SceneRenderer() {
   glDeleteTextures(1, &tag_textures_);
 }
 
-void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& camera) const {
+void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& camera,
+                            float lamp_reach) const {
   program.use();
   program.set("u_view", camera.view);
   program.set("u_projection", camera.projection);
@@ -138,6 +139,7 @@ void SceneRenderer::prepare(const ShaderProgram& program, const ViewCamera& came
   const Eigen::Vector3f eye =
       -eye_from_world.topLeftCorner<3, 3>().transpose() * eye_from_world.topRightCorner<3, 1>();
   program.set("u_eye", eye);
+  program.set("u_lamp_reach", lamp_reach);
 }
 
 void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh,
@@ -149,7 +151,7 @@ void SceneRenderer::draw_mesh(const ShaderProgram& program, const Mesh& mesh,
 }
 
 void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& robot,
-                         bool cull_back_faces, bool shaded) const {
+                         bool cull_back_faces, bool shaded, float lamp_reach) const {
   const int lit = shaded ? 1 : 0;
   const ShaderProgram& flat = flat_program_[lit];
   const ShaderProgram& floor = floor_program_[lit];
@@ -170,11 +172,11 @@ void SceneRenderer::draw(const ViewCamera& camera, const std::optional<Pose2>& r
   // The order of the single mesh this once was (floor, obstacles, tags), so that depth ties
   // resolve as they always did.
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
-  prepare(floor, camera);
+  prepare(floor, camera, lamp_reach);
   draw_mesh(floor, floor_mesh_, identity);
-  prepare(flat, camera);
+  prepare(flat, camera, lamp_reach);
   draw_mesh(flat, obstacle_mesh_, identity);
-  prepare(tags, camera);
+  prepare(tags, camera, lamp_reach);
   draw_mesh(tags, tag_mesh_, identity);
   if (robot) {
     Eigen::Affine3f model = Eigen::Affine3f::Identity();

@@ -16,6 +16,9 @@
 
 namespace sar::render {
 
+/// The Kinect's lamp (kinect.rgb shading): its light has fallen to half at this distance, m.
+inline constexpr float kKinectLampReach = 2.5f;
+
 /// Colour of everything that is not geometry (what the Kinect sees above the walls).
 inline constexpr float kBackground[3] = {0.72f, 0.78f, 0.84f};
 
@@ -33,9 +36,11 @@ class SceneRenderer {
   /// cull_back_faces skips faces seen from behind (every closed mesh's far side); a view from
   /// inside the room, as the Kinect's, looks the same either way and draws a quarter faster.
   /// shaded lights the scene from a lamp at the eye (shaders/scene.frag's SHADED): faces and
-  /// distance change brightness, as in a camera's image.
+  /// distance change brightness, as in a camera's image; the lamp's light has fallen to half at
+  /// lamp_reach metres.
   void draw(const ViewCamera& camera, const std::optional<Pose2>& robot,
-            bool cull_back_faces = false, bool shaded = false) const;
+            bool cull_back_faces = false, bool shaded = false,
+            float lamp_reach = kKinectLampReach) const;
 
   /// The world this renderer was built for.
   const world::World& world() const { return world_; }
@@ -49,7 +54,7 @@ class SceneRenderer {
   static Mesh upload(const std::vector<Vertex>& vertices);
   static void destroy(Mesh& m);
   /// Sets the per-frame uniforms of one program.
-  void prepare(const ShaderProgram& program, const ViewCamera& camera) const;
+  void prepare(const ShaderProgram& program, const ViewCamera& camera, float lamp_reach) const;
   /// Draws one mesh with u_model = model.
   static void draw_mesh(const ShaderProgram& program, const Mesh& mesh,
                         const Eigen::Matrix4f& model);

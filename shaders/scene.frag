@@ -27,6 +27,7 @@ in float v_depth;
 uniform sampler2DArray u_tags;
 uniform vec3 u_light_dir;  // unit vector towards the light
 uniform vec3 u_eye;        // the camera's position (SHADED: where the lamp is)
+uniform float u_lamp_reach;  // m at which the lamp's light has fallen to half (SHADED)
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out float o_depth;
@@ -43,14 +44,12 @@ void shade_floor(inout vec3 base) {
   base = v_color * mix(1.0, 0.9, odd);
 }
 
-// The lamp's reach: at this distance its light has fallen to half.
-const float kLampReach = 2.5;
-
 float camera_light(vec3 n, float wrap) {
   vec3 to_eye = u_eye - v_world;
   float d2 = dot(to_eye, to_eye);
   float facing = max(dot(n, to_eye * inversesqrt(max(d2, 1e-6))), 0.0);
-  float lamp = facing * kLampReach * kLampReach / (kLampReach * kLampReach + d2);
+  float r2 = u_lamp_reach * u_lamp_reach;
+  float lamp = facing * r2 / (r2 + d2);
   return 0.15 + 0.3 * wrap + 0.75 * lamp;
 }
 

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/gui/palette.h"
+#include "engine/sensors/camera_effects.h"
 #include "render/depth_colormap.h"
 
 namespace sar::gui {
@@ -14,7 +15,9 @@ namespace sar::gui {
 KinectPanel::KinectPanel(const render::SceneRenderer& scene, const UiContext& ui)
     : preview_camera_(sensors::CameraModel::from_config(
           ui.scene.config.kinect, ui.camera.intrinsics.width / 2, ui.camera.intrinsics.height / 2)),
-      preview_(scene, preview_camera_) {}
+      preview_(scene, preview_camera_) {
+  preview_.set_shaded(sensors::resolve_rgb_effects(ui.scene.config.kinect_rgb).shading);
+}
 
 void KinectPanel::upload(const sensors::RgbdFrame& f, double depth_min, double depth_max) {
   rgb_.upload(f.width, f.height, 3, f.rgb.data());

@@ -131,7 +131,9 @@ void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui
   }
   const render::ViewCamera cam = camera_.camera(width, height);
   target_->begin(0.16f, 0.17f, 0.20f);
-  scene_.draw(cam, s.observation.pose);
+  // Lit from a lamp at the eye that reaches the orbit's target: faces turned away read darker,
+  // so walls, boxes and the robot stand out from each other.
+  scene_.draw(cam, s.observation.pose, false, true, static_cast<float>(camera_.distance));
 
   if (show_map_ && costmap_.width() > 0) {
     const mapping::GridGeometry& g = s.map_geometry;

@@ -1,11 +1,13 @@
 // Screenshot-diff tests (docs/architecture.md §13): the Kinect's RGB and depth and the overview
 // from two poses against tests/golden/*.png. SAR_UPDATE_GOLDEN=1 rewrites the goldens (from Mesa
 // llvmpipe).
+#include <cmath>
 #include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "engine/sensors/camera_effects.h"
 #include "image/png_io.h"
 #include "render/depth_colormap.h"
 #include "render/kinect_renderer.h"
@@ -78,6 +80,64 @@ world::World with_tag_id(world::World w, int old_id, int new_id) {
   for (auto& t : w.tags)
     if (t.id == old_id) t.id = new_id;
   return w;
+}
+
+/// The Kinect RGB at a pose with camera effects (kinect.rgb): shaded when asked, then the
+/// post-processing with seed 1 and the base moving with `motion`.
+image::Image rgb_with_effects(const Pose2& pose, const sensors::RgbEffects& effects,
+                              const sensors::Motion& motion = {}) {
+  GlScene& g = gl_scene();
+  g.kinect->set_shaded(effects.shading);
+  sensors::RgbdFrame f;
+  g.kinect->capture(pose, f);
+  g.kinect->set_shaded(false);
+  if (effects.post_process()) sensors::CameraEffects(effects, g.camera, 1).apply(f, motion);
+  return image::Image{f.width, f.height, 3, f.rgb};
+}
+
+/// One golden per camera effect, at the start pose (tags 4 m away) or the close-up.
+TEST(CameraEffectGolden, ShadingFromTheLampMatchesGolden) {
+  sensors::RgbEffects e;
+  e.shading = true;
+  EXPECT_TRUE(matches_golden(rgb_with_effects(kPoses[0].pose, e), "rgb_effect_shading",
+                             kKinectRgbTolerance));
+}
+
+TEST(CameraEffectGolden, ReadAndShotNoiseMatchGolden) {
+  sensors::RgbEffects e;
+  e.read_noise = 4.0;
+  e.shot_noise = 0.2;
+  EXPECT_TRUE(
+      matches_golden(rgb_with_effects(kPoses[0].pose, e), "rgb_effect_noise", kKinectRgbTolerance));
+}
+
+TEST(CameraEffectGolden, MotionBlurOfATurnMatchesGolden) {
+  sensors::RgbEffects e;
+  e.exposure_time = 0.033;
+  EXPECT_TRUE(matches_golden(rgb_with_effects(kPoses[2].pose, e, {0.0, 1.0}), "rgb_effect_blur",
+                             kKinectRgbTolerance));
+}
+
+TEST(CameraEffectGolden, AnExposureGainMatchesGolden) {
+  sensors::RgbEffects e;
+  e.exposure_jitter = 0.5;  // seed 1's first frame: a gain well away from 1
+  const double gain = sensors::CameraEffects(e, gl_scene().camera, 1).gain(0);
+  EXPECT_GT(std::abs(std::log(gain)), 0.1) << "the golden shows a visible change (" << gain << ")";
+  EXPECT_TRUE(matches_golden(rgb_with_effects(kPoses[0].pose, e), "rgb_effect_exposure",
+                             kKinectRgbTolerance));
+}
+
+TEST(CameraEffectGolden, EveryEffectChangesTheCleanImage) {
+  const image::Image clean = gl_scene().rgb(kPoses[0].pose);
+  sensors::RgbEffects shading, noise, exposure;
+  shading.shading = true;
+  noise.read_noise = 4.0;
+  exposure.exposure_jitter = 0.5;
+  for (const sensors::RgbEffects& e : {shading, noise, exposure}) {
+    const ImageDiff d = compare_images(rgb_with_effects(kPoses[0].pose, e), clean,
+                                       kKinectRgbTolerance.channel / 4);
+    EXPECT_GT(d.fraction, 0.05) << d.differing << " pixels differ";
+  }
 }
 
 TEST(RenderGoldenSensitivity, ChangingOneTagIdFailsTheRgbGoldens) {
