@@ -166,6 +166,19 @@ sar_cli_test(ExperimentGeneraliseNeedsASet 2 "^error: --set is required" experim
 sar_cli_test(ExperimentGeneraliseRejectsAMissingSet 2 "^error: .*nosuch.yaml" experiment generalise --set ${SAR_CLI_OUT}/nosuch.yaml --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentGeneraliseNeedsTestSeeds 2 "^error: --set .*set_without_test_seeds.yaml: the set needs train_seeds and test_seeds" experiment generalise --set ${CMAKE_CURRENT_SOURCE_DIR}/cli/set_without_test_seeds.yaml --out ${SAR_CLI_OUT}/noseeds)
 sar_cli_test(ExperimentGeneraliseRejectsTwoSetsOfOneName 2 "^error: --set: two sets are called 'small'" experiment generalise --set small --set ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/sets/small.yaml --worlds 1 --out ${SAR_CLI_OUT}/twosets)
+add_test(NAME Cli.ExperimentNoiseRunsEndToEnd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/noise.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/noise)
+sar_cli_test(ExperimentNoiseRejectsAnUnknownRemedy 2 "^error: --remedy: 'luck' is not one of none, confirm, train-noisy" experiment noise --remedy luck --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentNoiseRejectsARateAboveOne 2 "^error: --misses: '1.5' is not a rate in \\(0, 1\\]" experiment noise --misses 1.5 --out ${SAR_CLI_OUT}/noise_bad)
+sar_cli_test(ExperimentNoiseRejectsAnUnknownLevel 2 "^error: --levels: 'dark' is not one of clean, low, medium, high" experiment noise --levels clean,dark --out ${SAR_CLI_OUT}/noise_bad)
+sar_cli_test(ExperimentNoiseNeedsTheRateTableOfItsLevels 2 "^error: .*nosuch.csv: no such file" experiment noise --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml --out ${SAR_CLI_OUT}/noise_bad)
+sar_cli_test(ExperimentRunEvalConfigNeedsEvalWorlds 2 "^error: --eval-config needs --eval-world" experiment run --arm random --sensors geometric --eval-config ${CMAKE_CURRENT_SOURCE_DIR}/../assets/config/paper.yaml --out ${SAR_CLI_OUT}/x.json)
+add_test(NAME Cli.CalibrateDetectorMeasuresRatesTheGeometricBackendDrawsOn
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/calibrate)
+sar_cli_test(CalibrateRejectsAnUnknownLevel 2 "^error: --levels: 'dim' is not one of clean, low, medium, high" calibrate detector --levels dim --out ${SAR_CLI_OUT}/x)
+sar_cli_test(CalibrateRejectsADistanceOutOfRange 2 "^error: --distances: '9' is not a number in \\[0.3, 6\\]" calibrate detector --distances 1,9 --out ${SAR_CLI_OUT}/x)
+sar_cli_test(GeometricSensorsAtACameraLevelNeedTheRateTable 2 "^error: .*nosuch.csv: no such file" eval --policy random --sensors geometric --max-steps 2 --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml)
+sar_cli_test(RenderRejectsAMalformedMotion 2 "^error: --motion: expected FORWARD,YAW_RATE \\(m/s, rad/s\\), got '1'" render --motion 1 --out ${SAR_CLI_OUT}/x.png)
 sar_cli_test(ExperimentRunAcrossWorldsNeedsATrainingWorld 2 "^error: --eval-world: arm 'rl-mix' trains: give --train-world" experiment run --arm rl-mix --eval-world ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/office.yaml --out ${SAR_CLI_OUT}/x.json)
 # Training, evaluation and the experiment give the CSV rows, JSON and checkpoints recorded before
 # the episode protocol got one owner (engine/experiment), byte for byte.
@@ -186,7 +199,7 @@ sar_cli_test(ExperimentChecksItsDirectoryFirst 2 "^error: --out: cannot create d
 sar_cli_test(RenderChecksItsPngPathFirst 2 "^error: --out: cannot write /proc/x.png" render --out /proc/x.png)
 sar_cli_test(GuiChecksItsScreenshotPathFirst 2 "^error: --screenshot: cannot write /proc/x.png"
              gui --headless --steps 100000000 --sensors geometric --screenshot /proc/x.png)
-sar_cli_test(UnknownExperimentNamesTheKnownOnes 2 "^error: unknown experiment 'bogus' \\(expected one of: paper, generalise\\)"
+sar_cli_test(UnknownExperimentNamesTheKnownOnes 2 "^error: unknown experiment 'bogus' \\(expected one of: paper, generalise, noise\\)"
              experiment bogus)
 set_tests_properties(Cli.TrainChecksItsCheckpointPathFirst Cli.TrainChecksItsLogPathFirst
                      Cli.TrainRefusesADirectoryAsItsCheckpoint Cli.EvalChecksItsCsvPathFirst
