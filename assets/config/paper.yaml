@@ -19,6 +19,13 @@ kinect:                       # Kinect v1 RGB-D camera (docs/architecture.md §5
   depth_min: 0.45             # m, nearer depth is invalid (datasheet)
   depth_max: 5.0              # m, farther depth is invalid (the paper's 5 m range)
   noise: false                # axial noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (Nguyen et al. 2012)
+  rgb:                        # the RGB as a camera makes it (docs/architecture.md §5, engine/sensors/camera_effects.h)
+    level: clean              # clean | low | medium | high: a preset of the effects below; clean = flat, noise-free
+    shading: -1               # 0 or 1: a lamp at the camera, light falling off with distance and angle (-1: the level's)
+    read_noise: -1            # DN of 255, Gaussian per pixel (-1: the level's)
+    shot_noise: -1            # DN per photo-electron: variance shot_noise x signal (-1: the level's)
+    exposure_time: -1         # s, motion blur from the base's motion during it (-1: the level's)
+    exposure_jitter: -1       # standard deviation of the frame's log exposure gain (-1: the level's)
 
 scan:                         # depthimage_to_laserscan and the learner's sectors (docs/architecture.md §5)
   scan_height: 10             # px, image rows centred on cy that make one scan
@@ -32,6 +39,16 @@ detector:                     # AprilTag detector (docs/architecture.md §5)
   sigma: 0.0                  # quad_sigma, Gaussian blur in px (0 = none)
   threads: 1                  # detector worker threads
   refine_edges: true          # refine quad edges on the full-resolution image
+
+detection:                    # faults of tag detection in both backends (docs/architecture.md §5)
+  miss_rate: 0.0              # each detected tag is dropped with this probability
+  false_positive_rate: 0.0    # per frame, the chance of one false detection at a random image position
+  false_positive_ids: world   # world: a tag id of the world; any: any of tag36h11's 587 ids
+  misclassification_rate: 0.0 # each detected tag is reported as another world tag
+  dropout_rate: 0.0           # per frame outside a dropout, the chance one starts
+  dropout_frames: 3           # frames a dropout lasts, nothing detected
+  confirm_frames: 1           # a pair counts as in view from its N-th consecutive frame (the remedy: 2)
+  rate_table: ""              # measured detection rates for the geometric backend ("": assets/calibration/detector_rates.csv)
 
 learning:                     # Q-learning with a neural network (paper §II, §III.III, §IV.II)
   hidden: [26]                # hidden layer sizes: MLP 44-26-8, sigmoid (paper §III.III)

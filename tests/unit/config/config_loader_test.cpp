@@ -111,9 +111,14 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"robot", {"radius", "base_height", "mass", "forward_speed", "turn_rate"}},
       {"kinect",
        {"width", "height", "horizontal_fov_deg", "mount_x", "mount_y", "mount_z", "depth_min",
-        "depth_max", "noise"}},
+        "depth_max", "noise", "rgb"}},
+      {"kinect.rgb",
+       {"level", "shading", "read_noise", "shot_noise", "exposure_time", "exposure_jitter"}},
       {"scan", {"scan_height", "range_min", "range_max", "sectors"}},
       {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
+      {"detection",
+       {"miss_rate", "false_positive_rate", "false_positive_ids", "misclassification_rate",
+        "dropout_rate", "dropout_frames", "confirm_frames", "rate_table"}},
       {"learning",
        {"hidden", "alpha_nn", "beta_nn", "alpha_rl", "gamma", "tau_max", "tau_min",
         "forward_weight", "replay", "replay_capacity", "tabular_proximity", "tag_inputs",
@@ -135,7 +140,12 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
   for (const auto& section : root)
-    for (const auto& key : section.second) found[section.first.Scalar()].insert(key.first.Scalar());
+    for (const auto& key : section.second) {
+      found[section.first.Scalar()].insert(key.first.Scalar());
+      if (key.second.IsMap())  // a nested section (kinect.rgb)
+        for (const auto& sub : key.second)
+          found[section.first.Scalar() + "." + key.first.Scalar()].insert(sub.first.Scalar());
+    }
   EXPECT_EQ(found, fields);
 }
 
