@@ -15,6 +15,7 @@
 #include "app/report/line_plot.h"
 #include "engine/config/config_loader.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/counter_rng.h"
 #include "engine/core/error.h"
 #include "engine/core/yaml_reader.h"
 #include "engine/sensors/camera_effects.h"
@@ -86,15 +87,8 @@ std::string calibration_world(double tag_size) {
          "start: {x: 0.0, y: 0.0, yaw: 0.0}\n";
 }
 
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 double uniform(std::uint64_t seed, std::uint64_t k) {
-  return static_cast<double>(mix(seed ^ mix(k)) >> 11) * 0x1.0p-53;
+  return unit_interval(splitmix64(seed ^ splitmix64(k)));
 }
 
 void run_calibrate(const CalibrateOptions& o) {
@@ -190,8 +184,8 @@ void run_calibrate(const CalibrateOptions& o) {
       }
     report::PlotSpec spec;
     spec.title = "Rendered AprilTag detection rate, camera level " + level + " (" +
-                 std::to_string(o.trials) + " renders per point, " +
-                 format_number(o.tag_size) + " m tags)";
+                 std::to_string(o.trials) + " renders per point, " + format_number(o.tag_size) +
+                 " m tags)";
     spec.x_label = "distance to the tag (m)";
     spec.y_label = "detection rate";
     spec.y_min = 0.0;
@@ -206,7 +200,8 @@ void run_calibrate(const CalibrateOptions& o) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("calibrate", "Measure the sensors the geometric backend models");
+  CLI::App* cmd =
+      app.add_subcommand("calibrate", "Measure the sensors the geometric backend models");
   cmd->require_subcommand(1);
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* det = cmd->add_subcommand(

@@ -57,9 +57,9 @@ struct RunOptions {
   // Across worlds (sar experiment generalise): train in these, evaluate in those.
   std::vector<std::string> train_worlds;
   std::vector<std::string> eval_worlds;
-  long train_steps = -1;  // -1: the arm's own
+  long train_steps = -1;    // -1: the arm's own
   std::string eval_config;  // "": --config
-  std::string costmaps;   // directory: one PNG per eval world
+  std::string costmaps;     // directory: one PNG per eval world
 };
 
 // ---------------------------------------------------------------------------------------------

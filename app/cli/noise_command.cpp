@@ -99,16 +99,19 @@ std::string opt(const std::optional<double>& v, int digits = 3) {
   return v ? fixed(*v, digits) : std::string();
 }
 
+std::string nan_blank(double v, int digits = 3) {
+  return std::isnan(v) ? std::string() : fixed(v, digits);
+}
+
 /// The conditions of the sweep, their configs written under out/configs.
 std::vector<Condition> plan_conditions(const NoiseOptions& o, const Config& base) {
   std::vector<Condition> out;
-  const auto add = [&](const std::string& axis, double value, const std::string& name,
-                       Config c) {
+  const auto add = [&](const std::string& axis, double value, const std::string& name, Config c) {
     if (o.remedy == "confirm") c.detection.confirm_frames = 2;
     c.source.clear();
     Condition k{axis, value, name, o.out + "/configs/" + name + ".yaml"};
-    write_file_atomic(k.config, "# sar experiment noise: condition " + name + "\n" +
-                                    config_yaml(c));
+    write_file_atomic(k.config,
+                      "# sar experiment noise: condition " + name + "\n" + config_yaml(c));
     out.push_back(k);
   };
   Config clean = base;
@@ -119,7 +122,8 @@ std::vector<Condition> plan_conditions(const NoiseOptions& o, const Config& base
   std::stringstream in(o.levels);
   std::string level;
   while (std::getline(in, level, ',')) {
-    const auto it = std::find(std::begin(sensors::kRgbLevels), std::end(sensors::kRgbLevels), level);
+    const auto it =
+        std::find(std::begin(sensors::kRgbLevels), std::end(sensors::kRgbLevels), level);
     if (it == std::end(sensors::kRgbLevels))
       throw InputError("--levels: '" + level + "' is not one of clean, low, medium, high");
     if (level == "clean") continue;
@@ -216,21 +220,23 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
       const experiment::Quartiles q = experiment::steps_quartiles(p.steps_to_all);
       const double found = p.valid > 0 ? static_cast<double>(p.pairs) / p.valid : 0.0;
       const double false_per_run = static_cast<double>(p.false_reports) / p.runs;
-      const std::optional<double> share =
-          p.reports > 0 ? std::optional<double>(static_cast<double>(p.false_reports) / p.reports)
-                        : std::nullopt;
-      const auto precision = p.has_classifier ? p.classifier.precision() : std::nullopt;
-      const auto recall = p.has_classifier ? p.classifier.recall() : std::nullopt;
+      // NaN for none (GCC 12 misreads optionals here: -Wmaybe-uninitialized).
+      const double nan = std::nan("");
+      const double share =
+          p.reports > 0 ? static_cast<double>(p.false_reports) / static_cast<double>(p.reports)
+                        : nan;
+      const double precision = p.has_classifier ? p.classifier.precision().value_or(nan) : nan;
+      const double recall = p.has_classifier ? p.classifier.recall().value_or(nan) : nan;
       summary << k.axis << "," << format_number(k.value) << "," << k.name << "," << arm << ","
               << p.runs << "," << fixed(q.success_rate()) << "," << opt(q.median, 1) << ","
               << fixed(found) << "," << fixed(static_cast<double>(p.reports) / p.runs, 2) << ","
-              << fixed(false_per_run, 2) << "," << opt(share) << "," << opt(precision) << ","
-              << opt(recall) << "\n";
+              << fixed(false_per_run, 2) << "," << nan_blank(share) << "," << nan_blank(precision)
+              << "," << nan_blank(recall) << "\n";
       std::snprintf(line, sizeof line, "  %-24s %-9s %5d %9.0f%% %8s %7.0f%% %8.2f %6s %6s\n",
                     k.name.c_str(), arm.c_str(), p.runs, 100 * q.success_rate(),
                     q.median ? fixed(*q.median, 0).c_str() : "never", 100 * found, false_per_run,
-                    precision ? fixed(*precision, 2).c_str() : "-",
-                    recall ? fixed(*recall, 2).c_str() : "-");
+                    std::isnan(precision) ? "-" : fixed(precision, 2).c_str(),
+                    std::isnan(recall) ? "-" : fixed(recall, 2).c_str());
       table << line;
       // The clean condition is every axis's zero.
       std::vector<std::string> axes = {k.axis};
@@ -240,8 +246,8 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
         c.x.push_back(k.value);
         c.found.push_back(found);
         c.false_reports.push_back(false_per_run);
-        c.precision.push_back(precision ? *precision : std::nan(""));
-        c.recall.push_back(recall ? *recall : std::nan(""));
+        c.precision.push_back(precision);
+        c.recall.push_back(recall);
       }
     }
   write_file_atomic(o.out + "/summary.csv", summary.str());
@@ -333,17 +339,22 @@ void run_noise(const NoiseOptions& o) {
           j.world = world;
           j.seed = s;
           const std::string world_stem = std::filesystem::path(world).stem().string();
-          const std::string stem = k.name + "_" + arm_name + "_" + world_stem + "_seed" +
-                                   std::to_string(s);
+          const std::string stem =
+              k.name + "_" + arm_name + "_" + world_stem + "_seed" + std::to_string(s);
           j.result = o.out + "/runs/" + stem + ".json";
-          j.worker.label = k.name + " " + arm_name + " " + world_stem + " seed " + std::to_string(s);
+          j.worker.label =
+              k.name + " " + arm_name + " " + world_stem + " seed " + std::to_string(s);
           j.worker.log = o.out + "/logs/" + stem + ".log";
           j.worker.total = arm.train_steps + max_steps;
-          j.worker.args = {"experiment", "run", "--arm", arm_name, "--seed", std::to_string(s),
-                           "--sensors", "geometric", "--config",
-                           o.remedy == "train-noisy" ? k.config : train_config, "--eval-config",
-                           k.config, "--max-steps", std::to_string(max_steps), "--eval-world",
-                           world, "--out", j.result};
+          j.worker.args = {"experiment",    "run",
+                           "--arm",         arm_name,
+                           "--seed",        std::to_string(s),
+                           "--sensors",     "geometric",
+                           "--config",      o.remedy == "train-noisy" ? k.config : train_config,
+                           "--eval-config", k.config,
+                           "--max-steps",   std::to_string(max_steps),
+                           "--eval-world",  world,
+                           "--out",         j.result};
           if (arm.train_steps > 0)
             j.worker.args.insert(j.worker.args.end(), {"--train-world", world});
           jobs.push_back(std::move(j));

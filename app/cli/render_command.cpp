@@ -41,8 +41,7 @@ sensors::Motion parse_motion(const std::string& text) {
       ok = false;
     }
   }
-  if (!ok)
-    throw InputError("--motion: expected FORWARD,YAW_RATE (m/s, rad/s), got '" + text + "'");
+  if (!ok) throw InputError("--motion: expected FORWARD,YAW_RATE (m/s, rad/s), got '" + text + "'");
   return {v[0], v[1]};
 }
 

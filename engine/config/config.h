@@ -48,10 +48,11 @@ struct DetectionConfig {
   double miss_rate = 0.0;  ///< each detected tag is dropped with this probability
   /// Per frame, the probability of one false detection at a random image position.
   double false_positive_rate = 0.0;
-  std::string false_positive_ids = "world";  ///< "world": a tag of the world; "any": any tag36h11 id
+  std::string false_positive_ids =
+      "world";                          ///< "world": a tag of the world; "any": any tag36h11 id
   double misclassification_rate = 0.0;  ///< each detected tag is reported as another world id
-  double dropout_rate = 0.0;  ///< per frame outside a dropout, the chance one starts
-  int dropout_frames = 3;     ///< frames a dropout lasts (nothing is detected)
+  double dropout_rate = 0.0;            ///< per frame outside a dropout, the chance one starts
+  int dropout_frames = 3;               ///< frames a dropout lasts (nothing is detected)
   /// A pair counts as in view only after this many consecutive frames showed it (1: at once).
   int confirm_frames = 1;
   /// The measured detection rates the geometric backend draws on when kinect.rgb.level is not

@@ -19,7 +19,7 @@ void StepSensing::begin(sensors::Observation& out) {
 }
 
 void StepSensing::take_frame(const Pose2& pose, sensors::Observation& out, const FrameSink& sink) {
-  const StageScope not_physics(Stage::Other);  // a frame taken inside Robot::execute
+  const StageScope not_physics(Stage::Other);   // a frame taken inside Robot::execute
   const Eigen::Vector3d v = robot_.velocity();  // forward, lateral, yaw rate
   sensors_.set_motion({v.x(), v.z()});
   sensors_.submit(pose);
@@ -44,8 +44,7 @@ void StepSensing::collect(sensors::Observation& out, const FrameSink& sink) {
   for (int p : frame.pairs)
     if (std::find(out.pairs.begin(), out.pairs.end(), p) == out.pairs.end()) out.pairs.push_back(p);
   for (int p : frame.genuine_pairs)
-    if (std::find(out.genuine_pairs.begin(), out.genuine_pairs.end(), p) ==
-        out.genuine_pairs.end())
+    if (std::find(out.genuine_pairs.begin(), out.genuine_pairs.end(), p) == out.genuine_pairs.end())
       out.genuine_pairs.push_back(p);
   if (sink) sink(frame);
 }

@@ -52,9 +52,8 @@ void VictimTally::reset() {
   false_reports_ = 0;
 }
 
-int VictimTally::observe(long step, const std::vector<int>& pairs,
-                         const std::vector<int>& genuine, int judged,
-                         std::optional<double> victim_output) {
+int VictimTally::observe(long step, const std::vector<int>& pairs, const std::vector<int>& genuine,
+                         int judged, std::optional<double> victim_output) {
   int found = 0;
   for (int p : pairs) {
     if (p < 0 || p >= static_cast<int>(records_.size()))

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "engine/core/counter_rng.h"
 #include "engine/core/error.h"
 
 namespace sar::sensors {
@@ -14,16 +15,8 @@ namespace {
 // cv::COLOR_RGB2GRAY for 8-bit images: BT.601 weights in 14-bit fixed point, rounded.
 constexpr int kR2Y = 4899, kG2Y = 9617, kB2Y = 1868, kGreyShift = 14;
 
-/// splitmix64: a counter-based stream, so a pixel's draw depends only on (seed, frame, pixel).
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// A uniform in (0, 1) from 53 bits.
-double unit(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
+/// A uniform in (0, 1) from 53 bits (never 0: its log is taken).
+double unit(std::uint64_t bits) { return unit_interval(bits) + 0x1.0p-54; }
 
 /// A standard normal from two independent words (Box-Muller).
 double normal(std::uint64_t a, std::uint64_t b) {
@@ -70,12 +63,12 @@ void rgb_to_grey(const std::vector<std::uint8_t>& rgb, std::vector<std::uint8_t>
 
 CameraEffects::CameraEffects(const RgbEffects& effects, const CameraModel& camera,
                              std::uint64_t seed)
-    : effects_(effects), camera_(camera), seed_(mix(seed ^ 0xC0FFEE5EEDull)) {}
+    : effects_(effects), camera_(camera), seed_(splitmix64(seed ^ 0xC0FFEE5EEDull)) {}
 
 double CameraEffects::gain(std::uint64_t frame) const {
   if (effects_.exposure_jitter <= 0) return 1.0;
-  const std::uint64_t k = mix(seed_ ^ mix(frame));
-  return std::exp(effects_.exposure_jitter * normal(mix(k), mix(k + 1)));
+  const std::uint64_t k = splitmix64(seed_ ^ splitmix64(frame));
+  return std::exp(effects_.exposure_jitter * normal(splitmix64(k), splitmix64(k + 1)));
 }
 
 void CameraEffects::restore(const std::string& state) {
@@ -124,7 +117,8 @@ void CameraEffects::blur(RgbdFrame& frame, const Motion& motion) {
         sum[2] += p[2];
       }
       std::uint8_t* o = scratch_.data() + (static_cast<std::size_t>(v) * w + u) * 3;
-      for (int c = 0; c < 3; ++c) o[c] = static_cast<std::uint8_t>((sum[c] + samples / 2) / samples);
+      for (int c = 0; c < 3; ++c)
+        o[c] = static_cast<std::uint8_t>((sum[c] + samples / 2) / samples);
     }
   }
   frame.rgb.swap(scratch_);
@@ -137,14 +131,14 @@ void CameraEffects::apply(RgbdFrame& frame, const Motion& motion) {
   const double read2 = effects_.read_noise * effects_.read_noise;
   const double shot = effects_.shot_noise;
   const bool noisy = read2 > 0 || shot > 0;
-  const std::uint64_t key = mix(seed_ ^ mix(n) ^ 0x5EED0F5EEDull);
+  const std::uint64_t key = splitmix64(seed_ ^ splitmix64(n) ^ 0x5EED0F5EEDull);
   const std::size_t pixels = frame.rgb.size() / 3;
   std::uint8_t* p = frame.rgb.data();
   for (std::size_t i = 0; i < pixels; ++i, p += 3) {
     double noise = 0.0;
     double sigma_shot = 0.0;
     if (noisy) {
-      const std::uint64_t a = mix(key + 2 * i), b = mix(key + 2 * i + 1);
+      const std::uint64_t a = splitmix64(key + 2 * i), b = splitmix64(key + 2 * i + 1);
       noise = normal(a, b);
       // The luminance's shot noise, shared by the channels.
       const double lum = g * (0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);

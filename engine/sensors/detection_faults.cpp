@@ -4,18 +4,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/core/counter_rng.h"
 #include "engine/core/error.h"
 #include "engine/sensors/tag_detector.h"
 
 namespace sar::sensors {
 namespace {
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 /// tag36h11 has 587 codes.
 constexpr int kTag36h11Codes = 587;
@@ -37,14 +31,14 @@ DetectionFaults::DetectionFaults(const DetectionConfig& config, const world::Wor
     : config_(config),
       world_(&world),
       camera_(camera),
-      seed_(mix(seed ^ 0xFA017FA017ull)),
+      seed_(splitmix64(seed ^ 0xFA017FA017ull)),
       active_(config.miss_rate > 0 || config.false_positive_rate > 0 ||
               config.misclassification_rate > 0 || config.dropout_rate > 0 ||
               config.confirm_frames > 1),
       streak_(world.pairs.size(), 0) {}
 
 double DetectionFaults::uniform(std::uint64_t n, std::uint64_t k) const {
-  return static_cast<double>(mix(seed_ ^ mix(n * 0x100000001B3ull + k)) >> 11) * 0x1.0p-53;
+  return unit_interval(splitmix64(seed_ ^ splitmix64(n * 0x100000001B3ull + k)));
 }
 
 void DetectionFaults::finish(SensorFrame& frame) {
@@ -88,11 +82,12 @@ void DetectionFaults::finish(SensorFrame& frame) {
     if (config_.misclassification_rate > 0 && world_tags > 1 &&
         uniform(n, key + 1) < config_.misclassification_rate) {
       // Another world tag, uniformly: skip over the tag's own place in the list.
-      auto own = static_cast<std::size_t>(
-          std::find_if(world_->tags.begin(), world_->tags.end(),
-                       [&](const world::Tag& t) { return t.id == d.id; }) -
-          world_->tags.begin());
-      auto pick = static_cast<std::size_t>(uniform(n, key + 2) * static_cast<double>(world_tags - 1));
+      auto own =
+          static_cast<std::size_t>(std::find_if(world_->tags.begin(), world_->tags.end(),
+                                                [&](const world::Tag& t) { return t.id == d.id; }) -
+                                   world_->tags.begin());
+      auto pick =
+          static_cast<std::size_t>(uniform(n, key + 2) * static_cast<double>(world_tags - 1));
       pick = std::min(pick, world_tags - 2);
       if (own < world_tags && pick >= own) ++pick;
       d.id = world_->tags[pick].id;
@@ -111,12 +106,13 @@ void DetectionFaults::finish(SensorFrame& frame) {
     if (config_.false_positive_ids == "world") {
       if (world_tags > 0) {
         const auto pick = std::min(
-            world_tags - 1, static_cast<std::size_t>(uniform(n, kFalseId) * static_cast<double>(world_tags)));
+            world_tags - 1,
+            static_cast<std::size_t>(uniform(n, kFalseId) * static_cast<double>(world_tags)));
         id = world_->tags[pick].id;
       }
     } else {
-      const int any = std::min(kTag36h11Codes - 1,
-                               static_cast<int>(uniform(n, kFalseId) * kTag36h11Codes));
+      const int any =
+          std::min(kTag36h11Codes - 1, static_cast<int>(uniform(n, kFalseId) * kTag36h11Codes));
       if (world_->find_tag(any) != nullptr) id = any;
     }
     if (id >= 0) {
@@ -128,8 +124,8 @@ void DetectionFaults::finish(SensorFrame& frame) {
       d.genuine = false;
       d.center_px = {uniform(n, kFalseU) * (in.width - 1), uniform(n, kFalseV) * (in.height - 1)};
       const double range = 1.0 + 4.0 * uniform(n, kFalseRange);
-      const Eigen::Vector3d ray((d.center_px.x() - in.cx) / in.fx, (d.center_px.y() - in.cy) / in.fy,
-                                1.0);
+      const Eigen::Vector3d ray((d.center_px.x() - in.cx) / in.fx,
+                                (d.center_px.y() - in.cy) / in.fy, 1.0);
       d.position_optical = range * ray.normalized();
       d.distance = range;
       d.bearing = std::atan2(-d.position_optical.x(), d.position_optical.z());

@@ -32,17 +32,17 @@ namespace sar::sensors {
 
 /// What the faults did, for tests and reports.
 struct FaultCounts {
-  long frames = 0;              ///< frames processed
-  long eligible = 0;            ///< frames that began outside a dropout
-  long dropouts = 0;            ///< dropouts started
-  long dropout_frames = 0;      ///< frames inside a dropout (the starting one included)
-  long detections = 0;          ///< detections that reached step 2
-  long missed = 0;              ///< dropped in step 2
-  long classified = 0;          ///< detections that reached step 3
-  long misclassified = 0;       ///< relabelled in step 3
-  long false_positives = 0;     ///< drawn in step 4 (before an "any" id is dropped)
-  long false_kept = 0;          ///< of them, world ids kept
-  long pairs_held_back = 0;     ///< pair sightings step 5 withheld while confirming
+  long frames = 0;           ///< frames processed
+  long eligible = 0;         ///< frames that began outside a dropout
+  long dropouts = 0;         ///< dropouts started
+  long dropout_frames = 0;   ///< frames inside a dropout (the starting one included)
+  long detections = 0;       ///< detections that reached step 2
+  long missed = 0;           ///< dropped in step 2
+  long classified = 0;       ///< detections that reached step 3
+  long misclassified = 0;    ///< relabelled in step 3
+  long false_positives = 0;  ///< drawn in step 4 (before an "any" id is dropped)
+  long false_kept = 0;       ///< of them, world ids kept
+  long pairs_held_back = 0;  ///< pair sightings step 5 withheld while confirming
 };
 
 /// The fault model of one backend; the world must outlive it.
@@ -73,8 +73,8 @@ class DetectionFaults {
   std::uint64_t seed_;
   bool active_;
   std::uint64_t frame_ = 0;
-  int dropout_left_ = 0;        ///< frames of the current dropout still to come
-  std::vector<int> streak_;     ///< per pair: consecutive frames that showed it
+  int dropout_left_ = 0;     ///< frames of the current dropout still to come
+  std::vector<int> streak_;  ///< per pair: consecutive frames that showed it
   FaultCounts counts_;
 };
 

@@ -19,7 +19,8 @@ constexpr const char* kHeader = "level,motion,distance_m,angle_deg,tag_size_m,tr
 std::pair<std::size_t, double> bracket(const std::vector<double>& g, double x) {
   if (g.size() == 1 || x <= g.front()) return {0, 0.0};
   if (x >= g.back()) return {g.size() - 2, 1.0};
-  const std::size_t hi = static_cast<std::size_t>(std::upper_bound(g.begin(), g.end(), x) - g.begin());
+  const std::size_t hi =
+      static_cast<std::size_t>(std::upper_bound(g.begin(), g.end(), x) - g.begin());
   const std::size_t lo = hi - 1;
   return {lo, (x - g[lo]) / (g[hi] - g[lo])};
 }
@@ -34,9 +35,12 @@ MotionKind motion_kind(const Motion& m) {
 
 const char* motion_kind_name(MotionKind k) {
   switch (k) {
-    case MotionKind::Still: return "still";
-    case MotionKind::Forward: return "forward";
-    case MotionKind::Turn: return "turn";
+    case MotionKind::Still:
+      return "still";
+    case MotionKind::Forward:
+      return "forward";
+    case MotionKind::Turn:
+      return "turn";
   }
   return "?";
 }
@@ -63,8 +67,8 @@ DetectionRates::DetectionRates(std::vector<RateCell> cells, double tag_size,
   std::sort(cells_.begin(), cells_.end(), [&](const RateCell& a, const RateCell& b) {
     return std::make_tuple(level_index(a.level), static_cast<int>(a.motion), a.distance,
                            a.angle_deg) < std::make_tuple(level_index(b.level),
-                                                           static_cast<int>(b.motion), b.distance,
-                                                           b.angle_deg);
+                                                          static_cast<int>(b.motion), b.distance,
+                                                          b.angle_deg);
   });
   const std::size_t expect = levels_.size() * 3 * distances_.size() * angles_.size();
   if (cells_.size() != expect)
@@ -90,8 +94,8 @@ DetectionRates::DetectionRates(std::vector<RateCell> cells, double tag_size,
 const RateCell& DetectionRates::at(std::size_t level, MotionKind motion, std::size_t i,
                                    std::size_t j) const {
   const std::size_t per_motion = distances_.size() * angles_.size();
-  return cells_[(level * 3 + static_cast<std::size_t>(motion)) * per_motion +
-                i * angles_.size() + j];
+  return cells_[(level * 3 + static_cast<std::size_t>(motion)) * per_motion + i * angles_.size() +
+                j];
 }
 
 bool DetectionRates::has_level(const std::string& level) const {
@@ -100,8 +104,8 @@ bool DetectionRates::has_level(const std::string& level) const {
 
 double DetectionRates::rate(const std::string& level, MotionKind motion, double distance,
                             double angle, double size) const {
-  const auto l = static_cast<std::size_t>(std::find(levels_.begin(), levels_.end(), level) -
-                                          levels_.begin());
+  const auto l =
+      static_cast<std::size_t>(std::find(levels_.begin(), levels_.end(), level) - levels_.begin());
   if (l == levels_.size())
     throw InputError((source_.empty() ? "detection rates" : source_) + ": no level '" + level +
                      "' was measured");

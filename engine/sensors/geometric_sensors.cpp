@@ -4,22 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/counter_rng.h"
 #include "engine/core/error.h"
 #include "engine/core/stage_clock.h"
 #include "engine/sensors/camera_effects.h"
 
 namespace sar::sensors {
-
-namespace {
-
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 GeometricSensors::GeometricSensors(const world::World& world, const CameraModel& camera,
                                    const Config& config, std::uint64_t noise_seed,
@@ -30,7 +20,7 @@ GeometricSensors::GeometricSensors(const world::World& world, const CameraModel&
       scan_(camera, config.scan),
       caster_(world),
       level_(config.kinect_rgb.level),
-      draw_seed_(mix(noise_seed ^ 0xD7A3D7A3ull)),
+      draw_seed_(splitmix64(noise_seed ^ 0xD7A3D7A3ull)),
       faults_(config.detection, world, camera, noise_seed) {
   if (!resolve_rgb_effects(config.kinect_rgb).clean()) {
     if (rates == nullptr)
@@ -133,8 +123,9 @@ void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>&
             rates_->rate("clean", motion, detail.distance, detail.facing_angle, tag.size);
         if (clean > kMinCleanRate) p = std::min(1.0, p / clean);
       }
-      const std::uint64_t bits = mix(draw_seed_ ^ mix(frame * 1024 + static_cast<std::uint64_t>(tag.id)));
-      if (static_cast<double>(bits >> 11) * 0x1.0p-53 >= p) continue;
+      const std::uint64_t bits =
+          splitmix64(draw_seed_ ^ splitmix64(frame * 1024 + static_cast<std::uint64_t>(tag.id)));
+      if (unit_interval(bits) >= p) continue;
     }
     TagDetection d;
     d.id = tag.id;

@@ -52,7 +52,7 @@ class GeometricSensors : public Sensors {
   TagVisibilityParams visibility_;
   TagDecisionParams decision_;
   std::optional<KinectNoise> noise_;
-  std::vector<double> cos_, sin_;  ///< of each beam's bearing, computed once
+  std::vector<double> cos_, sin_;          ///< of each beam's bearing, computed once
   const DetectionRates* rates_ = nullptr;  ///< drawn from when the level is not clean
   bool clean_measured_ = false;            ///< rates_ has the clean level too
   /// Below this clean rate the level's rate is used as it is (too few clean detections to

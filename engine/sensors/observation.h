@@ -25,7 +25,7 @@ struct Observation {
   /// Those pairs that one frame showed with both detections genuine (no detection fault made
   /// them up), ascending; equal to pairs without detection faults.
   std::vector<int> genuine_pairs;
-  int frames = 0;                  ///< Kinect frames taken during the step
+  int frames = 0;  ///< Kinect frames taken during the step
 };
 
 /// The pair the victim classifier judges in obs: the nearest pair in view (both tags in one

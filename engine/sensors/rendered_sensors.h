@@ -22,8 +22,8 @@ namespace sar::sensors {
 /// if any, and starts drawing the new one; collect() scans and searches the oldest frame, so that
 /// llvmpipe's threads draw frame k + 1 while the detector reads frame k (and while Simbody runs).
 /// Only what sensing needs is read back (the grey image and the scan band of depth); last_frame()
-/// completes the frame for display. With Kinect noise or camera effects on, every frame is read back
-/// whole, at once (the noise runs over the whole image, in frame order).
+/// completes the frame for display. With Kinect noise or camera effects on, every frame is read
+/// back whole, at once (the noise runs over the whole image, in frame order).
 class RenderedSensors : public Sensors {
  public:
   /// noise_seed seeds the Kinect noise, the camera effects (kinect.rgb) and the detection

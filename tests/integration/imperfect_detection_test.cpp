@@ -60,8 +60,8 @@ TEST(ImperfectDetection, RenderedFramesWithEffectsFollowTheirSeedMotionAndSavedS
     s.capture(kFacingPair0, f);
     return s.last_frame().grey;
   };
-  sensors::RenderedSensors a(*g.kinect, g.world, g.camera, c, 4), b(*g.kinect, g.world, g.camera,
-                                                                     c, 4);
+  sensors::RenderedSensors a(*g.kinect, g.world, g.camera, c, 4),
+      b(*g.kinect, g.world, g.camera, c, 4);
   sensors::RenderedSensors other(*g.kinect, g.world, g.camera, c, 5);
   const auto first = grey_of(a, {});
   EXPECT_EQ(first, grey_of(b, {}));

@@ -134,8 +134,8 @@ TEST(CameraEffectGolden, EveryEffectChangesTheCleanImage) {
   noise.read_noise = 4.0;
   exposure.exposure_jitter = 0.5;
   for (const sensors::RgbEffects& e : {shading, noise, exposure}) {
-    const ImageDiff d = compare_images(rgb_with_effects(kPoses[0].pose, e), clean,
-                                       kKinectRgbTolerance.channel / 4);
+    const ImageDiff d =
+        compare_images(rgb_with_effects(kPoses[0].pose, e), clean, kKinectRgbTolerance.channel / 4);
     EXPECT_GT(d.fraction, 0.05) << d.differing << " pixels differ";
   }
 }

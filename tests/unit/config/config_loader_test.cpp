@@ -212,17 +212,19 @@ TEST(ConfigLoader, RejectsAnUnknownKey) {
 }
 
 TEST(ConfigLoader, AConfigWrittenAsYamlReadsBackToTheSameConfig) {
-  const Config every = load_config(std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml");
+  const Config every =
+      load_config(std::string(SAR_SOURCE_DIR) + "/tests/unit/config/every_field.yaml");
   const Config back = parse_config(config_yaml(every), "written.yaml");
   EXPECT_EQ(canonical_text(back), canonical_text(every));
   EXPECT_EQ(back.detector.threads, every.detector.threads) << "unhashed fields too";
   EXPECT_EQ(back.detection.rate_table, every.detection.rate_table);
-  EXPECT_EQ(canonical_text(parse_config(config_yaml(Config{}), "d.yaml")), canonical_text(Config{}));
+  EXPECT_EQ(canonical_text(parse_config(config_yaml(Config{}), "d.yaml")),
+            canonical_text(Config{}));
 }
 
 TEST(ConfigLoader, ReadsTheKinectRgbSectionNestedInKinect) {
-  const Config c = parse_config("kinect:\n  width: 320\n  rgb:\n    level: medium\n    read_noise: 2\n",
-                                "c.yaml");
+  const Config c = parse_config(
+      "kinect:\n  width: 320\n  rgb:\n    level: medium\n    read_noise: 2\n", "c.yaml");
   EXPECT_EQ(c.kinect.width, 320);
   EXPECT_EQ(c.kinect_rgb.level, "medium");
   EXPECT_EQ(c.kinect_rgb.read_noise, 2.0);

@@ -126,8 +126,7 @@ TEST(CameraEffects, DrivingForwardBlursMoreNearTheImageEdgeAndNearerSurfaces) {
     RgbdFrame f = flat(0, z);
     for (int v = 0; v < 480; ++v)
       for (int c = 0; c < 3; ++c)
-        f.rgb[(static_cast<std::size_t>(v) * 640 + static_cast<std::size_t>(column)) * 3 + c] =
-            255;
+        f.rgb[(static_cast<std::size_t>(v) * 640 + static_cast<std::size_t>(column)) * 3 + c] = 255;
     fx.apply(f, {0.3, 0.0});
     return lit_columns(f);
   };
