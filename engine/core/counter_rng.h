@@ -4,6 +4,8 @@
 /// before (the camera effects' pixels, the detection faults, the geometric detection draws).
 
 #include <cstdint>
+#include <sstream>
+#include <string>
 
 namespace sar {
 
@@ -18,6 +20,23 @@ constexpr std::uint64_t splitmix64(std::uint64_t x) {
 /// A uniform in [0, 1) from the top 53 bits of a word.
 constexpr double unit_interval(std::uint64_t bits) {
   return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
+/// A counter-based stream's whole state — its key (the mixed seed: a resume under another seed
+/// still continues the saved stream) and its counter — as text, and back.
+inline std::string counter_state(std::uint64_t key, std::uint64_t count) {
+  return std::to_string(key) + " " + std::to_string(count);
+}
+/// Parses counter_state() text; false (and nothing changed) when it is not one.
+inline bool parse_counter_state(const std::string& text, std::uint64_t& key,
+                                std::uint64_t& count) {
+  std::istringstream in(text);
+  std::uint64_t k = 0, n = 0;
+  std::string rest;
+  if (!(in >> k >> n) || (in >> rest) || text.find('-') != std::string::npos) return false;
+  key = k;
+  count = n;
+  return true;
 }
 
 }  // namespace sar

@@ -72,16 +72,8 @@ double CameraEffects::gain(std::uint64_t frame) const {
 }
 
 void CameraEffects::restore(const std::string& state) {
-  std::size_t used = 0;
-  unsigned long long n = 0;
-  try {
-    n = std::stoull(state, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != state.size())
-    throw InputError("camera effects: '" + state + "' is not a frame count");
-  frames_ = n;
+  if (!parse_counter_state(state, seed_, frames_))
+    throw InputError("camera effects: '" + state + "' is not a camera state");
 }
 
 void CameraEffects::blur(RgbdFrame& frame, const Motion& motion) {
@@ -99,9 +91,9 @@ void CameraEffects::blur(RgbdFrame& frame, const Motion& motion) {
     const double y = (v - in.cy) / in.fy;
     for (int u = 0; u < w; ++u) {
       const double x = (u - in.cx) / in.fx;
-      float z = frame.depth[static_cast<std::size_t>(v) * w + u];
-      if (std::isnan(z)) z = std::numeric_limits<float>::infinity();
-      if (z < camera_.depth_min) z = static_cast<float>(camera_.depth_min);
+      double z = static_cast<double>(frame.depth[static_cast<std::size_t>(v) * w + u]);
+      if (std::isnan(z)) z = std::numeric_limits<double>::infinity();
+      if (z < camera_.depth_min) z = camera_.depth_min;
       const double inv_z = std::isfinite(z) ? 1.0 / z : 0.0;
       const double du = in.fx * ((1 + x * x) * omega_t + (x * forward_t - side_t) * inv_z);
       const double dv = in.fy * (x * y * omega_t + y * forward_t * inv_z);

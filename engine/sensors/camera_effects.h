@@ -23,6 +23,7 @@
 #include <string>
 
 #include "engine/config/config.h"
+#include "engine/core/counter_rng.h"
 #include "engine/sensors/camera_model.h"
 #include "engine/sensors/rgbd_source.h"
 #include "engine/sensors/sensor_frame.h"
@@ -50,7 +51,7 @@ RgbEffects resolve_rgb_effects(const KinectRgbConfig& config);
 /// The level names, cleanest first.
 inline constexpr const char* kRgbLevels[] = {"clean", "low", "medium", "high"};
 
-/// The post-processing of one camera; a frame counter is all its random state.
+/// The post-processing of one camera; a key and a frame counter are all its random state.
 class CameraEffects {
  public:
   CameraEffects(const RgbEffects& effects, const CameraModel& camera, std::uint64_t seed);
@@ -63,8 +64,8 @@ class CameraEffects {
   double gain(std::uint64_t frame) const;
   /// Frames processed so far.
   std::uint64_t frames() const { return frames_; }
-  /// The random state: the frame counter, as text.
-  std::string state() const { return std::to_string(frames_); }
+  /// The random state: the stream's key and the frame counter, as text.
+  std::string state() const { return counter_state(seed_, frames_); }
   /// Continues from state(); throws sar::InputError when it is not one.
   void restore(const std::string& state);
 

@@ -165,21 +165,22 @@ void DetectionFaults::finish(SensorFrame& frame) {
 
 std::string DetectionFaults::state() const {
   std::ostringstream s;
-  s << frame_ << ' ' << dropout_left_;
+  s << seed_ << ' ' << frame_ << ' ' << dropout_left_;
   for (const int k : streak_) s << ' ' << k;
   return s.str();
 }
 
 void DetectionFaults::restore(const std::string& state) {
   std::istringstream in(state);
-  std::uint64_t frame = 0;
+  std::uint64_t seed = 0, frame = 0;
   int left = 0;
   std::vector<int> streak(streak_.size(), 0);
-  in >> frame >> left;
+  in >> seed >> frame >> left;
   for (int& k : streak) in >> k;
   std::string rest;
   if (in.fail() || (in >> rest) || left < 0)
     throw InputError("detection faults: '" + state + "' is not a fault state of this world");
+  seed_ = seed;
   frame_ = frame;
   dropout_left_ = left;
   streak_ = streak;

@@ -58,7 +58,8 @@ class DetectionFaults {
   void finish(SensorFrame& frame);
 
   const FaultCounts& counts() const { return counts_; }
-  /// The random state (frame counter, dropout left, confirmation streaks) as one line.
+  /// The random state (the stream's key, frame counter, dropout left, confirmation streaks) as
+  /// one line; the key makes a resume under another seed continue the saved faults.
   std::string state() const;
   /// Continues from state(); throws sar::InputError when it is not one of this world's.
   void restore(const std::string& state);

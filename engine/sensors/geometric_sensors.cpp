@@ -76,7 +76,7 @@ void GeometricSensors::capture(const Pose2& pose, SensorFrame& frame) {
 }
 
 std::string GeometricSensors::random_state() const {
-  return SensorStreams{noise_state(noise_), rates_ ? std::to_string(frames_) : "",
+  return SensorStreams{noise_state(noise_), rates_ ? counter_state(draw_seed_, frames_) : "",
                        faults_.active() ? faults_.state() : ""}
       .join();
 }
@@ -87,20 +87,13 @@ void GeometricSensors::restore_random_state(const std::string& state) {
     throw InputError("sensors: the saved state's detection draws do not fit kinect.rgb here");
   if (s.faults.empty() == faults_.active())
     throw InputError("sensors: the saved state's detection faults do not fit the config here");
-  std::uint64_t frames = 0;
-  if (rates_) {
-    std::size_t used = 0;
-    try {
-      frames = std::stoull(s.camera, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != s.camera.size())
-      throw InputError("sensors: '" + s.camera + "' is not a frame count");
-  }
+  std::uint64_t key = draw_seed_, frames = 0;
+  if (rates_ && !parse_counter_state(s.camera, key, frames))
+    throw InputError("sensors: '" + s.camera + "' is not a detection draw state");
   DetectionFaults faults = faults_;
   if (faults_.active()) faults.restore(s.faults);
   restore_noise_state(noise_, s.noise);
+  draw_seed_ = key;
   frames_ = frames;
   faults_ = faults;
 }

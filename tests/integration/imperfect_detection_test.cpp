@@ -78,8 +78,10 @@ TEST(ImperfectDetection, RenderedFramesWithEffectsFollowTheirSeedMotionAndSavedS
   p.collect(f);
   // A saved state continues the same frames.
   const std::string state = a.random_state();
-  EXPECT_NE(state.find("\ncamera 1"), std::string::npos) << state;
-  sensors::RenderedSensors r(*g.kinect, g.world, g.camera, c, 4);
+  EXPECT_NE(state.find("\ncamera "), std::string::npos) << state;
+  EXPECT_EQ(state.substr(state.size() - 2), " 1") << "one frame taken: " << state;
+  sensors::RenderedSensors r(*g.kinect, g.world, g.camera, c, 9);  // the state's key wins
+  EXPECT_NE(grey_of(r, {}), first) << "another seed, another noise";
   r.restore_random_state(state);
   EXPECT_EQ(grey_of(a, {}), grey_of(r, {}));
   sensors::RenderedSensors clean(*g.kinect, g.world, g.camera, at_level("clean"), 4);

@@ -52,9 +52,10 @@ std::string describe(const StepRecord& r) {
 /// One training run of the Q-network agent (or the tabular learner) in geometric mode.
 class TrainingRun {
  public:
-  TrainingRun(const std::string& policy, std::uint64_t seed, const std::string& world = "paper")
+  TrainingRun(const std::string& policy, std::uint64_t seed, const std::string& world = "paper",
+              const Config& config = noisy_config())
       : world_(world_named(world)),
-        config_(noisy_config()),
+        config_(config),
         network_(config_.learning, seed),
         table_(config_.learning),
         sensors_(world_, sensors::CameraModel::from_config(config_.kinect), config_, seed),
@@ -120,14 +121,15 @@ class TrainingRun {
 
 /// The unbroken run's steps k+1..total against a run stopped after step k and resumed in a
 /// freshly built process-alike (new robot, sensors, learner, runner).
-void expect_resume_matches(const std::string& policy, std::uint64_t seed, long k, long total) {
-  TrainingRun unbroken(policy, seed);
+void expect_resume_matches(const std::string& policy, std::uint64_t seed, long k, long total,
+                           const Config& config = noisy_config()) {
+  TrainingRun unbroken(policy, seed, "paper", config);
   unbroken.runner().reset_episode();
   unbroken.steps(1, k, total);
   const std::string ckpt = unbroken.checkpoint(k, total);
   const std::vector<std::string> expected = unbroken.steps(k + 1, total, total);
 
-  TrainingRun resumed(policy, seed + 1000);  // another seed: whatever the resume misses shows
+  TrainingRun resumed(policy, seed + 1000, "paper", config);  // another seed and history
   resumed.runner().reset_episode();
   resumed.steps(1, 3, total);  // and another history
   resumed.resume(ckpt);
@@ -140,6 +142,17 @@ void expect_resume_matches(const std::string& policy, std::uint64_t seed, long k
 
 TEST(EpisodeResume, AResumedNetworkRunTakesTheUnbrokenRunsStepsBitForBit) {
   expect_resume_matches("rl", 4, 37, 120);
+}
+
+TEST(EpisodeResume, AResumedRunWithDetectionFaultsTakesTheUnbrokenRunsStepsBitForBit) {
+  // The faults' frame counter, dropout and confirmation streaks carry over with the noise.
+  Config c = noisy_config();
+  c.detection.miss_rate = 0.2;
+  c.detection.misclassification_rate = 0.1;
+  c.detection.false_positive_rate = 0.1;
+  c.detection.dropout_rate = 0.05;
+  c.detection.confirm_frames = 2;
+  expect_resume_matches("rl", 6, 41, 120, c);
 }
 
 TEST(EpisodeResume, AResumedTabularRunTakesTheUnbrokenRunsStepsBitForBit) {

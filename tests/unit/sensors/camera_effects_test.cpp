@@ -146,7 +146,7 @@ TEST(CameraEffects, TheSameSeedAndFramesGiveTheSameImagesAndAStateContinuesThem)
   c.apply(fc, {});
   EXPECT_EQ(fa.rgb, fb.rgb);
   EXPECT_NE(fa.rgb, fc.rgb);
-  CameraEffects d(e, camera(), 9);
+  CameraEffects d(e, camera(), 11);  // another seed: the state's key wins
   d.restore(a.state());
   fa = flat(90);
   RgbdFrame fd = flat(90);

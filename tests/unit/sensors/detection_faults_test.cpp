@@ -34,6 +34,7 @@ SensorFrame frame_with_two_pairs() {
     d.pair = t.pair;
     d.role = t.role;
     d.distance = 2.0;
+    d.corners_px.fill(Eigen::Vector2d::Zero());  // Eigen leaves them uninitialised
     f.tags.push_back(d);
   }
   return f;
@@ -65,7 +66,8 @@ TEST(DetectionFaults, OffTheyLeaveTheTagsAloneAndEveryPairIsGenuine) {
   EXPECT_EQ(f.tags.size(), before);
   EXPECT_EQ(f.pairs, (std::vector<int>{0, 1}));
   EXPECT_EQ(f.genuine_pairs, f.pairs);
-  EXPECT_EQ(faults.state(), "0 0 0 0 0 0 0 0 0 0 0 0");
+  const std::string state = faults.state();
+  EXPECT_EQ(state.substr(state.find(' ')), " 0 0 0 0 0 0 0 0 0 0 0 0") << "key, then zeros";
 }
 
 TEST(DetectionFaults, TheMeasuredMissRateMatchesItsSetting) {
@@ -193,7 +195,7 @@ TEST(DetectionFaults, ASavedStateContinuesTheSameFaults) {
   c.confirm_frames = 2;
   DetectionFaults a(c, paper_room(), camera(), 5);
   run(a, 37);
-  DetectionFaults b(c, paper_room(), camera(), 5);
+  DetectionFaults b(c, paper_room(), camera(), 6);  // another seed: the state's key wins
   b.restore(a.state());
   std::vector<SensorFrame> fa, fb;
   run(a, 50, &fa);
@@ -203,7 +205,7 @@ TEST(DetectionFaults, ASavedStateContinuesTheSameFaults) {
     EXPECT_EQ(fa[i].tags.size(), fb[i].tags.size()) << i;
   }
   EXPECT_THROW(b.restore("12 x"), InputError);
-  EXPECT_THROW(b.restore("1 0 0"), InputError) << "too few streaks for the world's 10 pairs";
+  EXPECT_THROW(b.restore("1 0 0"), InputError) << "no streaks for the world's 10 pairs";
 }
 
 TEST(DetectionFaults, ConfirmationHoldsAPairBackUntilItsSecondConsecutiveFrame) {
