@@ -28,8 +28,7 @@ inline std::string counter_state(std::uint64_t key, std::uint64_t count) {
   return std::to_string(key) + " " + std::to_string(count);
 }
 /// Parses counter_state() text; false (and nothing changed) when it is not one.
-inline bool parse_counter_state(const std::string& text, std::uint64_t& key,
-                                std::uint64_t& count) {
+inline bool parse_counter_state(const std::string& text, std::uint64_t& key, std::uint64_t& count) {
   std::istringstream in(text);
   std::uint64_t k = 0, n = 0;
   std::string rest;
