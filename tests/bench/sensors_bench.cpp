@@ -3,6 +3,7 @@
 // the submit/collect pipeline, and the geometric backend's whole frame.
 #include <benchmark/benchmark.h>
 
+#include "engine/sensors/camera_effects.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/sensors/laser_scan.h"
 #include "engine/sensors/rendered_sensors.h"
@@ -113,6 +114,52 @@ void BM_TagDetection(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
 }
 BENCHMARK(BM_TagDetection)->Unit(benchmark::kMillisecond);
+
+/// The camera effects of a level (kinect.rgb) on a rendered frame: arg 0 clean-but-noisy
+/// (noise and exposure only, the base at rest), 1 the same turning at 1 rad/s (motion blur too).
+/// Level medium's settings; the frame is copied in each iteration, the copy is timed too.
+void BM_CameraEffects(benchmark::State& state) {
+  test::GlScene& g = test::gl_scene();
+  sensors::RgbdFrame source;
+  g.kinect->capture(sample_poses().front(), source);
+  KinectRgbConfig c;
+  c.level = "medium";
+  sensors::CameraEffects effects(sensors::resolve_rgb_effects(c), g.camera, 1);
+  const sensors::Motion motion = state.range(0) == 0 ? sensors::Motion{} : sensors::Motion{0, 1};
+  sensors::RgbdFrame frame;
+  for (auto _ : state) {
+    frame = source;
+    effects.apply(frame, motion);
+    benchmark::DoNotOptimize(frame.grey.data());
+  }
+}
+BENCHMARK(BM_CameraEffects)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// Detection on noisy frames (level medium at rest), against BM_TagDetection's clean ones.
+void BM_TagDetectionNoisy(benchmark::State& state) {
+  test::GlScene& g = test::gl_scene();
+  KinectRgbConfig c;
+  c.level = "medium";
+  sensors::CameraEffects effects(sensors::resolve_rgb_effects(c), g.camera, 1);
+  std::vector<sensors::RgbdFrame> frames;
+  g.kinect->set_shaded(true);
+  for (const Pose2& p : sample_poses()) {
+    frames.emplace_back();
+    g.kinect->capture(p, frames.back());
+    effects.apply(frames.back(), {});
+  }
+  g.kinect->set_shaded(false);
+  sensors::TagDetector detector(g.config.detector);
+  std::vector<sensors::TagDetection> tags;
+  std::size_t i = 0, found = 0;
+  for (auto _ : state) {
+    detector.detect(frames[i++ % frames.size()], g.camera, g.world, tags);
+    found += tags.size();
+  }
+  state.counters["tags_per_frame"] =
+      benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
+}
+BENCHMARK(BM_TagDetectionNoisy)->Unit(benchmark::kMillisecond);
 
 void BM_GeometricFrame(benchmark::State& state) {
   test::GlScene& g = test::gl_scene();
