@@ -176,6 +176,46 @@ std::string config_yaml(const Config& config) {
   return out;
 }
 
+void apply_config_override(Config& config, const std::string& path, const YamlValue& value) {
+  bool done = false;
+  std::vector<std::string> known;
+  for_each_config_section([&](const auto& table) {
+    for (const auto& field : table.fields) {
+      const std::string key = std::string(table.name) + "." + std::string(field.key);
+      known.push_back(key);
+      if (done || key != path) continue;
+      auto& section = config.*table.member;
+      auto copy = section;
+      std::visit([&](auto member) { read_value(value, field.range, copy.*member); }, field.member);
+      if (field.check != nullptr) field.check(value, copy);
+      section = copy;
+      done = true;
+    }
+  });
+  if (!done) {
+    // The nearest names: those of the same section.
+    const std::string section = path.substr(0, path.rfind('.'));
+    std::string same;
+    for (const std::string& k : known)
+      if (k.rfind(section + ".", 0) == 0 && k.find('.', section.size() + 1) == std::string::npos)
+        same += (same.empty() ? "" : ", ") + k.substr(section.size() + 1);
+    value.fail("'" + path + "' is not a config field" +
+               (same.empty() ? "" : " (" + section + " has: " + same + ")"));
+  }
+}
+
+void check_config_relations(const Config& config, const std::string& where) {
+  // The loader's own checks, run on the config written out and read back.
+  try {
+    parse_config(config_yaml(config), where);
+  } catch (const InputError& e) {
+    // Keep the message, drop the line of the written-out text.
+    std::string m = e.what();
+    const auto colon = m.find(": ", where.size());
+    throw InputError(where + ": " + (colon == std::string::npos ? m : m.substr(colon + 2)));
+  }
+}
+
 Config load_config(const std::string& path) {
   return parse_config(read_text_file(path, "config"), path);
 }

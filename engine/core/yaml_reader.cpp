@@ -196,6 +196,27 @@ void YamlValue::expect_keys(std::span<const std::string_view> allowed) const {
   }
 }
 
+std::string YamlValue::flow_text() const {
+  YAML::Emitter out;
+  out << YAML::Flow << node_;
+  return out.c_str();
+}
+
+std::vector<std::pair<std::string, YamlValue>> YamlValue::entries() const {
+  expect_map();
+  std::vector<std::pair<std::string, YamlValue>> out;
+  for (const auto& kv : node_) {
+    const YamlValue key(kv.first, source_, line_of(kv.first), label_, named_);
+    if (!kv.first.IsScalar()) key.fail("a key must be a plain name");
+    for (const auto& [name, value] : out)
+      if (name == kv.first.Scalar())
+        key.fail("duplicate key '" + name + "' (first at line " + std::to_string(value.line()) +
+                 ")");
+    out.emplace_back(kv.first.Scalar(), child(kv.first, kv.second));
+  }
+  return out;
+}
+
 std::optional<YamlValue> YamlValue::find(const std::string& key) const {
   expect_map();
   std::optional<YamlValue> found;

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -83,6 +84,9 @@ class YamlValue {
   YamlValue at(const std::string& key) const;
   /// The value of a key this mapping may have.
   std::optional<YamlValue> find(const std::string& key) const;
+  /// The entries of a mapping with unique plain keys, in file order (keys not known in advance,
+  /// e.g. config key paths).
+  std::vector<std::pair<std::string, YamlValue>> entries() const;
   /// The items of a sequence (labelled "<label>[i]").
   std::vector<YamlValue> items() const;
   /// Like items(), but an absent key gives an empty list.
@@ -96,6 +100,8 @@ class YamlValue {
   bool as_bool() const;
   /// Any scalar, as written.
   std::string as_string() const;
+  /// The value as one line of flow-style YAML ("0.5", "[26, 26]", "\"high\"" stays high).
+  std::string flow_text() const;
   /// A list of exactly `count` finite numbers inside `range`.
   std::vector<double> as_numbers(std::size_t count, Range range = Range::any()) const;
 

@@ -1,0 +1,101 @@
+#pragma once
+/// ExperimentSpec: an experiment as a file (issue 17) — arms, worlds, conditions, seeds, sensors
+/// and step limits in YAML, read with located errors like the world and config loaders, and
+/// resolved into the list of runs it stands for, each with a key (the canonical text of
+/// everything that decides its result) and that key's hash, under which its result is stored.
+///
+/// ```yaml
+/// name: noise_small            # names the outputs
+/// config: ../config/paper.yaml # base config, relative to this file (default: the paper's)
+/// sensors: geometric           # rendered | geometric
+/// seeds: {first: 201, count: 6}  # or a list: [1, 2, 3]
+/// max_steps: 1000              # evaluation step limit (default: the config's)
+/// arms:                        # policy rl | random | frontier | tabular
+///   - {name: rl-1000, policy: rl, train_steps: 1000, overrides: {learning.gamma: 0.15}}
+///   - {name: random, policy: random}
+/// worlds:                      # files (relative to this file), globs, generated worlds
+///   - ../worlds/paper_room.yaml
+///   - {glob: "../worlds/generated/*.yaml"}
+///   - {generate: small, seeds: [2000, 2004]}   # a world set's name or file, seeds first..last
+/// conditions:                  # evaluation-time overrides (default: one, "base")
+///   - {name: clean}
+///   - {name: high, overrides: {kinect.rgb.level: high}}
+/// ```
+///
+/// A run is (arm, world, condition, seed): the arm trains `train_steps` in the world under the
+/// base config with the arm's overrides, then is evaluated in it under the condition's overrides
+/// on top. Editing the spec changes the key of exactly the runs it affects.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/config/config.h"
+
+namespace sar::experiment {
+
+/// One world a spec names.
+struct WorldRef {
+  std::string file;        ///< the world file (a generated world's: empty until generated)
+  std::string set;         ///< a generated world's set file, else empty
+  std::uint64_t seed = 0;  ///< a generated world's seed
+  bool generated() const { return !set.empty(); }
+  /// "file:<path>" or "generate:<set>:<seed>:v<generator version>".
+  std::string key() const;
+  /// A short name for outputs: the file's stem, or "<set stem>_<seed>".
+  std::string name() const;
+};
+
+/// One arm of a spec.
+struct SpecArm {
+  std::string name;
+  std::string policy;                                          ///< rl, random, frontier, tabular
+  long train_steps = 0;                                        ///< rl and tabular only
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< key path, value text
+};
+
+/// One evaluation condition.
+struct SpecCondition {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+/// A parsed spec.
+struct ExperimentSpec {
+  std::string source;  ///< the file it was read from
+  std::string name;
+  std::string config_path;
+  std::string sensors = "geometric";
+  std::vector<std::uint64_t> seeds;
+  long max_steps = 0;  ///< 0: the config's eval_max_steps
+  std::vector<SpecArm> arms;
+  std::vector<WorldRef> worlds;
+  std::vector<SpecCondition> conditions;
+};
+
+/// One run the spec stands for, resolved.
+struct PlannedRun {
+  const SpecArm* arm = nullptr;
+  const WorldRef* world = nullptr;
+  const SpecCondition* condition = nullptr;
+  std::uint64_t seed = 0;
+  Config train_config;  ///< base + the arm's overrides
+  Config eval_config;   ///< train_config + the condition's overrides
+  long max_steps = 0;
+  std::string key;  ///< canonical text of everything that decides the result
+  std::uint64_t hash = 0;
+  /// The hash as 16 hex digits: the run's file stem.
+  std::string id() const;
+};
+
+/// Parses spec text; relative paths are taken from `source`'s directory. Throws
+/// sar::InputError "<source>:<line>: ..." for anything malformed (unknown keys, duplicate
+/// names, a missing file, a glob that matches nothing, an override of no config field).
+ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
+                                     const std::string& default_config);
+/// Reads and parses a spec file.
+ExperimentSpec load_experiment_spec(const std::string& path, const std::string& default_config);
+/// Every run, in the order arms x worlds x conditions x seeds. The spec must outlive the result.
+std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec);
+
+}  // namespace sar::experiment
