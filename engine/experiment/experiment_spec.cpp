@@ -79,7 +79,7 @@ std::string PlannedRun::id() const {
 }
 
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
-                                     const std::string& default_config) {
+                                     const SpecDefaults& defaults) {
   const YamlValue root = parse_yaml(text, source);
   root.expect_keys(
       {"name", "config", "sensors", "seeds", "max_steps", "arms", "worlds", "conditions"});
@@ -88,7 +88,7 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
   spec.name = root.at("name").as_string();
   if (spec.name.empty() || spec.name.find_first_of("/\\ ") != std::string::npos)
     root.at("name").fail("'" + spec.name + "' must be a non-empty word (it names the outputs)");
-  spec.config_path = default_config;
+  spec.config_path = defaults.config;
   if (const auto c = root.find("config")) spec.config_path = resolve_path(c->as_string(), source);
   Config base;
   try {
@@ -199,8 +199,8 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
   return spec;
 }
 
-ExperimentSpec load_experiment_spec(const std::string& path, const std::string& default_config) {
-  return parse_experiment_spec(read_text_file(path, "experiment spec"), path, default_config);
+ExperimentSpec load_experiment_spec(const std::string& path, const SpecDefaults& defaults) {
+  return parse_experiment_spec(read_text_file(path, "experiment spec"), path, defaults);
 }
 
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec) {

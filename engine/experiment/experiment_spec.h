@@ -88,13 +88,20 @@ struct PlannedRun {
   std::string id() const;
 };
 
+/// Where a spec's defaults live: the config it uses when it names none, and the directory of the
+/// world sets it may name (small, medium, large), e.g. assets/worlds/sets.
+struct SpecDefaults {
+  std::string config;
+  std::string sets_dir;
+};
+
 /// Parses spec text; relative paths are taken from `source`'s directory. Throws
 /// sar::InputError "<source>:<line>: ..." for anything malformed (unknown keys, duplicate
 /// names, a missing file, a glob that matches nothing, an override of no config field).
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
-                                     const std::string& default_config);
+                                     const SpecDefaults& defaults);
 /// Reads and parses a spec file.
-ExperimentSpec load_experiment_spec(const std::string& path, const std::string& default_config);
+ExperimentSpec load_experiment_spec(const std::string& path, const SpecDefaults& defaults);
 /// Every run, in the order arms x worlds x conditions x seeds. The spec must outlive the result.
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec);
 

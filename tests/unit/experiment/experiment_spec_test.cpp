@@ -21,7 +21,7 @@ const std::string kConfig = kAssets + "/config/paper.yaml";
 const std::string kSource = kAssets + "/experiments/test.yaml";
 
 ExperimentSpec parse(const std::string& text) {
-  return parse_experiment_spec(text, kSource, kConfig);
+  return parse_experiment_spec(text, kSource, {kConfig, kAssets + "/worlds/sets"});
 }
 
 std::string error_of(const std::string& text) {
