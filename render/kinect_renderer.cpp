@@ -5,13 +5,6 @@
 #include <limits>
 
 namespace sar::render {
-namespace {
-
-// cv::COLOR_RGB2GRAY for 8-bit images: BT.601 weights in 14-bit fixed point, rounded (OpenCV's
-// R2Y, G2Y, B2Y and yuv_shift; its SIMD paths compute the same integers).
-constexpr int kR2Y = 4899, kG2Y = 9617, kB2Y = 1868, kGreyShift = 14;
-
-}  // namespace
 
 KinectRenderer::KinectRenderer(const SceneRenderer& scene, const sensors::CameraModel& camera)
     : scene_(scene), camera_(camera), target_(camera.intrinsics.width, camera.intrinsics.height) {}
@@ -54,10 +47,8 @@ void KinectRenderer::to_grey(sensors::RgbdFrame& frame) const {
   for (std::size_t y = 0; y < h; ++y) {
     const std::uint8_t* src = rgba_.data() + (h - 1 - y) * w * 4;
     std::uint8_t* dst = frame.grey.data() + y * w;
-    for (std::size_t x = 0; x < w; ++x) {
-      const int sum = src[4 * x] * kR2Y + src[4 * x + 1] * kG2Y + src[4 * x + 2] * kB2Y;
-      dst[x] = static_cast<std::uint8_t>((sum + (1 << (kGreyShift - 1))) >> kGreyShift);
-    }
+    for (std::size_t x = 0; x < w; ++x)
+      dst[x] = sensors::grey_of(src[4 * x], src[4 * x + 1], src[4 * x + 2]);
   }
 }
 

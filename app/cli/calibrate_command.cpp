@@ -87,10 +87,6 @@ std::string calibration_world(double tag_size) {
          "start: {x: 0.0, y: 0.0, yaw: 0.0}\n";
 }
 
-double uniform(std::uint64_t seed, std::uint64_t k) {
-  return unit_interval(splitmix64(seed ^ splitmix64(k)));
-}
-
 void run_calibrate(const CalibrateOptions& o) {
   Config config = load_config(o.config);
   std::vector<std::string> levels = split(o.levels);
@@ -139,9 +135,9 @@ void run_calibrate(const CalibrateOptions& o) {
           for (int t = 0; t < o.trials; ++t, ++trial_key) {
             // A wall, a side of its normal, a look off the tag's direction of up to 12 deg.
             const auto wall = static_cast<std::size_t>(
-                std::min(3.0, std::floor(4 * uniform(o.seed, 4 * trial_key))));
-            const double side = uniform(o.seed, 4 * trial_key + 1) < 0.5 ? -1.0 : 1.0;
-            const double look = (uniform(o.seed, 4 * trial_key + 2) - 0.5) * 24.0;
+                std::min(3.0, std::floor(4 * counter_uniform(o.seed, 4 * trial_key))));
+            const double side = counter_uniform(o.seed, 4 * trial_key + 1) < 0.5 ? -1.0 : 1.0;
+            const double look = (counter_uniform(o.seed, 4 * trial_key + 2) - 0.5) * 24.0;
             const world::Tag& tag = scene.world.tags[wall];
             const double ar = a * std::numbers::pi / 180 * side;
             const Eigen::Vector2d dir =

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "engine/config/config_fields.h"
+#include "engine/core/fnv1a.h"
 
 namespace sar {
 namespace {
@@ -46,13 +47,6 @@ std::string canonical_text(const Config& c) {
   return out;
 }
 
-std::uint64_t config_hash(const Config& config) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : canonical_text(config)) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+std::uint64_t config_hash(const Config& config) { return fnv1a64(canonical_text(config)); }
 
 }  // namespace sar

@@ -22,6 +22,11 @@ constexpr double unit_interval(std::uint64_t bits) {
   return static_cast<double>(bits >> 11) * 0x1.0p-53;
 }
 
+/// Draw `counter` of the stream `key`: a uniform in [0, 1).
+constexpr double counter_uniform(std::uint64_t key, std::uint64_t counter) {
+  return unit_interval(splitmix64(key ^ splitmix64(counter)));
+}
+
 /// A counter-based stream's whole state — its key (the mixed seed: a resume under another seed
 /// still continues the saved stream) and its counter — as text, and back.
 inline std::string counter_state(std::uint64_t key, std::uint64_t count) {

@@ -8,6 +8,7 @@
 #include "engine/config/config_hash.h"
 #include "engine/config/config_loader.h"
 #include "engine/core/error.h"
+#include "engine/core/fnv1a.h"
 #include "engine/core/yaml_reader.h"
 #include "engine/world/world_generator.h"
 
@@ -48,15 +49,6 @@ std::vector<std::pair<std::string, std::string>> read_overrides(const YamlValue&
     out.emplace_back(path, value.flow_text());
   }
   return out;
-}
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
 }
 
 }  // namespace
@@ -232,7 +224,7 @@ std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec) {
                   "\nworld=" + world.key() + "\nseed=" + std::to_string(seed) +
                   "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
                   "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(eval);
-          r.hash = fnv1a(r.key);
+          r.hash = fnv1a64(r.key);
           runs.push_back(std::move(r));
         }
       }

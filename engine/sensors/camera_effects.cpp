@@ -12,9 +12,6 @@
 namespace sar::sensors {
 namespace {
 
-// cv::COLOR_RGB2GRAY for 8-bit images: BT.601 weights in 14-bit fixed point, rounded.
-constexpr int kR2Y = 4899, kG2Y = 9617, kB2Y = 1868, kGreyShift = 14;
-
 /// A uniform in (0, 1) from 53 bits (never 0: its log is taken).
 double unit(std::uint64_t bits) { return unit_interval(bits) + 0x1.0p-54; }
 
@@ -55,8 +52,7 @@ void rgb_to_grey(const std::vector<std::uint8_t>& rgb, std::vector<std::uint8_t>
   grey.resize(rgb.size() / 3);
   const std::uint8_t* src = rgb.data();
   for (std::uint8_t& g : grey) {
-    const int sum = src[0] * kR2Y + src[1] * kG2Y + src[2] * kB2Y;
-    g = static_cast<std::uint8_t>((sum + (1 << (kGreyShift - 1))) >> kGreyShift);
+    g = grey_of(src[0], src[1], src[2]);
     src += 3;
   }
 }

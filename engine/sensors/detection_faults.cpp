@@ -38,7 +38,7 @@ DetectionFaults::DetectionFaults(const DetectionConfig& config, const world::Wor
       streak_(world.pairs.size(), 0) {}
 
 double DetectionFaults::uniform(std::uint64_t n, std::uint64_t k) const {
-  return unit_interval(splitmix64(seed_ ^ splitmix64(n * 0x100000001B3ull + k)));
+  return counter_uniform(seed_, n * 0x100000001B3ull + k);
 }
 
 void DetectionFaults::finish(SensorFrame& frame) {

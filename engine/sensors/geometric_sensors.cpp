@@ -116,9 +116,8 @@ void GeometricSensors::detect_tags(const Pose2& pose, std::vector<TagDetection>&
             rates_->rate("clean", motion, detail.distance, detail.facing_angle, tag.size);
         if (clean > kMinCleanRate) p = std::min(1.0, p / clean);
       }
-      const std::uint64_t bits =
-          splitmix64(draw_seed_ ^ splitmix64(frame * 1024 + static_cast<std::uint64_t>(tag.id)));
-      if (unit_interval(bits) >= p) continue;
+      if (counter_uniform(draw_seed_, frame * 1024 + static_cast<std::uint64_t>(tag.id)) >= p)
+        continue;
     }
     TagDetection d;
     d.id = tag.id;

@@ -8,6 +8,15 @@
 
 namespace sar::sensors {
 
+/// cv::COLOR_RGB2GRAY for 8-bit pixels: BT.601 weights in 14-bit fixed point, rounded (OpenCV's
+/// R2Y, G2Y, B2Y and yuv_shift; its SIMD paths compute the same integers). The one definition of
+/// the grey image every source and the camera effects make.
+inline std::uint8_t grey_of(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  constexpr int kR2Y = 4899, kG2Y = 9617, kB2Y = 1868, kShift = 14;
+  return static_cast<std::uint8_t>((r * kR2Y + g * kG2Y + b * kB2Y + (1 << (kShift - 1))) >>
+                                   kShift);
+}
+
 /// One Kinect frame, rows top-down (row 0 is the top of the image, as the camera sees it).
 struct RgbdFrame {
   int width = 0;

@@ -44,7 +44,10 @@ struct TagDetection {
   int pair = -1;  ///< index into World::pairs, -1 when the tag is unpaired
   world::TagRole role = world::TagRole::Feature;  ///< its half of the pair
   Eigen::Vector2d center_px{0.0, 0.0};            ///< projected centre (homography), pixels
-  std::array<Eigen::Vector2d, 4> corners_px{};    ///< black-square corners, apriltag order (above)
+  /// Black-square corners, apriltag order (above); zero until set (Eigen leaves a vector's
+  /// value-initialisation undefined).
+  std::array<Eigen::Vector2d, 4> corners_px{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                            Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double distance = 0.0;  ///< m, optical centre to tag centre, from the pose
   double bearing = 0.0;   ///< rad, left positive: atan2(-x, z) in the optical frame
   Eigen::Vector3d position_optical{0.0, 0.0, 0.0};  ///< tag centre in the optical frame, m

@@ -34,7 +34,6 @@ SensorFrame frame_with_two_pairs() {
     d.pair = t.pair;
     d.role = t.role;
     d.distance = 2.0;
-    d.corners_px.fill(Eigen::Vector2d::Zero());  // Eigen leaves them uninitialised
     f.tags.push_back(d);
   }
   return f;
