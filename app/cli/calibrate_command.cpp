@@ -37,32 +37,14 @@ struct CalibrateOptions {
   std::string out;
 };
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(item);
-  return out;
-}
-
+/// A list of distinct numbers in [lo, hi], at least one.
 std::vector<double> parse_list(const std::string& text, const std::string& flag, double lo,
                                double hi) {
-  std::vector<double> out;
-  for (const std::string& item : split(text)) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !std::isfinite(v) || v < lo || v > hi)
-      throw InputError(flag + ": '" + item + "' is not a number in [" + format_number(lo) + ", " +
-                       format_number(hi) + "]");
-    for (double w : out)
-      if (w == v) throw InputError(flag + ": " + item + " is listed twice");
-    out.push_back(v);
-  }
+  const std::vector<double> out = parse_number_list(text, flag, Range::closed(lo, hi));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (out[k] == out[i])
+        throw InputError(flag + ": " + split_list(text)[i] + " is listed twice");
   if (out.empty()) throw InputError(flag + ": empty list");
   return out;
 }
@@ -89,7 +71,7 @@ std::string calibration_world(double tag_size) {
 
 void run_calibrate(const CalibrateOptions& o) {
   Config config = load_config(o.config);
-  std::vector<std::string> levels = split(o.levels);
+  std::vector<std::string> levels = split_list(o.levels);
   if (levels.empty()) throw InputError("--levels: empty list");
   for (const std::string& l : levels) {
     KinectRgbConfig k;

@@ -22,6 +22,32 @@ void add_sim_options(CLI::App& app, SimOptions& options) {
       ->capture_default_str();
 }
 
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag, Range range,
+                                      const std::string& what) {
+  std::vector<double> out;
+  for (const std::string& item : split_list(text)) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || !std::isfinite(v) || !range.contains(v))
+      throw InputError(flag + ": '" + item + "' is not a " + what + " " + range.describe());
+    out.push_back(v);
+  }
+  return out;
+}
+
 Pose2 parse_pose(const std::string& text, const std::string& flag) {
   std::vector<double> v;
   std::stringstream ss(text);

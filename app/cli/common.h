@@ -3,6 +3,7 @@
 /// --seed, poses), over the scene and sensors of app/common.
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 #include "app/common/scene.h"
 #include "app/common/sensor_stack.h"
 #include "engine/core/pose2.h"
+#include "engine/core/yaml_reader.h"
 
 namespace sar::cli {
 
@@ -26,6 +28,14 @@ using app::SimOptions;
 void add_scene_options(CLI::App& app, SceneOptions& options);
 /// Adds --sensors rendered|geometric and --seed to a subcommand.
 void add_sim_options(CLI::App& app, SimOptions& options);
+
+/// The comma-separated items of a list option ("" has none).
+std::vector<std::string> split_list(const std::string& text);
+/// A comma-separated list of numbers, each inside `range`; throws sar::InputError
+/// "<flag>: '<item>' is not a <what> <range>" for one that is not (e.g. "--misses: '1.5' is not
+/// a rate in (0, 1]").
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag, Range range,
+                                      const std::string& what = "number");
 
 /// Parses "X,Y,YAW" (metres, metres, radians); throws sar::Error naming the flag.
 Pose2 parse_pose(const std::string& text, const std::string& flag);

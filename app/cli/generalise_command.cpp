@@ -70,23 +70,9 @@ struct Job {
   WorkerJob worker;
 };
 
-std::string fixed(double v, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string opt(const std::optional<double>& v, int digits = 3) {
-  return v ? fixed(*v, digits) : std::string();
-}
-
 /// The median of values, NaN for none (GCC 12 misreads an optional here: -Wmaybe-uninitialized).
 double median_or_nan(const std::vector<double>& values) {
   return values.empty() ? std::nan("") : experiment::quantile(values, 0.5);
-}
-
-std::string nan_blank(double v, int digits = 3) {
-  return std::isnan(v) ? std::string() : fixed(v, digits);
 }
 
 /// Coverage after `budget` steps (a run that ended earlier holds its last value).
@@ -223,10 +209,11 @@ void write_results(const std::vector<Job>& jobs, const std::vector<SetPlan>& pla
         const double within_rate = static_cast<double>(within) / n;
         const double ratio = median_or_nan(ratios), fraction = median_or_nan(fractions);
         summary << plan.set.name << "," << kind << "," << arm.name << "," << n << ","
-                << fixed(ex.success_rate()) << "," << opt(ex.median, 1) << "," << fixed(within_rate)
-                << "," << nan_blank(ratio) << "," << fixed(vi.success_rate()) << ","
-                << opt(vi.median, 1) << "," << nan_blank(fraction) << ","
-                << fixed(experiment::quantile(covs, 0.5)) << "\n";
+                << fixed(ex.success_rate()) << "," << fixed_or_blank(ex.median, 1) << ","
+                << fixed(within_rate) << "," << fixed_or_blank(ratio) << ","
+                << fixed(vi.success_rate()) << "," << fixed_or_blank(vi.median, 1) << ","
+                << fixed_or_blank(fraction) << "," << fixed(experiment::quantile(covs, 0.5))
+                << "\n";
         auto pct = [](double v) { return std::to_string(static_cast<int>(std::lround(100 * v))); };
         const std::string ex_text =
             pct(ex.success_rate()) + "%  " + (ex.median ? fixed(*ex.median, 0) : "never");

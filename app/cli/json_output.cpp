@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -119,6 +120,20 @@ nlohmann::json read_run_result(const std::string& path) {
 std::string steps_cell(const nlohmann::json& result, const char* key) {
   const long v = result.at(key).get<long>();
   return v >= 0 ? std::to_string(v) : std::string();
+}
+
+std::string fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string fixed_or_blank(const std::optional<double>& v, int digits) {
+  return v ? fixed(*v, digits) : std::string();
+}
+
+std::string fixed_or_blank(double v, int digits) {
+  return std::isnan(v) ? std::string() : fixed(v, digits);
 }
 
 }  // namespace sar::cli

@@ -2,6 +2,9 @@
 /// JSON forms of the engine's data for `--json` output; non-finite numbers become null
 /// (docs/architecture.md §12).
 
+#include <optional>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "engine/core/pose2.h"
@@ -36,5 +39,11 @@ nlohmann::json to_json(const sim::ActionResult& r);
 nlohmann::json read_run_result(const std::string& path);
 /// A "steps to a goal" field of a result as a CSV cell: the number, or empty for never (-1).
 std::string steps_cell(const nlohmann::json& result, const char* key);
+/// A number with `digits` decimals (printf %.*f), for CSV cells and tables.
+std::string fixed(double v, int digits = 3);
+/// fixed(), or empty for none.
+std::string fixed_or_blank(const std::optional<double>& v, int digits = 3);
+/// fixed(), or empty for NaN (none).
+std::string fixed_or_blank(double v, int digits = 3);
 
 }  // namespace sar::cli

@@ -70,37 +70,7 @@ struct Job {
 };
 
 std::vector<double> parse_rates(const std::string& text, const std::string& flag) {
-  std::vector<double> out;
-  if (text.empty()) return out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = -1;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !(v > 0) || v > 1)
-      throw InputError(flag + ": '" + item + "' is not a rate in (0, 1]");
-    out.push_back(v);
-  }
-  return out;
-}
-
-std::string fixed(double v, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string opt(const std::optional<double>& v, int digits = 3) {
-  return v ? fixed(*v, digits) : std::string();
-}
-
-std::string nan_blank(double v, int digits = 3) {
-  return std::isnan(v) ? std::string() : fixed(v, digits);
+  return parse_number_list(text, flag, Range{0.0, 1.0, true, false}, "rate");
 }
 
 /// The conditions of the sweep, their configs written under out/configs.
@@ -119,9 +89,7 @@ std::vector<Condition> plan_conditions(const NoiseOptions& o, const Config& base
   clean.detection = DetectionConfig{};
   clean.detection.rate_table = base.detection.rate_table;
   add("level", 0, "clean", clean);
-  std::stringstream in(o.levels);
-  std::string level;
-  while (std::getline(in, level, ',')) {
+  for (const std::string& level : split_list(o.levels)) {
     const auto it =
         std::find(std::begin(sensors::kRgbLevels), std::end(sensors::kRgbLevels), level);
     if (it == std::end(sensors::kRgbLevels))
@@ -187,8 +155,8 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
       k.true_negatives = c.at("true_negatives").get<int>();
       p.classifier += k;
       sightings = std::to_string(k.sightings());
-      precision = opt(k.precision());
-      recall = opt(k.recall());
+      precision = fixed_or_blank(k.precision());
+      recall = fixed_or_blank(k.recall());
     }
     runs << job.condition->axis << "," << format_number(job.condition->value) << ","
          << job.condition->name << "," << job.arm << "," << job.seed << ","
@@ -228,10 +196,10 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
       const double precision = p.has_classifier ? p.classifier.precision().value_or(nan) : nan;
       const double recall = p.has_classifier ? p.classifier.recall().value_or(nan) : nan;
       summary << k.axis << "," << format_number(k.value) << "," << k.name << "," << arm << ","
-              << p.runs << "," << fixed(q.success_rate()) << "," << opt(q.median, 1) << ","
-              << fixed(found) << "," << fixed(static_cast<double>(p.reports) / p.runs, 2) << ","
-              << fixed(false_per_run, 2) << "," << nan_blank(share) << "," << nan_blank(precision)
-              << "," << nan_blank(recall) << "\n";
+              << p.runs << "," << fixed(q.success_rate()) << "," << fixed_or_blank(q.median, 1)
+              << "," << fixed(found) << "," << fixed(static_cast<double>(p.reports) / p.runs, 2)
+              << "," << fixed(false_per_run, 2) << "," << fixed_or_blank(share) << ","
+              << fixed_or_blank(precision) << "," << fixed_or_blank(recall) << "\n";
       std::snprintf(line, sizeof line, "  %-24s %-9s %5d %9.0f%% %8s %7.0f%% %8.2f %6s %6s\n",
                     k.name.c_str(), arm.c_str(), p.runs, 100 * q.success_rate(),
                     q.median ? fixed(*q.median, 0).c_str() : "never", 100 * found, false_per_run,

@@ -95,14 +95,9 @@ void BM_SectorMeans(benchmark::State& state) {
 }
 BENCHMARK(BM_SectorMeans)->Unit(benchmark::kMicrosecond);
 
-/// Detection on each sample viewpoint's rendered frame in turn (two tags in most of them).
-void BM_TagDetection(benchmark::State& state) {
+/// The timed loop of the detection benchmarks: detects on each frame in turn.
+void detect_each(benchmark::State& state, const std::vector<sensors::RgbdFrame>& frames) {
   test::GlScene& g = test::gl_scene();
-  std::vector<sensors::RgbdFrame> frames;
-  for (const Pose2& p : sample_poses()) {
-    frames.emplace_back();
-    g.kinect->capture(p, frames.back());
-  }
   sensors::TagDetector detector(g.config.detector);
   std::vector<sensors::TagDetection> tags;
   std::size_t i = 0, found = 0;
@@ -112,6 +107,17 @@ void BM_TagDetection(benchmark::State& state) {
   }
   state.counters["tags_per_frame"] =
       benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
+}
+
+/// Detection on each sample viewpoint's rendered frame in turn (two tags in most of them).
+void BM_TagDetection(benchmark::State& state) {
+  test::GlScene& g = test::gl_scene();
+  std::vector<sensors::RgbdFrame> frames;
+  for (const Pose2& p : sample_poses()) {
+    frames.emplace_back();
+    g.kinect->capture(p, frames.back());
+  }
+  detect_each(state, frames);
 }
 BENCHMARK(BM_TagDetection)->Unit(benchmark::kMillisecond);
 
@@ -149,15 +155,7 @@ void BM_TagDetectionNoisy(benchmark::State& state) {
     effects.apply(frames.back(), {});
   }
   g.kinect->set_shaded(false);
-  sensors::TagDetector detector(g.config.detector);
-  std::vector<sensors::TagDetection> tags;
-  std::size_t i = 0, found = 0;
-  for (auto _ : state) {
-    detector.detect(frames[i++ % frames.size()], g.camera, g.world, tags);
-    found += tags.size();
-  }
-  state.counters["tags_per_frame"] =
-      benchmark::Counter(static_cast<double>(found) / static_cast<double>(i));
+  detect_each(state, frames);
 }
 BENCHMARK(BM_TagDetectionNoisy)->Unit(benchmark::kMillisecond);
 
