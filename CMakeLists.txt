@@ -14,6 +14,9 @@ endif()
 
 option(SAR_BUILD_TESTS "Build the GoogleTest suite and benchmarks" ON)
 option(SAR_SANITIZE "Build everything with AddressSanitizer + UBSan (the asan preset)" OFF)
+# Sweeps across ranks (mpirun -n N sar experiment run SPEC): Debian's Open MPI. OFF builds a sar
+# that runs every sweep on one machine and refuses to start under mpirun.
+option(SAR_WITH_MPI "Build with MPI (libopenmpi-dev) for distributed sweeps" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SarTargets)
@@ -34,6 +37,9 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+if(SAR_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 
 # Where the program finds shaders/ and assets/ unless SAR_SHADER_DIR / SAR_ASSET_DIR say otherwise.
 set(SAR_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -38,6 +38,11 @@ add_executable(sar "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp" ${SAR_CLI_SOURCES})
 target_link_libraries(sar PRIVATE sar::gui sar::report sar::app_common CLI11::CLI11
                                   nlohmann_json::nlohmann_json)
 sar_warnings(sar)
+if(SAR_WITH_MPI)
+  target_link_libraries(sar PRIVATE MPI::MPI_C)
+  # The C API only: Open MPI's mpi.h pulls in its deprecated C++ bindings otherwise.
+  target_compile_definitions(sar PRIVATE SAR_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
 # `sar bench` reports the build it measured.
 target_compile_definitions(sar PRIVATE SAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 set_target_properties(sar PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

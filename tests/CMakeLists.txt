@@ -159,7 +159,7 @@ add_test(NAME Cli.ExperimentPaperRunsEndToEnd
 sar_cli_test(ExperimentNeedsOut 2 "^error: .*--out is required" experiment paper --seeds 1)
 sar_cli_test(ExperimentRejectsZeroSeeds 2 "^error: --seeds: .*0" experiment paper --seeds 0 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentRejectsAnUnknownSensor 2 "^error: --sensors: fast not in" experiment paper --sensors fast --out ${SAR_CLI_OUT}/x)
-sar_cli_test(ExperimentRunRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" experiment run --arm rl-7 --sensors geometric --out ${SAR_CLI_OUT}/x.json)
+sar_cli_test(ExperimentWorkerRejectsAnUnknownArm 2 "^error: unknown arm 'rl-7'" experiment worker --arm rl-7 --sensors geometric --out ${SAR_CLI_OUT}/x.json)
 add_test(NAME Cli.ExperimentGeneraliseRunsEndToEnd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/generalise.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/generalise)
 sar_cli_test(ExperimentGeneraliseNeedsASet 2 "^error: --set is required" experiment generalise --out ${SAR_CLI_OUT}/x)
@@ -172,14 +172,14 @@ sar_cli_test(ExperimentNoiseRejectsAnUnknownRemedy 2 "^error: --remedy: 'luck' i
 sar_cli_test(ExperimentNoiseRejectsARateAboveOne 2 "^error: --misses: '1.5' is not a rate in \\(0, 1\\]" experiment noise --misses 1.5 --out ${SAR_CLI_OUT}/noise_bad)
 sar_cli_test(ExperimentNoiseRejectsAnUnknownLevel 2 "^error: --levels: 'dark' is not one of clean, low, medium, high" experiment noise --levels clean,dark --out ${SAR_CLI_OUT}/noise_bad)
 sar_cli_test(ExperimentNoiseNeedsTheRateTableOfItsLevels 2 "^error: .*nosuch.csv: no such file" experiment noise --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml --out ${SAR_CLI_OUT}/noise_bad)
-sar_cli_test(ExperimentRunEvalConfigNeedsEvalWorlds 2 "^error: --eval-config needs --eval-world" experiment run --arm random --sensors geometric --eval-config ${CMAKE_CURRENT_SOURCE_DIR}/../assets/config/paper.yaml --out ${SAR_CLI_OUT}/x.json)
+sar_cli_test(ExperimentWorkerEvalConfigNeedsEvalWorlds 2 "^error: --eval-config needs --eval-world" experiment worker --arm random --sensors geometric --eval-config ${CMAKE_CURRENT_SOURCE_DIR}/../assets/config/paper.yaml --out ${SAR_CLI_OUT}/x.json)
 add_test(NAME Cli.CalibrateDetectorMeasuresRatesTheGeometricBackendDrawsOn
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/calibrate)
 sar_cli_test(CalibrateRejectsAnUnknownLevel 2 "^error: --levels: 'dim' is not one of clean, low, medium, high" calibrate detector --levels dim --out ${SAR_CLI_OUT}/x)
 sar_cli_test(CalibrateRejectsADistanceOutOfRange 2 "^error: --distances: '9' is not a number in \\[0.3, 6\\]" calibrate detector --distances 1,9 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(GeometricSensorsAtACameraLevelNeedTheRateTable 2 "^error: .*nosuch.csv: no such file" eval --policy random --sensors geometric --max-steps 2 --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml)
 sar_cli_test(RenderRejectsAMalformedMotion 2 "^error: --motion: expected FORWARD,YAW_RATE \\(m/s, rad/s\\), got '1'" render --motion 1 --out ${SAR_CLI_OUT}/x.png)
-sar_cli_test(ExperimentRunAcrossWorldsNeedsATrainingWorld 2 "^error: --eval-world: arm 'rl-mix' trains: give --train-world" experiment run --arm rl-mix --eval-world ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/office.yaml --out ${SAR_CLI_OUT}/x.json)
+sar_cli_test(ExperimentWorkerAcrossWorldsNeedsATrainingWorld 2 "^error: --eval-world: arm 'rl-mix' trains: give --train-world" experiment worker --arm rl-mix --eval-world ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/office.yaml --out ${SAR_CLI_OUT}/x.json)
 # Training, evaluation and the experiment give the CSV rows, JSON and checkpoints recorded before
 # the episode protocol got one owner (engine/experiment), byte for byte.
 add_test(NAME Cli.ProtocolOutputsEqualTheRecordedReference

@@ -17,12 +17,15 @@ void add_train_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 /// sar demo
 void add_demo_command(CLI::App& app);
-/// sar experiment paper and generalise (and their internal worker, sar experiment run)
+/// sar experiment paper, generalise, noise and run (and the internal workers, sar experiment
+/// worker and run-one)
 void add_experiment_command(CLI::App& app);
 /// sar experiment generalise (app/cli/generalise_command.cpp), under `experiment`
 void add_generalise_command(CLI::App& experiment);
 /// sar experiment noise (a subcommand of experiment).
 void add_noise_command(CLI::App& experiment);
+/// sar experiment run SPEC (app/cli/spec_command.cpp) and its hidden run-one, under `experiment`.
+void add_spec_commands(CLI::App& experiment);
 /// sar bench
 void add_bench_command(CLI::App& app);
 /// sar gui (app/gui/gui_command.cpp)

@@ -2,7 +2,7 @@
 // over many seeds, in parallel worker processes (docs/architecture.md §10).
 //
 // The parent plans one run per (arm, seed), starts up to --jobs copies of itself as
-// `sar experiment run ...` (a hidden subcommand), shows one progress display from the lines the
+// `sar experiment worker ...` (a hidden subcommand), shows one progress display from the lines the
 // workers print, and then writes runs.csv, summary.csv, the figures and a costmap per arm.
 
 #include <algorithm>
@@ -65,31 +65,6 @@ struct RunOptions {
 // ---------------------------------------------------------------------------------------------
 // The worker: one run, its result as JSON, progress lines on stdout.
 
-nlohmann::json result_json(const experiment::RunResult& r, const std::string& sensors,
-                           long max_steps) {
-  nlohmann::json trail = nlohmann::json::array();
-  for (const Pose2& p : r.trail) trail.push_back({p.x, p.y, p.yaw});
-  nlohmann::json j = {{"arm", r.arm},
-                      {"world", r.world},
-                      {"seed", r.seed},
-                      {"sensors", sensors},
-                      {"train_steps", r.train_steps},
-                      {"steps", r.steps},
-                      {"max_steps", max_steps},
-                      {"steps_to_explore", r.steps_to_explore},
-                      {"steps_to_all_pairs", r.steps_to_all_pairs},
-                      {"coverage", r.coverage},
-                      {"valid_pairs", r.valid_pairs},
-                      {"bumped_steps", r.bumped_steps},
-                      {"physics_resets", r.physics_resets},
-                      {"learning_during_eval", r.learning_during_eval},
-                      {"coverage_curve", r.coverage_curve},
-                      {"pairs_curve", r.pairs_curve},
-                      {"trail", trail}};
-  add_victims_json(j, r.victims, r.classifier);
-  return j;
-}
-
 void print_progress(long done, long total) {
   std::printf("progress %ld %ld\n", done, total);
   std::fflush(stdout);
@@ -121,7 +96,7 @@ void run_across(const RunOptions& o, const experiment::Arm& arm) {
       experiment::run_arm_across(t, e, config, arm, o.sim.seed, max_steps, print_progress);
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
-    list.push_back(result_json(results[i], stacks.front()->sensors().name(), max_steps));
+    list.push_back(run_result_json(results[i], stacks.front()->sensors().name(), max_steps));
     if (!o.costmaps.empty())
       image::write_png(o.costmaps + "/" + std::to_string(i) + ".png",
                        report::costmap_image(results[i].costmap, results[i].trail, 2));
@@ -151,7 +126,7 @@ void run_one(const RunOptions& o) {
   const experiment::RunResult r = experiment::run_arm(scene.world, scene.config, stack.sensors(),
                                                       arm, o.sim.seed, max_steps, print_progress);
   if (!o.costmap.empty()) image::write_png(o.costmap, report::costmap_image(r.costmap, r.trail, 2));
-  write_file_atomic(o.out, result_json(r, stack.sensors().name(), max_steps).dump() + "\n");
+  write_file_atomic(o.out, run_result_json(r, stack.sensors().name(), max_steps).dump() + "\n");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -398,7 +373,7 @@ void run_paper(const PaperOptions& o) {
       j.worker.label = arm.name + " seed " + std::to_string(s);
       j.worker.log = o.out + "/logs/" + stem + ".log";
       j.worker.total = arm.train_steps + max_steps;
-      j.worker.args = {"experiment",  "run",
+      j.worker.args = {"experiment",  "worker",
                        "--arm",       arm.name,
                        "--seed",      std::to_string(s),
                        "--sensors",   o.sensors,
@@ -446,10 +421,11 @@ void add_experiment_command(CLI::App& app) {
 
   add_generalise_command(*cmd);
   add_noise_command(*cmd);
+  add_spec_commands(*cmd);
 
   auto r = std::make_shared<RunOptions>();
   CLI::App* run =
-      cmd->add_subcommand("run", "One run of an experiment (used by its worker processes)");
+      cmd->add_subcommand("worker", "One run of an experiment (used by its worker processes)");
   run->group("");  // internal: not listed in --help
   add_scene_options(*run, r->scene);
   add_sim_options(*run, r->sim);

@@ -282,7 +282,7 @@ void run_generalise(const GeneraliseOptions& o) {
         j.worker.log = o.out + "/logs/" + stem + ".log";
         j.worker.total = arm.train_steps + plan.max_steps * static_cast<long>(plan.eval.size());
         std::vector<std::string>& a = j.worker.args;
-        a = {"experiment",    "run",
+        a = {"experiment",    "worker",
              "--arm",         arm.name,
              "--seed",        std::to_string(s),
              "--sensors",     "geometric",

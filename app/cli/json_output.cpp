@@ -106,6 +106,31 @@ json to_json(const sim::ActionResult& r) {
           {"timed_out", r.timed_out}};
 }
 
+nlohmann::json run_result_json(const experiment::RunResult& r, const std::string& sensors,
+                               long max_steps) {
+  nlohmann::json trail = nlohmann::json::array();
+  for (const Pose2& p : r.trail) trail.push_back({p.x, p.y, p.yaw});
+  nlohmann::json j = {{"arm", r.arm},
+                      {"world", r.world},
+                      {"seed", r.seed},
+                      {"sensors", sensors},
+                      {"train_steps", r.train_steps},
+                      {"steps", r.steps},
+                      {"max_steps", max_steps},
+                      {"steps_to_explore", r.steps_to_explore},
+                      {"steps_to_all_pairs", r.steps_to_all_pairs},
+                      {"coverage", r.coverage},
+                      {"valid_pairs", r.valid_pairs},
+                      {"bumped_steps", r.bumped_steps},
+                      {"physics_resets", r.physics_resets},
+                      {"learning_during_eval", r.learning_during_eval},
+                      {"coverage_curve", r.coverage_curve},
+                      {"pairs_curve", r.pairs_curve},
+                      {"trail", trail}};
+  add_victims_json(j, r.victims, r.classifier);
+  return j;
+}
+
 nlohmann::json read_run_result(const std::string& path) {
   std::ifstream in(path);
   nlohmann::json j;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/pose2.h"
+#include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/victim_tally.h"
 #include "engine/sensors/sensor_frame.h"
 #include "engine/sim/bumps.h"
@@ -31,10 +32,16 @@ nlohmann::json pairs_json(const std::vector<int>& pairs, const world::World& wor
 /// recall} (null for an agent without a classifier; precision and recall null when undefined);
 /// pairs [{pair, valid, found, first_seen, sightings, judged, confirmed_at}] (null: never).
 void add_victims_json(nlohmann::json& out, const experiment::VictimTally& victims, bool classifier);
+/// One evaluation of an experiment (sar experiment's workers): arm, world, seed, sensors,
+/// train_steps, steps, max_steps, steps_to_explore, steps_to_all_pairs (-1: never), coverage,
+/// valid_pairs, bumped_steps, physics_resets, learning_during_eval, coverage_curve, pairs_curve,
+/// trail [[x, y, yaw]], and the victims (add_victims_json).
+nlohmann::json run_result_json(const experiment::RunResult& r, const std::string& sensors,
+                               long max_steps);
 /// {action, distance, turned, sim_time, bumped, timed_out}
 nlohmann::json to_json(const sim::ActionResult& r);
 
-/// A worker's result file (sar experiment run --out); throws sar::RuntimeFailure naming the path
+/// A worker's result file (sar experiment worker --out); throws sar::RuntimeFailure naming the path
 /// when it is not JSON.
 nlohmann::json read_run_result(const std::string& path);
 /// A "steps to a goal" field of a result as a CSV cell: the number, or empty for never (-1).

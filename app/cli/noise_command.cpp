@@ -314,7 +314,7 @@ void run_noise(const NoiseOptions& o) {
               k.name + " " + arm_name + " " + world_stem + " seed " + std::to_string(s);
           j.worker.log = o.out + "/logs/" + stem + ".log";
           j.worker.total = arm.train_steps + max_steps;
-          j.worker.args = {"experiment",    "run",
+          j.worker.args = {"experiment",    "worker",
                            "--arm",         arm_name,
                            "--seed",        std::to_string(s),
                            "--sensors",     "geometric",

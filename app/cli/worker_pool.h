@@ -1,5 +1,5 @@
 #pragma once
-/// Worker processes of an experiment: copies of `sar` itself (hidden `sar experiment run ...`
+/// Worker processes of an experiment: copies of `sar` itself (hidden `sar experiment worker ...`
 /// subcommands), at most `parallel` at a time, each printing "progress DONE TOTAL" lines on
 /// stdout, shown together as one progress display (docs/architecture.md §10).
 

@@ -51,6 +51,59 @@ std::vector<std::pair<std::string, std::string>> read_overrides(const YamlValue&
   return out;
 }
 
+/// A list of worlds: files, {glob: PATTERN}, {generate: SET, seeds: [FIRST, LAST]}.
+std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& source,
+                                  const SpecDefaults& defaults) {
+  std::vector<WorldRef> worlds;
+  for (const YamlValue& w : list.items()) {
+    if (!w.is_map()) {
+      const std::string file = resolve_path(w.as_string(), source);
+      if (!fs::is_regular_file(file)) w.fail("no world file " + file);
+      worlds.push_back({file, "", 0});
+      continue;
+    }
+    if (w.find("glob")) {
+      w.expect_keys({"glob"});
+      const std::string pattern = resolve_path(w.at("glob").as_string(), source);
+      const fs::path dir = fs::path(pattern).parent_path();
+      const std::regex re = glob_regex(fs::path(pattern).filename().string());
+      std::vector<std::string> files;
+      std::error_code ec;
+      for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), re))
+          files.push_back(entry.path().lexically_normal().string());
+      if (files.empty()) w.at("glob").fail("'" + pattern + "' matches no file");
+      std::sort(files.begin(), files.end());
+      for (const std::string& f : files) worlds.push_back({f, "", 0});
+      continue;
+    }
+    w.expect_keys({"generate", "seeds"});
+    std::string set = w.at("generate").as_string();
+    if (set.find('/') != std::string::npos || set.find('.') != std::string::npos)
+      set = resolve_path(set, source);
+    else
+      set = (fs::path(defaults.sets_dir) / (set + ".yaml")).lexically_normal().string();
+    if (!fs::is_regular_file(set)) w.at("generate").fail("no world set file " + set);
+    try {
+      world::load_world_set(set);
+    } catch (const InputError& e) {
+      w.at("generate").fail(e.what());
+    }
+    const std::vector<double> range = w.at("seeds").as_numbers(2, Range::closed(0, 2e9));
+    if (range[1] < range[0] || range[1] - range[0] > 100000)
+      w.at("seeds").fail("expected [FIRST, LAST] with FIRST <= LAST");
+    for (auto s = static_cast<std::uint64_t>(range[0]); s <= static_cast<std::uint64_t>(range[1]);
+         ++s)
+      worlds.push_back({"", set, s});
+  }
+  if (worlds.empty()) list.fail("lists no world");
+  for (std::size_t i = 0; i < worlds.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (worlds[i].key() == worlds[k].key())
+        list.fail("the world " + worlds[i].name() + " is listed twice");
+  return worlds;
+}
+
 }  // namespace
 
 std::string WorldRef::key() const {
@@ -73,8 +126,8 @@ std::string PlannedRun::id() const {
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
                                      const SpecDefaults& defaults) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys(
-      {"name", "config", "sensors", "seeds", "max_steps", "arms", "worlds", "conditions"});
+  root.expect_keys({"name", "config", "sensors", "seeds", "max_steps", "arms", "worlds",
+                    "conditions", "figures"});
   ExperimentSpec spec;
   spec.source = source;
   spec.name = root.at("name").as_string();
@@ -110,7 +163,7 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
   if (spec.seeds.empty()) seeds.fail("lists no seed");
 
   for (const YamlValue& a : root.at("arms").items()) {
-    a.expect_keys({"name", "policy", "train_steps", "overrides"});
+    a.expect_keys({"name", "policy", "train_steps", "overrides", "train_worlds"});
     SpecArm arm;
     arm.name = a.at("name").as_string();
     for (const SpecArm& other : spec.arms)
@@ -126,54 +179,15 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
     }
     Config c = base;
     if (const auto o = a.find("overrides")) arm.overrides = read_overrides(*o, c);
+    if (const auto t = a.find("train_worlds")) {
+      if (arm.train_steps == 0) t->fail("arm '" + arm.name + "' does not train (train_steps: 0)");
+      arm.train_worlds = read_worlds(*t, source, defaults);
+    }
     spec.arms.push_back(arm);
   }
   if (spec.arms.empty()) root.at("arms").fail("lists no arm");
 
-  for (const YamlValue& w : root.at("worlds").items()) {
-    if (!w.is_map()) {
-      const std::string file = resolve_path(w.as_string(), source);
-      if (!fs::is_regular_file(file)) w.fail("no world file " + file);
-      spec.worlds.push_back({file, "", 0});
-      continue;
-    }
-    if (w.find("glob")) {
-      w.expect_keys({"glob"});
-      const std::string pattern = resolve_path(w.at("glob").as_string(), source);
-      const fs::path dir = fs::path(pattern).parent_path();
-      const std::regex re = glob_regex(fs::path(pattern).filename().string());
-      std::vector<std::string> files;
-      std::error_code ec;
-      for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), re))
-          files.push_back(entry.path().lexically_normal().string());
-      if (files.empty()) w.at("glob").fail("'" + pattern + "' matches no file");
-      std::sort(files.begin(), files.end());
-      for (const std::string& f : files) spec.worlds.push_back({f, "", 0});
-      continue;
-    }
-    w.expect_keys({"generate", "seeds"});
-    std::string set = w.at("generate").as_string();
-    if (set.find('/') != std::string::npos || set.find('.') != std::string::npos)
-      set = resolve_path(set, source);
-    else
-      set =
-          (fs::path(base.source).parent_path().parent_path() / "worlds" / "sets" / (set + ".yaml"))
-              .lexically_normal()
-              .string();
-    if (!fs::is_regular_file(set)) w.at("generate").fail("no world set file " + set);
-    const std::vector<double> range = w.at("seeds").as_numbers(2, Range::closed(0, 2e9));
-    if (range[1] < range[0] || range[1] - range[0] > 100000)
-      w.at("seeds").fail("expected [FIRST, LAST] with FIRST <= LAST");
-    for (auto s = static_cast<std::uint64_t>(range[0]); s <= static_cast<std::uint64_t>(range[1]);
-         ++s)
-      spec.worlds.push_back({"", set, s});
-  }
-  if (spec.worlds.empty()) root.at("worlds").fail("lists no world");
-  for (std::size_t i = 0; i < spec.worlds.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (spec.worlds[i].key() == spec.worlds[k].key())
-        root.at("worlds").fail("the world " + spec.worlds[i].name() + " is listed twice");
+  spec.worlds = read_worlds(root.at("worlds"), source, defaults);
 
   if (const auto cs = root.find("conditions")) {
     for (const YamlValue& c : cs->items()) {
@@ -188,6 +202,17 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
     }
   }
   if (spec.conditions.empty()) spec.conditions.push_back({"base", {}});
+  if (const auto f = root.find("figures")) {
+    spec.figures.clear();
+    for (const YamlValue& v : f->items()) {
+      const std::string name = v.as_string();
+      if (name != "exploration" && name != "victims")
+        v.fail("'" + name + "' is not one of exploration, victims");
+      if (std::find(spec.figures.begin(), spec.figures.end(), name) != spec.figures.end())
+        v.fail("the figure " + name + " is listed twice");
+      spec.figures.push_back(name);
+    }
+  }
   return spec;
 }
 
@@ -195,41 +220,89 @@ ExperimentSpec load_experiment_spec(const std::string& path, const SpecDefaults&
   return parse_experiment_spec(read_text_file(path, "experiment spec"), path, defaults);
 }
 
+std::string PlannedRun::label() const {
+  return arm->name + " " + world->name() + " " + condition->name + " seed " + std::to_string(seed);
+}
+
+namespace {
+
+/// Applies overrides (key path, value text) to a config.
+void apply_overrides(Config& c, const std::vector<std::pair<std::string, std::string>>& o,
+                     const std::string& source) {
+  for (const auto& [path, text] : o)
+    apply_config_override(c, path, parse_yaml("v: " + text, source).at("v"));
+}
+
+/// The run of arm, world, condition and seed, given the arm's training config.
+PlannedRun make_run(const ExperimentSpec& spec, const SpecArm& arm, const Config& train,
+                    std::size_t w, std::size_t c, std::size_t s) {
+  const WorldRef& world = spec.worlds[w];
+  const SpecCondition& condition = spec.conditions[c];
+  PlannedRun r;
+  r.index = ((static_cast<std::size_t>(&arm - spec.arms.data()) * spec.worlds.size() + w) *
+                 spec.conditions.size() +
+             c) *
+                spec.seeds.size() +
+            s;
+  r.arm = &arm;
+  r.world = &world;
+  r.condition = &condition;
+  r.seed = spec.seeds[s];
+  r.train_config = train;
+  r.eval_config = train;
+  apply_overrides(r.eval_config, condition.overrides, spec.source);
+  check_config_relations(r.eval_config, spec.source + ": condition " + condition.name);
+  r.max_steps = spec.max_steps > 0 ? spec.max_steps : r.eval_config.episode.eval_max_steps;
+  std::string trained_in;
+  for (const WorldRef& t : arm.train_worlds) trained_in += " " + t.key();
+  r.key = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps) +
+          (trained_in.empty() ? "" : "\ntrain_worlds=" + trained_in.substr(1)) +
+          "\nworld=" + world.key() + "\nseed=" + std::to_string(r.seed) +
+          "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
+          "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(r.eval_config);
+  r.hash = fnv1a64(r.key);
+  return r;
+}
+
+/// The base config with an arm's overrides, checked.
+Config arm_training_config(const ExperimentSpec& spec, const Config& base, const SpecArm& arm) {
+  Config train = base;
+  apply_overrides(train, arm.overrides, spec.source);
+  check_config_relations(train, spec.source + ": arm " + arm.name);
+  return train;
+}
+
+}  // namespace
+
+std::size_t run_count(const ExperimentSpec& spec) {
+  return spec.arms.size() * spec.worlds.size() * spec.conditions.size() * spec.seeds.size();
+}
+
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec) {
   const Config base = load_config(spec.config_path);
-  const auto apply = [&](Config& c, const std::vector<std::pair<std::string, std::string>>& o) {
-    for (const auto& [path, text] : o)
-      apply_config_override(c, path, parse_yaml("v: " + text, spec.source).at("v"));
-  };
   std::vector<PlannedRun> runs;
   for (const SpecArm& arm : spec.arms) {
-    Config train = base;
-    apply(train, arm.overrides);
-    check_config_relations(train, spec.source + ": arm " + arm.name);
-    for (const WorldRef& world : spec.worlds)
-      for (const SpecCondition& condition : spec.conditions) {
-        Config eval = train;
-        apply(eval, condition.overrides);
-        check_config_relations(eval, spec.source + ": condition " + condition.name);
-        for (const std::uint64_t seed : spec.seeds) {
-          PlannedRun r;
-          r.arm = &arm;
-          r.world = &world;
-          r.condition = &condition;
-          r.seed = seed;
-          r.train_config = train;
-          r.eval_config = eval;
-          r.max_steps = spec.max_steps > 0 ? spec.max_steps : eval.episode.eval_max_steps;
-          r.key = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps) +
-                  "\nworld=" + world.key() + "\nseed=" + std::to_string(seed) +
-                  "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
-                  "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(eval);
-          r.hash = fnv1a64(r.key);
-          runs.push_back(std::move(r));
-        }
-      }
+    const Config train = arm_training_config(spec, base, arm);
+    for (std::size_t w = 0; w < spec.worlds.size(); ++w)
+      for (std::size_t c = 0; c < spec.conditions.size(); ++c)
+        for (std::size_t s = 0; s < spec.seeds.size(); ++s)
+          runs.push_back(make_run(spec, arm, train, w, c, s));
   }
   return runs;
+}
+
+PlannedRun plan_run(const ExperimentSpec& spec, std::size_t index) {
+  if (index >= run_count(spec))
+    throw InputError(spec.source + ": has " + std::to_string(run_count(spec)) + " runs, no run " +
+                     std::to_string(index));
+  const std::size_t s = index % spec.seeds.size();
+  index /= spec.seeds.size();
+  const std::size_t c = index % spec.conditions.size();
+  index /= spec.conditions.size();
+  const std::size_t w = index % spec.worlds.size();
+  const SpecArm& arm = spec.arms[index / spec.worlds.size()];
+  return make_run(spec, arm, arm_training_config(spec, load_config(spec.config_path), arm), w, c,
+                  s);
 }
 
 }  // namespace sar::experiment

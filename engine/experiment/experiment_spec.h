@@ -12,6 +12,8 @@
 /// max_steps: 1000              # evaluation step limit (default: the config's)
 /// arms:                        # policy rl | random | frontier | tabular
 ///   - {name: rl-1000, policy: rl, train_steps: 1000, overrides: {learning.gamma: 0.15}}
+///   - {name: rl-mix, policy: rl, train_steps: 3000,   # trains in these, not in the run's world
+///      train_worlds: [{generate: small, seeds: [1000, 1003]}]}
 ///   - {name: random, policy: random}
 /// worlds:                      # files (relative to this file), globs, generated worlds
 ///   - ../worlds/paper_room.yaml
@@ -20,11 +22,13 @@
 /// conditions:                  # evaluation-time overrides (default: one, "base")
 ///   - {name: clean}
 ///   - {name: high, overrides: {kinect.rgb.level: high}}
+/// figures: [exploration, victims]   # per condition, one series per arm (default: both)
 /// ```
 ///
-/// A run is (arm, world, condition, seed): the arm trains `train_steps` in the world under the
-/// base config with the arm's overrides, then is evaluated in it under the condition's overrides
-/// on top. Editing the spec changes the key of exactly the runs it affects.
+/// A run is (arm, world, condition, seed): the arm trains `train_steps` in the world (or in its
+/// `train_worlds`, episodes cycling through them) under the base config with the arm's overrides,
+/// then is evaluated in the world under the condition's overrides on top. Editing the spec
+/// changes the key of exactly the runs it affects.
 
 #include <cstdint>
 #include <string>
@@ -52,6 +56,8 @@ struct SpecArm {
   std::string policy;                                          ///< rl, random, frontier, tabular
   long train_steps = 0;                                        ///< rl and tabular only
   std::vector<std::pair<std::string, std::string>> overrides;  ///< key path, value text
+  /// The worlds it trains in; empty: the run's own world.
+  std::vector<WorldRef> train_worlds;
 };
 
 /// One evaluation condition.
@@ -71,10 +77,12 @@ struct ExperimentSpec {
   std::vector<SpecArm> arms;
   std::vector<WorldRef> worlds;
   std::vector<SpecCondition> conditions;
+  std::vector<std::string> figures = {"exploration", "victims"};
 };
 
 /// One run the spec stands for, resolved.
 struct PlannedRun {
+  std::size_t index = 0;  ///< its place in plan_runs() order
   const SpecArm* arm = nullptr;
   const WorldRef* world = nullptr;
   const SpecCondition* condition = nullptr;
@@ -86,6 +94,10 @@ struct PlannedRun {
   std::uint64_t hash = 0;
   /// The hash as 16 hex digits: the run's file stem.
   std::string id() const;
+  /// Steps it takes at most (training and evaluation): what "longest first" orders by.
+  long cost() const { return arm->train_steps + max_steps; }
+  /// "arm world condition seed", for messages.
+  std::string label() const;
 };
 
 /// Where a spec's defaults live: the config it uses when it names none, and the directory of the
@@ -104,5 +116,10 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
 ExperimentSpec load_experiment_spec(const std::string& path, const SpecDefaults& defaults);
 /// Every run, in the order arms x worlds x conditions x seeds. The spec must outlive the result.
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec);
+/// Only the run at `index` of plan_runs() order (a worker's, without planning the others);
+/// throws sar::InputError when the spec has fewer runs.
+PlannedRun plan_run(const ExperimentSpec& spec, std::size_t index);
+/// The number of runs of plan_runs().
+std::size_t run_count(const ExperimentSpec& spec);
 
 }  // namespace sar::experiment

@@ -49,7 +49,16 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
                                       std::span<const WorldSensors> eval, const Config& base,
                                       const Arm& arm, std::uint64_t seed, long max_steps,
                                       const RunProgress& progress) {
-  const Config config = arm_config(base, arm);  // the runners keep a reference to it
+  return run_arm_across(train, eval, base, base, arm, seed, max_steps, progress);
+}
+
+std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
+                                      std::span<const WorldSensors> eval, const Config& train_base,
+                                      const Config& eval_base, const Arm& arm, std::uint64_t seed,
+                                      long max_steps, const RunProgress& progress) {
+  // The runners keep references to these.
+  const Config training_config = arm_config(train_base, arm);
+  const Config config = arm_config(eval_base, arm);
   const long total = arm.train_steps + max_steps * static_cast<long>(eval.size());
   if (arm.train_steps > 0 && learner_of(arm.policy) != "rl")
     throw InputError("arm '" + arm.name + "': only the RL agent trains");
@@ -59,7 +68,7 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
     for (const WorldSensors& w : list)
       if (!w.world || !w.sensors) throw LogicError("run_arm_across: a world without sensors");
   Learners learners;
-  learners.add_for(arm.policy, config.learning, seed);
+  learners.add_for(arm.policy, training_config.learning, seed);
 
   int training_resets = 0;
   if (arm.train_steps > 0) {
@@ -68,13 +77,14 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
     std::vector<std::unique_ptr<EpisodeRunner>> runners;
     std::vector<EpisodeRunner*> order;
     for (const WorldSensors& w : train) {
-      trainees.push_back(make_policy("rl", learners, *w.world, config, true));
-      runners.push_back(
-          std::make_unique<EpisodeRunner>(*w.world, config, *w.sensors, *trainees.back(), seed));
+      trainees.push_back(make_policy("rl", learners, *w.world, training_config, true));
+      runners.push_back(std::make_unique<EpisodeRunner>(*w.world, training_config, *w.sensors,
+                                                        *trainees.back(), seed));
       order.push_back(runners.back().get());
     }
-    TrainingRun training(order, learning::TauSchedule(config.learning.tau_max,
-                                                      config.learning.tau_min, arm.train_steps));
+    TrainingRun training(order,
+                         learning::TauSchedule(training_config.learning.tau_max,
+                                               training_config.learning.tau_min, arm.train_steps));
     training.start();
     while (!training.finished()) {
       training.step();

@@ -101,5 +101,13 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
                                       std::span<const WorldSensors> eval, const Config& config,
                                       const Arm& arm, std::uint64_t seed, long max_steps,
                                       const RunProgress& progress = {});
+/// The same with the training under one config and the evaluation under another (an
+/// experiment spec's evaluation conditions: the agent learns as `train_config` says and is then
+/// judged with `eval_config`'s rules, step limit aside); each goes through arm_config().
+std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
+                                      std::span<const WorldSensors> eval,
+                                      const Config& train_config, const Config& eval_config,
+                                      const Arm& arm, std::uint64_t seed, long max_steps,
+                                      const RunProgress& progress = {});
 
 }  // namespace sar::experiment
