@@ -8,12 +8,13 @@ cd "$(dirname "$0")/.."
 # libEGL for headless rendering, Xvfb + xdotool (+ xauth for xvfb-run) for the windowed GUI tests,
 # DejaVu Sans for the text of the report figures (app/report), clang with its libFuzzer runtime
 # (libclang-rt-14-dev) for the fuzz targets of scripts/check_sanitizers.sh, clang-format for the
-# format check of the test suite (Build.SourcesAreFormatted).
+# format check of the test suite (Build.SourcesAreFormatted), Open MPI (libopenmpi-dev to build,
+# openmpi-bin for mpirun) for sweeps across ranks and their test.
 packages=(
   g++ cmake make pkg-config clang libclang-rt-14-dev clang-format
   libsimbody-dev libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev libpng-dev
   libgl-dev libegl-dev libopengl-dev libglfw3-dev libimgui-dev libstb-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri
   fonts-dejavu-core
   xvfb xauth xdotool

@@ -18,6 +18,13 @@ bool launched() {
   return false;
 }
 
+namespace {
+bool skipped = false;
+}  // namespace
+
+void skip_finalize() { skipped = true; }
+bool finalize_skipped() { return skipped; }
+
 #ifdef SAR_HAVE_MPI
 
 bool built() { return true; }
@@ -32,7 +39,7 @@ Session::Session() {
 }
 
 Session::~Session() {
-  if (launched()) MPI_Finalize();
+  if (launched() && !skipped) MPI_Finalize();
 }
 
 void send(int dest, int tag, const std::string& data) {

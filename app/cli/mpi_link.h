@@ -30,6 +30,12 @@ class Session {
   int size_ = 1;
 };
 
+/// After a rank died: MPI_Finalize waits for every rank, the dead one too (Open MPI 4.1 under
+/// `mpirun --enable-recovery`), so this process ends without it.
+void skip_finalize();
+/// skip_finalize() was called.
+bool finalize_skipped();
+
 /// Sends `data` to rank `dest` with `tag` (blocking until it can be reused).
 void send(int dest, int tag, const std::string& data);
 /// A message waiting from `from` (-1: any rank), received into source, tag and data; false

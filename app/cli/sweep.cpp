@@ -132,11 +132,13 @@ std::string read_tail(const std::string& path) {
   return text;
 }
 
+/// The last line of a child's stderr, without the "error: " every sar error starts with.
 std::string last_line(const std::string& text) {
   std::istringstream in(text);
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
+  if (last.rfind("error: ", 0) == 0) last.erase(0, 7);
   return last;
 }
 
@@ -334,10 +336,13 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
 }
 
 void stop_sweep_ranks(int ranks) noexcept {
+  // With a rank dead, nobody waits for everybody in MPI_Finalize (it would wait forever).
+  const bool dead = !dead_ranks().empty();
+  if (dead) mpi::skip_finalize();
   for (int k = 1; k < ranks; ++k) {
     if (std::find(dead_ranks().begin(), dead_ranks().end(), k) != dead_ranks().end()) continue;
     try {
-      mpi::send(k, kStop, "");
+      mpi::send(k, kStop, dead ? "skip-finalize" : "");
     } catch (const std::exception&) {
       // A rank that cannot hear any more has nothing to stop.
     }
@@ -353,6 +358,7 @@ void serve_sweep() {
     if (mpi::try_receive(0, source, tag, data)) {
       if (tag == kStop) {
         if (child) kill_child(*child);
+        if (data == "skip-finalize") mpi::skip_finalize();
         return;
       }
       if (tag == kAssign && !child) {

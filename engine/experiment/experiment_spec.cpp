@@ -51,6 +51,16 @@ std::vector<std::pair<std::string, std::string>> read_overrides(const YamlValue&
   return out;
 }
 
+std::uint64_t content_hash(const std::string& path) {
+  return fnv1a64(read_text_file(path, "world"));
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
 /// A list of worlds: files, {glob: PATTERN}, {generate: SET, seeds: [FIRST, LAST]}.
 std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& source,
                                   const SpecDefaults& defaults) {
@@ -59,7 +69,7 @@ std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& sour
     if (!w.is_map()) {
       const std::string file = resolve_path(w.as_string(), source);
       if (!fs::is_regular_file(file)) w.fail("no world file " + file);
-      worlds.push_back({file, "", 0});
+      worlds.push_back({file, "", 0, content_hash(file)});
       continue;
     }
     if (w.find("glob")) {
@@ -74,7 +84,7 @@ std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& sour
           files.push_back(entry.path().lexically_normal().string());
       if (files.empty()) w.at("glob").fail("'" + pattern + "' matches no file");
       std::sort(files.begin(), files.end());
-      for (const std::string& f : files) worlds.push_back({f, "", 0});
+      for (const std::string& f : files) worlds.push_back({f, "", 0, content_hash(f)});
       continue;
     }
     w.expect_keys({"generate", "seeds"});
@@ -92,24 +102,28 @@ std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& sour
     const std::vector<double> range = w.at("seeds").as_numbers(2, Range::closed(0, 2e9));
     if (range[1] < range[0] || range[1] - range[0] > 100000)
       w.at("seeds").fail("expected [FIRST, LAST] with FIRST <= LAST");
+    const std::uint64_t content = content_hash(set);
     for (auto s = static_cast<std::uint64_t>(range[0]); s <= static_cast<std::uint64_t>(range[1]);
          ++s)
-      worlds.push_back({"", set, s});
+      worlds.push_back({"", set, s, content});
   }
   if (worlds.empty()) list.fail("lists no world");
   for (std::size_t i = 0; i < worlds.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
-      if (worlds[i].key() == worlds[k].key())
-        list.fail("the world " + worlds[i].name() + " is listed twice");
+      if (worlds[i].name() == worlds[k].name())
+        list.fail(worlds[i].key() == worlds[k].key()
+                      ? "the world " + worlds[i].name() + " is listed twice"
+                      : "two worlds are called " + worlds[i].name() + " (" + worlds[k].file + ", " +
+                            worlds[i].file + "): the outputs name worlds by file stem");
   return worlds;
 }
 
 }  // namespace
 
 std::string WorldRef::key() const {
-  if (!generated()) return "file:" + file;
-  return "generate:" + set + ":" + std::to_string(seed) + ":v" +
-         std::to_string(world::kGeneratorVersion);
+  if (!generated()) return "file:" + name() + ":" + hex(content);
+  return "generate:" + fs::path(set).stem().string() + ":" + hex(content) + ":" +
+         std::to_string(seed) + ":v" + std::to_string(world::kGeneratorVersion);
 }
 
 std::string WorldRef::name() const {
@@ -117,11 +131,7 @@ std::string WorldRef::name() const {
   return fs::path(set).stem().string() + "_" + std::to_string(seed);
 }
 
-std::string PlannedRun::id() const {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
-  return buf;
-}
+std::string PlannedRun::id() const { return hex(hash); }
 
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
                                      const SpecDefaults& defaults) {
@@ -253,13 +263,18 @@ PlannedRun make_run(const ExperimentSpec& spec, const SpecArm& arm, const Config
   apply_overrides(r.eval_config, condition.overrides, spec.source);
   check_config_relations(r.eval_config, spec.source + ": condition " + condition.name);
   r.max_steps = spec.max_steps > 0 ? spec.max_steps : r.eval_config.episode.eval_max_steps;
-  std::string trained_in;
-  for (const WorldRef& t : arm.train_worlds) trained_in += " " + t.key();
-  r.key = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps) +
-          (trained_in.empty() ? "" : "\ntrain_worlds=" + trained_in.substr(1)) +
-          "\nworld=" + world.key() + "\nseed=" + std::to_string(r.seed) +
-          "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
-          "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(r.eval_config);
+  std::string key = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps);
+  if (!arm.train_worlds.empty()) {
+    key += "\ntrain_worlds=";
+    for (std::size_t i = 0; i < arm.train_worlds.size(); ++i) {
+      if (i > 0) key += ' ';
+      key += arm.train_worlds[i].key();
+    }
+  }
+  key += "\nworld=" + world.key() + "\nseed=" + std::to_string(r.seed) +
+         "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
+         "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(r.eval_config);
+  r.key = std::move(key);
   r.hash = fnv1a64(r.key);
   return r;
 }

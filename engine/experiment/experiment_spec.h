@@ -40,11 +40,15 @@ namespace sar::experiment {
 
 /// One world a spec names.
 struct WorldRef {
-  std::string file;        ///< the world file (a generated world's: empty until generated)
+  std::string file;        ///< the world file (a generated world's: empty)
   std::string set;         ///< a generated world's set file, else empty
   std::uint64_t seed = 0;  ///< a generated world's seed
+  /// FNV-1a of the world file's (or the set file's) bytes when the spec was read.
+  std::uint64_t content = 0;
   bool generated() const { return !set.empty(); }
-  /// "file:<path>" or "generate:<set>:<seed>:v<generator version>".
+  /// What decides the world, wherever its file lies: "file:<name>:<content hash>" or
+  /// "generate:<set name>:<set content hash>:<seed>:v<generator version>". Moving the
+  /// repository keeps it; editing the file changes it.
   std::string key() const;
   /// A short name for outputs: the file's stem, or "<set stem>_<seed>".
   std::string name() const;

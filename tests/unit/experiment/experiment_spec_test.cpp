@@ -141,6 +141,93 @@ TEST(ExperimentSpec, MalformedSpecsAreLocatedErrors) {
             "test.yaml:4: worlds: the world paper_room is listed twice");
 }
 
+TEST(ExperimentSpec, AnArmTrainsInWorldsOfItsOwnAndTheyAreInItsKey) {
+  const char* text = R"(name: t
+seeds: [1, 2]
+arms:
+  - {name: rl-mix, policy: rl, train_steps: 100, train_worlds: [{generate: small, seeds: [1000, 1001]}]}
+  - {name: frontier, policy: frontier}
+worlds: [../worlds/paper_room.yaml, ../worlds/two_rooms.yaml]
+)";
+  const ExperimentSpec spec = parse(text);
+  ASSERT_EQ(spec.arms[0].train_worlds.size(), 2U);
+  EXPECT_EQ(spec.arms[0].train_worlds[1].name(), "small_1001");
+  EXPECT_TRUE(spec.arms[1].train_worlds.empty());
+  const std::vector<PlannedRun> runs = plan_runs(spec);
+  EXPECT_NE(runs[0].key.find("train_worlds=generate:small:"), std::string::npos) << runs[0].key;
+  // Another training world changes the trained arm's 4 runs and no other.
+  std::string edited = text;
+  edited.replace(edited.find("[1000, 1001]"), 12, "[1000, 1002]");
+  const std::set<std::string> before = ids(text), after = ids(edited);
+  std::set<std::string> kept;
+  for (const std::string& id : after)
+    if (before.count(id)) kept.insert(id);
+  EXPECT_EQ(kept.size(), 4U);
+  EXPECT_EQ(error_of("name: x\nseeds: [1]\narms:\n  - {name: f, policy: frontier, train_worlds: "
+                     "[../worlds/paper_room.yaml]}\nworlds: [../worlds/paper_room.yaml]\n"),
+            "test.yaml:4: arms[0].train_worlds: arm 'f' does not train (train_steps: 0)");
+}
+
+TEST(ExperimentSpec, OneRunPlannedAloneIsThatRunOfTheWholePlan) {
+  const ExperimentSpec spec = parse(kSpec);
+  const std::vector<PlannedRun> runs = plan_runs(spec);
+  ASSERT_EQ(run_count(spec), runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PlannedRun one = plan_run(spec, i);
+    EXPECT_EQ(runs[i].index, i);
+    EXPECT_EQ(one.index, i);
+    EXPECT_EQ(one.key, runs[i].key);
+    EXPECT_EQ(one.label(), runs[i].label());
+  }
+  EXPECT_THROW(plan_run(spec, runs.size()), InputError);
+}
+
+TEST(ExperimentSpec, AWorldsKeyIsItsContentsNotWhereItsFileLies) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "sar_spec_key_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a");
+  fs::copy_file(kAssets + "/worlds/paper_room.yaml", dir / "a" / "paper_room.yaml");
+  const std::string text =
+      "name: k\nseeds: [1]\narms: [{name: r, policy: random}]\n"
+      "worlds: [a/paper_room.yaml]\n";
+  auto key_of = [&](const std::string& source) {
+    const ExperimentSpec spec =
+        parse_experiment_spec(text, source, {kConfig, kAssets + "/worlds/sets"});
+    return plan_runs(spec).front().key;
+  };
+  const std::string here = key_of((dir / "spec.yaml").string());
+  // The same spec and world elsewhere (a moved checkout, another mount point): the same key.
+  fs::create_directories(dir / "moved" / "a");
+  fs::copy_file(dir / "a" / "paper_room.yaml", dir / "moved" / "a" / "paper_room.yaml");
+  EXPECT_EQ(key_of((dir / "moved" / "spec.yaml").string()), here);
+  // An edited world: another key.
+  std::ofstream(dir / "moved" / "a" / "paper_room.yaml", std::ios::app) << "# edited\n";
+  EXPECT_NE(key_of((dir / "moved" / "spec.yaml").string()), here);
+  // Two different worlds of one name would be one column value in the outputs: refused.
+  const std::string clash =
+      "name: k\nseeds: [1]\narms: [{name: r, policy: random}]\n"
+      "worlds: [a/paper_room.yaml, moved/a/paper_room.yaml]\n";
+  try {
+    parse_experiment_spec(clash, (dir / "spec.yaml").string(), {kConfig, kAssets + "/worlds/sets"});
+    ADD_FAILURE() << "two worlds called paper_room were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two worlds are called paper_room"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ExperimentSpec, FiguresAreExplorationAndVictimsUnlessTheSpecSaysWhich) {
+  const std::string head =
+      "name: x\nseeds: [1]\narms: [{name: r, policy: random}]\nworlds: "
+      "[../worlds/paper_room.yaml]\n";
+  EXPECT_EQ(parse(head).figures, (std::vector<std::string>{"exploration", "victims"}));
+  EXPECT_EQ(parse(head + "figures: [victims]\n").figures, std::vector<std::string>{"victims"});
+  EXPECT_EQ(error_of(head + "figures: [heatmap]\n"),
+            "test.yaml:5: figures[0]: 'heatmap' is not one of exploration, victims");
+}
+
 TEST(ExperimentSpec, ARelationBetweenOverriddenFieldsIsCheckedWhenPlanned) {
   const ExperimentSpec spec = parse(R"(name: r
 seeds: [1]

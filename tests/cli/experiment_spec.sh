@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# experiment_spec.sh SAR DIR: `sar experiment run SPEC` end to end, on a small geometric spec.
+#  1. The shipped paper spec (geometric, 1 seed, a short evaluation) gives `sar experiment
+#     paper`'s numbers run for run.
+#  2. A sweep writes runs.csv, the summaries, timing.csv and a figure per condition; run again,
+#     it runs nothing and writes the same outputs.
+#  3. An added seed runs only its runs; an arm's edited override only that arm's.
+#  4. Killed with kill -9 part-way, then run again, it ends with the outputs of an unbroken sweep.
+#  5. A run that fails (a broken world) is recorded with its error and the others go on; the
+#     exit status is 1; fixed, the next run computes only the failed runs.
+set -eu
+sar=$1; dir=$2
+here=$(cd "$(dirname "$0")" && pwd)
+assets=$here/../../assets
+rm -rf "$dir"; mkdir -p "$dir"
+fail() { echo "FAIL: $*"; exit 1; }
+outputs="runs.csv summary.csv summary_by_world.csv exploration_clean.png victims_misses.png"
+same() {  # same A B: the outputs of two sweeps are equal (timing.csv aside)
+  for f in $outputs; do cmp -s "$1/$f" "$2/$f" || fail "$f differs between $1 and $2"; done
+}
+planned() {  # planned LOG: "K already in ..., N to run"
+  sed -n 's/.*; \([0-9]*\) already in .*, \([0-9]*\) to run .*/\1 \2/p' "$1"
+}
+
+# 1. The paper's spec against sar experiment paper.
+sed -e 's/^sensors: rendered/sensors: geometric/' -e 's/^seeds: .*/seeds: {first: 3, count: 1}/' \
+    -e 's/^max_steps: 1000/max_steps: 120/' -e "s|\.\./|$assets/|" \
+    "$assets/experiments/paper.yaml" > "$dir/paper.yaml"
+"$sar" experiment run "$dir/paper.yaml" --out "$dir/paper_spec" --jobs 2 > /dev/null 2> "$dir/paper_spec.log" ||
+  { cat "$dir/paper_spec.log"; fail "the paper spec"; }
+"$sar" experiment paper --sensors geometric --seeds 1 --first-seed 3 --max-steps 120 --jobs 2 \
+  --out "$dir/paper_cmd" > /dev/null 2>&1 || fail "sar experiment paper"
+cols=steps,steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,precision,recall,bumped_steps,physics_resets
+pick() {  # pick CSV: arm,seed and the measures, sorted
+  awk -F, -v want="$cols" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) at[$i] = i; next }
+    { line = $at["arm"] "," $at["seed"]; for (k = 1; k <= n; k++) line = line "," $at[w[k]]; print line }' "$1" | sort
+}
+diff <(pick "$dir/paper_spec/runs.csv") <(pick "$dir/paper_cmd/runs.csv") ||
+  fail "the paper spec's runs differ from sar experiment paper's"
+[ "$(pick "$dir/paper_spec/runs.csv" | wc -l)" = 6 ] || fail "the paper spec has no 6 runs"
+
+# 2. A sweep, and the same sweep again.
+cat > "$dir/spec.yaml" <<EOF
+name: small
+config: $assets/config/paper.yaml
+sensors: geometric
+seeds: {first: 311, count: 2}
+max_steps: 100
+arms:
+  - {name: rl-60, policy: rl, train_steps: 60}
+  - {name: random, policy: random}
+  - {name: frontier, policy: frontier}
+worlds:
+  - $assets/worlds/paper_room.yaml
+  - {generate: small, seeds: [2003, 2003]}
+conditions:
+  - {name: clean}
+  - {name: misses, overrides: {detection.miss_rate: 0.5}}
+EOF
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/a" --jobs 2 > "$dir/a.stdout" 2> "$dir/a.log" ||
+  { cat "$dir/a.log"; fail "the sweep"; }
+for f in $outputs timing.csv exploration_misses.png victims_clean.png spec.yaml; do
+  [ -s "$dir/a/$f" ] || fail "missing $dir/a/$f"
+done
+[ "$(tail -n +2 "$dir/a/runs.csv" | wc -l)" = 24 ] || fail "runs.csv has no 24 rows"
+[ "$(ls "$dir/a/runs" | wc -l)" = 24 ] || fail "not one result per run in runs/"
+[ "$(ls "$dir/a/logs" | wc -l)" = 24 ] || fail "not one log per run in logs/"
+awk -F, 'NR > 1 && ($9 != "ok" || $10 > 100 || $15 > $16) { print; bad = 1 } END { exit bad }' \
+  "$dir/a/runs.csv" || fail "a run is not ok or out of bounds"
+grep -q '^rl-60,misses,4,0,' "$dir/a/summary.csv" || { cat "$dir/a/summary.csv"; fail "summary.csv"; }
+grep -q '^frontier,clean,small_2003,2,0,' "$dir/a/summary_by_world.csv" ||
+  { cat "$dir/a/summary_by_world.csv"; fail "summary_by_world.csv"; }
+[ "$(planned "$dir/a.log")" = "0 24" ] || { cat "$dir/a.log"; fail "the first sweep's plan"; }
+cp -r "$dir/a" "$dir/a_first"
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/a" > /dev/null 2> "$dir/again.log" || fail "again"
+[ "$(planned "$dir/again.log")" = "24 0" ] || { cat "$dir/again.log"; fail "a finished sweep ran again"; }
+same "$dir/a_first" "$dir/a"
+
+# 3. Edits: one more seed runs 12 runs; an override of frontier's reruns frontier's 8.
+sed 's/count: 2/count: 3/' "$dir/spec.yaml" > "$dir/more.yaml"
+"$sar" experiment run "$dir/more.yaml" --out "$dir/a" > /dev/null 2> "$dir/more.log" || fail "more"
+[ "$(planned "$dir/more.log")" = "24 12" ] || { cat "$dir/more.log"; fail "an added seed"; }
+sed 's/{name: frontier, policy: frontier}/{name: frontier, policy: frontier, overrides: {frontier.lookahead: 1.5}}/' \
+  "$dir/more.yaml" > "$dir/edited.yaml"
+"$sar" experiment run "$dir/edited.yaml" --out "$dir/a" > /dev/null 2> "$dir/edited.log" || fail "edited"
+[ "$(planned "$dir/edited.log")" = "24 12" ] || { cat "$dir/edited.log"; fail "an edited arm"; }
+
+# 4. kill -9 part-way through, then the same command again.
+setsid "$sar" experiment run "$dir/spec.yaml" --out "$dir/b" --jobs 2 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ "$(ls "$dir/b/runs" 2> /dev/null | wc -l)" -ge 6 ] && break
+  sleep 0.05
+done
+kill -9 -- -"$pid" 2> /dev/null || fail "the sweep ended before it could be killed"
+wait "$pid" 2> /dev/null || true
+done_before=$(ls "$dir/b/runs" | wc -l)
+[ "$done_before" -lt 24 ] || fail "the sweep was killed too late to tell"
+[ ! -e "$dir/b/runs.csv" ] || fail "a killed sweep wrote runs.csv"
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/b" --jobs 2 > /dev/null 2> "$dir/b.log" ||
+  { cat "$dir/b.log"; fail "the resumed sweep"; }
+resumed=$(planned "$dir/b.log")
+[ "${resumed% *}" -ge 1 ] || fail "the resumed sweep kept nothing ($resumed)"
+[ "$(( ${resumed% *} + ${resumed#* } ))" = 24 ] || fail "the resumed sweep's plan: $resumed"
+same "$dir/a_first" "$dir/b"
+
+# 5. A run that fails.
+cp "$assets/worlds/two_rooms.yaml" "$dir/broken.yaml"
+echo "walls: not a list" >> "$dir/broken.yaml"
+sed "s|  - {generate: small, seeds: \[2003, 2003\]}|  - $dir/broken.yaml|" "$dir/spec.yaml" > "$dir/broken_spec.yaml"
+set +e
+"$sar" experiment run "$dir/broken_spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c.log"
+status=$?
+set -e
+[ "$status" = 1 ] || { cat "$dir/c.log"; fail "a sweep with failed runs exited with $status"; }
+grep -q "^error: 12 of 24 runs failed" "$dir/c.log" || { cat "$dir/c.log"; fail "the failure message"; }
+[ "$(grep -c ',broken,.*,failed,' "$dir/c/runs.csv")" = 12 ] || fail "the broken world's runs are not failed"
+[ "$(grep -c ',paper_room,.*,ok,' "$dir/c/runs.csv")" = 12 ] || fail "the other runs did not go on"
+grep ',failed,' "$dir/c/runs.csv" | head -1 | grep -q 'broken.yaml' || fail "no error in runs.csv"
+cp "$assets/worlds/two_rooms.yaml" "$dir/broken.yaml"  # fixed: another world, other keys
+"$sar" experiment run "$dir/broken_spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c2.log" ||
+  { cat "$dir/c2.log"; fail "the fixed sweep"; }
+[ "$(planned "$dir/c2.log")" = "12 12" ] || { cat "$dir/c2.log"; fail "the fixed sweep's plan"; }
+echo ok
