@@ -208,7 +208,7 @@ sar_cli_test(ExperimentChecksItsDirectoryFirst 2 "^error: --out: cannot create d
 sar_cli_test(RenderChecksItsPngPathFirst 2 "^error: --out: cannot write /proc/x.png" render --out /proc/x.png)
 sar_cli_test(GuiChecksItsScreenshotPathFirst 2 "^error: --screenshot: cannot write /proc/x.png"
              gui --headless --steps 100000000 --sensors geometric --screenshot /proc/x.png)
-sar_cli_test(UnknownExperimentNamesTheKnownOnes 2 "^error: unknown experiment 'bogus' \\(expected one of: paper, generalise, noise\\)"
+sar_cli_test(UnknownExperimentNamesTheKnownOnes 2 "^error: unknown experiment 'bogus' \\(expected one of: paper, generalise, noise, run\\)"
              experiment bogus)
 set_tests_properties(Cli.TrainChecksItsCheckpointPathFirst Cli.TrainChecksItsLogPathFirst
                      Cli.TrainRefusesADirectoryAsItsCheckpoint Cli.EvalChecksItsCsvPathFirst

@@ -354,19 +354,25 @@ void run_spec(const RunSpecOptions& o, int ranks) {
   for (const char* sub : {"", "/runs", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
   write_file_atomic(o.out + "/spec.yaml", read_text_file(o.spec, "experiment spec"));
 
-  std::vector<std::optional<Stored>> stored(plan.size());
+  // By id: runs of one key (two arms or conditions that differ in name only) are one run.
+  std::map<std::string, std::optional<Stored>> stored;
   std::vector<SweepTask> tasks;
   std::map<std::string, std::size_t> by_id;
-  std::size_t reused = 0;
+  std::size_t reused = 0, shared = 0;
   const std::string spec_path = fs::absolute(o.spec).string();
   for (const PlannedRun& r : plan) {
+    if (by_id.count(r.id())) {
+      ++shared;
+      continue;
+    }
     by_id[r.id()] = r.index;
-    stored[r.index] = read_stored(o.out + "/runs/" + r.id() + ".json", r);
-    if (stored[r.index] && stored[r.index]->ok) {
+    std::optional<Stored>& s = stored[r.id()];
+    s = read_stored(o.out + "/runs/" + r.id() + ".json", r);
+    if (s && s->ok) {
       ++reused;
       continue;
     }
-    stored[r.index].reset();  // a failed run is tried again
+    s.reset();  // a failed run is tried again
     tasks.push_back(
         {r.id(),
          r.label(),
@@ -377,12 +383,15 @@ void run_spec(const RunSpecOptions& o, int ranks) {
                     : mpi::launched()
                         ? 1
                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const std::string same =
+      shared > 0 ? std::to_string(shared) + " the same as another (one key); " : "";
   std::fprintf(stderr,
                "sar experiment run %s: %zu runs (%zu arms x %zu worlds x %zu conditions x %zu "
-               "seeds); %zu already in %s/runs, %zu to run on %d rank%s (%d at once on rank 0)\n",
+               "seeds); %s%zu already in %s/runs, %zu to run on %d rank%s (%d at once on rank "
+               "0)\n",
                spec.name.c_str(), plan.size(), spec.arms.size(), spec.worlds.size(),
-               spec.conditions.size(), spec.seeds.size(), reused, o.out.c_str(), tasks.size(),
-               ranks, ranks == 1 ? "" : "s", slots);
+               spec.conditions.size(), spec.seeds.size(), same.c_str(), reused, o.out.c_str(),
+               tasks.size(), ranks, ranks == 1 ? "" : "s", slots);
 
   SweepOptions options;
   options.local_slots = slots;
@@ -416,15 +425,16 @@ void run_spec(const RunSpecOptions& o, int ranks) {
     write_file_atomic(o.out + "/logs/" + t.id + ".log", outcome.log);
     write_file_atomic(o.out + "/runs/" + t.id + ".json",
                       file.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-    stored[r.index] = std::move(s);
+    stored[r.id()] = std::move(s);
   });
 
   std::vector<Row> rows;
   std::size_t failed = 0;
   for (const PlannedRun& r : plan) {
-    if (!stored[r.index]) continue;
-    rows.push_back({&r, &*stored[r.index]});
-    if (!stored[r.index]->ok) ++failed;
+    const std::optional<Stored>& s = stored[r.id()];
+    if (!s) continue;
+    rows.push_back({&r, &*s});
+    if (!s->ok) ++failed;
   }
   write_runs_csv(o.out + "/runs.csv", rows, spec);
   write_summaries(o.out, rows, spec);

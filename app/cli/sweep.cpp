@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -243,7 +244,12 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
                            [&](const SweepTask& q) { return q.cost < t.cost; });
     queue.insert(at, t);
   };
+  // A task can end twice: run again elsewhere after its rank was taken for dead, and then
+  // finished by that rank after all. The first outcome counts.
+  std::set<std::string> completed;
   auto complete = [&](const SweepTask& t, SweepOutcome o) {
+    if (!completed.insert(t.id).second) return;
+    std::erase_if(queue, [&](const SweepTask& q) { return q.id == t.id; });
     ++finished;
     finished_cost += t.cost;
     if (!o.ok) progress.warn("run " + t.label + " failed: " + o.error);
@@ -292,7 +298,15 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
       while (mpi::try_receive(-1, source, tag, data)) {
         if (source < 1 || source > static_cast<int>(remote.size())) continue;
         Remote& r = remote[static_cast<std::size_t>(source - 1)];
-        if (!r.alive || !r.busy) continue;  // taken for dead, or a stray message
+        if (!r.alive) {
+          // Taken for dead, but only slow (a loaded node): it is back, busy with its old task
+          // until that task's result comes, and it will be told to stop at the end.
+          std::erase(dead_ranks(), source);
+          r.alive = true;
+          r.busy = true;
+          progress.warn("rank " + std::to_string(source) + " is heard from again");
+        }
+        if (!r.busy) continue;  // a stray message
         r.heard = Clock::now();
         if (tag == kProgress) {
           const std::size_t space = data.find(' ');
