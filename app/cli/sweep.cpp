@@ -275,7 +275,9 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
 
     std::vector<pollfd> fds;
     for (const auto& c : local) fds.push_back({c->out, POLLIN, 0});
-    const int wait_ms = ranks > 1 ? 20 : 500;
+    // MPI has no descriptor to poll: with other ranks, look for their messages every 2 ms (an
+    // MPI_Iprobe costs microseconds; rank 0 stays under 1 % of a core).
+    const int wait_ms = ranks > 1 ? 2 : 500;
     if (fds.empty())
       std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));
     else if (poll(fds.data(), fds.size(), wait_ms) < 0 && errno != EINTR)
@@ -383,7 +385,7 @@ void serve_sweep() {
       continue;
     }
     if (!child) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
     pollfd fd{child->out, POLLIN, 0};

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # experiment_spec.sh SAR DIR: `sar experiment run SPEC` end to end, on a small geometric spec.
 #  1. The shipped paper spec (geometric, 1 seed, a short evaluation) gives `sar experiment
-#     paper`'s numbers run for run.
+#     paper`'s numbers run for run; arms with train_worlds give `sar experiment generalise`'s.
 #  2. A sweep writes runs.csv, the summaries, timing.csv and a figure per condition; run again,
 #     it runs nothing and writes the same outputs.
 #  3. An added seed runs only its runs; an arm's edited override only that arm's.
 #  4. Killed with kill -9 part-way, then run again, it ends with the outputs of an unbroken sweep.
 #  5. A run that fails (a broken world) is recorded with its error and the others go on; the
 #     exit status is 1; fixed, the next run computes only the failed runs.
+#  6. A run whose process is killed (as a crash ends it) is one failed run; retried, it completes
+#     the outputs of an unbroken sweep.
 set -eu
 sar=$1; dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -38,6 +40,39 @@ pick() {  # pick CSV: arm,seed and the measures, sorted
 diff <(pick "$dir/paper_spec/runs.csv") <(pick "$dir/paper_cmd/runs.csv") ||
   fail "the paper spec's runs differ from sar experiment paper's"
 [ "$(pick "$dir/paper_spec/runs.csv" | wc -l)" = 6 ] || fail "the paper spec has no 6 runs"
+
+# 1b. Arms that train elsewhere than they are judged, against sar experiment generalise.
+sed -e 's/^train_seeds: .*/train_seeds: [1000, 1001]/' -e 's/^test_seeds: .*/test_seeds: [2000]/' \
+    -e 's/^name: small/name: tiny/' "$assets/worlds/sets/small.yaml" > "$dir/tiny.yaml"
+cat > "$dir/generalise.yaml" <<EOF
+name: gen
+config: $assets/config/paper.yaml
+sensors: geometric
+seeds: [7]
+max_steps: 150
+arms:
+  - {name: rl-paper, policy: rl, train_steps: 120, train_worlds: [$assets/worlds/paper_room.yaml]}
+  - {name: rl-mix, policy: rl, train_steps: 120,
+     train_worlds: [{generate: tiny.yaml, seeds: [1000, 1001]}]}
+  - {name: random, policy: random}
+  - {name: frontier, policy: frontier}
+worlds:
+  - {generate: tiny.yaml, seeds: [2000, 2000]}
+  - $assets/worlds/paper_room.yaml
+  - $assets/worlds/two_rooms.yaml
+EOF
+"$sar" experiment run "$dir/generalise.yaml" --out "$dir/gen_spec" --jobs 2 > /dev/null 2> "$dir/gen_spec.log" ||
+  { cat "$dir/gen_spec.log"; fail "the generalise spec"; }
+"$sar" experiment generalise --set "$dir/tiny.yaml" --seeds 1 --first-seed 7 --train-steps 120 \
+  --max-steps 150 --jobs 2 --out "$dir/gen_cmd" > /dev/null 2>&1 || fail "sar experiment generalise"
+cols=steps,steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,bumped_steps,physics_resets
+pick_world() {  # pick_world CSV: arm,world and the measures, sorted
+  awk -F, -v want="$cols" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) at[$i] = i; next }
+    { line = $at["arm"] "," $at["world"]; for (k = 1; k <= n; k++) line = line "," $at[w[k]]; print line }' "$1" | sort
+}
+diff <(pick_world "$dir/gen_spec/runs.csv") <(pick_world "$dir/gen_cmd/runs.csv") ||
+  fail "the generalise spec's runs differ from sar experiment generalise's"
+[ "$(pick_world "$dir/gen_spec/runs.csv" | wc -l)" = 12 ] || fail "the generalise spec has no 12 runs"
 
 # 2. A sweep, and the same sweep again.
 cat > "$dir/spec.yaml" <<EOF
@@ -121,4 +156,27 @@ cp "$assets/worlds/two_rooms.yaml" "$dir/broken.yaml"  # fixed: another world, o
 "$sar" experiment run "$dir/broken_spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c2.log" ||
   { cat "$dir/c2.log"; fail "the fixed sweep"; }
 [ "$(planned "$dir/c2.log")" = "12 12" ] || { cat "$dir/c2.log"; fail "the fixed sweep's plan"; }
+
+# 6. A run's process killed (as a crash would end it): one failed run, the rest go on.
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/d" --jobs 2 > /dev/null 2> "$dir/d.log" &
+sweep=$!
+victim=""
+for _ in $(seq 1 400); do
+  victim=$(pgrep -f "experiment run-one $dir/spec.yaml" | head -1)
+  [ -n "$victim" ] && break
+  sleep 0.02
+done
+[ -n "$victim" ] || fail "no run's process to kill"
+kill -9 "$victim"
+set +e
+wait "$sweep"
+status=$?
+set -e
+[ "$status" = 1 ] || { cat "$dir/d.log"; fail "a sweep with a killed run exited with $status"; }
+[ "$(grep -c ',failed,.*killed by signal 9' "$dir/d/runs.csv")" = 1 ] ||
+  { grep failed "$dir/d/runs.csv"; fail "the killed run is not the one failed run"; }
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/d" --jobs 2 > /dev/null 2> "$dir/d2.log" ||
+  { cat "$dir/d2.log"; fail "the retried sweep"; }
+[ "$(planned "$dir/d2.log")" = "23 1" ] || { cat "$dir/d2.log"; fail "the retry's plan"; }
+same "$dir/a_first" "$dir/d"
 echo ok
