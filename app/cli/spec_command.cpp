@@ -114,7 +114,8 @@ void run_one(const RunOneOptions& o) {
   nlohmann::json j =
       run_result_json(results.front(), stacks.front()->sensors().name(), run.max_steps);
   j["run_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("result %s\n", j.dump().c_str());
+  std::printf("result %s\n",
+              j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   std::fflush(stdout);
 }
 

@@ -276,7 +276,7 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
     std::vector<pollfd> fds;
     for (const auto& c : local) fds.push_back({c->out, POLLIN, 0});
     // MPI has no descriptor to poll: with other ranks, look for their messages every 2 ms (an
-    // MPI_Iprobe costs microseconds; rank 0 stays under 1 % of a core).
+    // MPI_Iprobe costs microseconds; at 20 ms a run waited 46 ms for its hand-out, at 2 ms 6).
     const int wait_ms = ranks > 1 ? 2 : 500;
     if (fds.empty())
       std::this_thread::sleep_for(std::chrono::milliseconds(wait_ms));

@@ -14,7 +14,7 @@ set -eu
 sar=$1; dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
 assets=$here/../../assets
-rm -rf "$dir"; mkdir -p "$dir"
+rm -rf "$dir"; mkdir -p "$dir"; dir=$(cd "$dir" && pwd)
 fail() { echo "FAIL: $*"; exit 1; }
 outputs="runs.csv summary.csv summary_by_world.csv exploration_clean.png victims_misses.png"
 same() {  # same A B: the outputs of two sweeps are equal (timing.csv aside)
