@@ -64,7 +64,12 @@ std::pair<double, double> floor_seconds(RenderSession& session, const Scene& sce
       source.finish_depth_rows(frame, band.first_row(), band.rows());
       if (i + 1 < poses.size()) source.begin(poses[i + 1]);
     }
-    detector.detect(frame, session.camera(), scene.world, tags);
+    // As the rendered sensors detect: in the regions where a tag can be, unless the config says
+    // the whole frame.
+    if (scene.config.detector.regions)
+      detector.detect(frame, session.camera(), scene.world, poses[i], tags);
+    else
+      detector.detect(frame, session.camera(), scene.world, tags);
   }
   return {seconds_since(start), process_cpu_seconds() - cpu_start};
 }

@@ -39,6 +39,7 @@ detector:                     # AprilTag detector (docs/architecture.md §5)
   sigma: 0.0                  # quad_sigma, Gaussian blur in px (0 = none)
   threads: 1                  # detector worker threads
   refine_edges: true          # refine quad edges on the full-resolution image
+  regions: true               # search only around the tags that can be in view (false: the whole frame)
 
 detection:                    # faults of tag detection in both backends (docs/architecture.md §5)
   miss_rate: 0.0              # each detected tag is dropped with this probability

@@ -75,6 +75,9 @@ struct DetectorConfig {
   double sigma = 0.0;     ///< quad_sigma (blur)
   int threads = 1;
   bool refine_edges = true;
+  /// Search only the regions of the frame where a world tag can be (tag_regions.h) instead of
+  /// the whole frame; false: the whole frame, always.
+  bool regions = true;
 };
 
 /// Q-learning with a neural network (paper §II–III) and the tabular learner.

@@ -72,6 +72,7 @@ constexpr ConfigField<D> kDetector[] = {
      Unhashed{"the detector finds the same tags with any number of threads, so a checkpoint "
               "resumes under another thread count unchanged"}},
     {"refine_edges", &D::refine_edges},
+    {"regions", &D::regions, Range::any(), AddedLater{"issue 18"}},
 };
 
 using DF = DetectionConfig;

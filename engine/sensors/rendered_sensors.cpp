@@ -16,6 +16,7 @@ RenderedSensors::RenderedSensors(RgbdSource& source, const world::World& world,
       camera_(camera),
       scan_(camera, config.scan),
       detector_(config.detector),
+      regions_(config.detector.regions),
       faults_(config.detection, world, camera, noise_seed) {
   if (config.kinect.noise) noise_.emplace(noise_seed);
   const RgbEffects effects = resolve_rgb_effects(config.kinect_rgb);
@@ -84,7 +85,10 @@ void RenderedSensors::collect(SensorFrame& frame) {
     scan_.from_depth(s.rgbd, frame.scan);
   }
   const StageScope stage(Stage::Detect);
-  detector_.detect(s.rgbd, camera_, world_, frame.tags);
+  if (regions_)
+    detector_.detect(s.rgbd, camera_, world_, s.pose, frame.tags);
+  else
+    detector_.detect(s.rgbd, camera_, world_, frame.tags);
   std::sort(frame.tags.begin(), frame.tags.end(),
             [](const TagDetection& a, const TagDetection& b) { return a.id < b.id; });
   faults_.finish(frame);

@@ -63,6 +63,7 @@ class RenderedSensors : public Sensors {
   CameraModel camera_;
   ScanGeometry scan_;
   TagDetector detector_;
+  bool regions_ = true;  ///< detector.regions
   std::optional<KinectNoise> noise_;
   std::optional<CameraEffects> effects_;  ///< when kinect.rgb post-processes frames
   DetectionFaults faults_;

@@ -75,6 +75,7 @@ struct TagDetector::Impl {
   apriltag_detector_t* detector = nullptr;
   TagDetectorLimits limits;
   std::vector<std::uint8_t> grey;  ///< reused between frames; resized only when the size changes
+  TagRegions regions;              ///< reused between frames
 
   Impl(const DetectorConfig& config, const TagDetectorLimits& l) : limits(l) {
     if (config.family != "tag36h11")
@@ -110,6 +111,41 @@ struct TagDetector::Impl {
                       const_cast<std::uint8_t*>(frame.rgb.data()));
     cv::Mat dst(frame.height, frame.width, CV_8UC1, grey.data());
     cv::cvtColor(rgb, dst, cv::COLOR_RGB2GRAY);
+  }
+
+  /// Moves a detection found in a sub-image whose top-left pixel is (x0, y0) of the frame into
+  /// the frame's coordinates: its centre, corners and homography (the pose is estimated from
+  /// both), as if the full frame had been searched.
+  static void shift(apriltag_detection_t* det, int x0, int y0) {
+    const double dx = x0, dy = y0;
+    det->c[0] += dx;
+    det->c[1] += dy;
+    for (auto& p : det->p) {
+      p[0] += dx;
+      p[1] += dy;
+    }
+    for (int col = 0; col < 3; ++col) {
+      const double w = MATD_EL(det->H, 2, col);
+      MATD_EL(det->H, 0, col) += dx * w;
+      MATD_EL(det->H, 1, col) += dy * w;
+    }
+  }
+
+  /// Searches one sub-image [x0, x0 + w) x [y0, y0 + h) of the grey frame, appending what it
+  /// finds in frame coordinates.
+  void search(std::uint8_t* pixels, int stride, int x0, int y0, int w, int h,
+              const CameraModel& camera, const world::World& world,
+              std::vector<TagDetection>& out) {
+    image_u8_t image{w, h, stride, pixels + static_cast<std::ptrdiff_t>(y0) * stride + x0};
+    zarray_t* detections = apriltag_detector_detect(detector, &image);
+    for (int i = 0; i < zarray_size(detections); ++i) {
+      apriltag_detection_t* det = nullptr;
+      zarray_get(detections, i, &det);
+      if (x0 != 0 || y0 != 0) shift(det, x0, y0);
+      TagDetection d;
+      if (convert(det, camera, world, d)) out.push_back(d);
+    }
+    apriltag_detections_destroy(detections);
   }
 
   /// Fills one detection from apriltag's, estimating the pose; false when it is to be dropped.
@@ -171,21 +207,42 @@ std::vector<TagDetection> TagDetector::detect(const RgbdFrame& frame, const Came
 
 void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
                          const world::World& world, std::vector<TagDetection>& out) {
+  detect_in(nullptr, frame, camera, world, out);
+}
+
+void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
+                         const world::World& world, const Pose2& base,
+                         std::vector<TagDetection>& out) {
+  detect_in(&base, frame, camera, world, out);
+}
+
+void TagDetector::detect_in(const Pose2* base, const RgbdFrame& frame, const CameraModel& camera,
+                            const world::World& world, std::vector<TagDetection>& out) {
   out.clear();
   if (frame.width <= 0 || frame.height <= 0) return;
+  TagRegions& regions = impl_->regions;
+  if (base) {
+    TagRegionParams params;
+    params.max_distance = impl_->limits.max_distance;
+    // The thresholding tiles are 4 decimated pixels: regions on that grid see what the full
+    // frame's tiles see.
+    params.align = 4 * std::max(1, static_cast<int>(std::lround(impl_->detector->quad_decimate)));
+    tag_regions(camera, *base, world, params, regions);
+    if (!regions.full_frame && regions.regions.empty()) return;  // no tag can be in view
+  }
   // A source that made the grey image already (render/'s Kinect) saves the conversion.
   const bool has_grey = frame.grey.size() == static_cast<std::size_t>(frame.width) * frame.height;
   if (!has_grey) impl_->to_grey(frame);
   auto* pixels = const_cast<std::uint8_t*>(has_grey ? frame.grey.data() : impl_->grey.data());
-  image_u8_t image{frame.width, frame.height, frame.width, pixels};  // apriltag only reads it
-  zarray_t* detections = apriltag_detector_detect(impl_->detector, &image);
-  for (int i = 0; i < zarray_size(detections); ++i) {
-    apriltag_detection_t* det = nullptr;
-    zarray_get(detections, i, &det);
-    TagDetection d;
-    if (impl_->convert(det, camera, world, d)) out.push_back(d);
+  if (!base || regions.full_frame) {
+    impl_->search(pixels, frame.width, 0, 0, frame.width, frame.height, camera, world, out);
+    return;
   }
-  apriltag_detections_destroy(detections);
+  for (const PixelRect& r : regions.regions) {
+    const int x1 = std::min(r.x1, frame.width), y1 = std::min(r.y1, frame.height);
+    if (x1 > r.x0 && y1 > r.y0)
+      impl_->search(pixels, frame.width, r.x0, r.y0, x1 - r.x0, y1 - r.y0, camera, world, out);
+  }
 }
 
 std::vector<int> pairs_in_view(const std::vector<TagDetection>& detections,

@@ -28,6 +28,7 @@
 #include "engine/config/config.h"
 #include "engine/sensors/camera_model.h"
 #include "engine/sensors/rgbd_source.h"
+#include "engine/sensors/tag_regions.h"
 #include "engine/world/world.h"
 
 namespace sar::sensors {
@@ -84,10 +85,18 @@ class TagDetector {
   /// As detect(), into out (cleared first) to reuse its storage.
   void detect(const RgbdFrame& frame, const CameraModel& camera, const world::World& world,
               std::vector<TagDetection>& out);
+  /// As detect(), searching only where a tag of the world can be for a base at `base`
+  /// (tag_regions.h): the regions around the tags that face the camera within range, or
+  /// nothing when there are none. The frame must be the one drawn at `base`.
+  void detect(const RgbdFrame& frame, const CameraModel& camera, const world::World& world,
+              const Pose2& base, std::vector<TagDetection>& out);
   /// The limits it applies.
   const TagDetectorLimits& limits() const;
 
  private:
+  void detect_in(const Pose2* base, const RgbdFrame& frame, const CameraModel& camera,
+                 const world::World& world, std::vector<TagDetection>& out);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -95,14 +95,20 @@ void BM_SectorMeans(benchmark::State& state) {
 }
 BENCHMARK(BM_SectorMeans)->Unit(benchmark::kMicrosecond);
 
-/// The timed loop of the detection benchmarks: detects on each frame in turn.
-void detect_each(benchmark::State& state, const std::vector<sensors::RgbdFrame>& frames) {
+/// The timed loop of the detection benchmarks: detects on each frame in turn, in the whole
+/// frame, or (`poses` given) only where a tag can be for the pose each frame was drawn at.
+void detect_each(benchmark::State& state, const std::vector<sensors::RgbdFrame>& frames,
+                 const std::vector<Pose2>* poses = nullptr) {
   test::GlScene& g = test::gl_scene();
   sensors::TagDetector detector(g.config.detector);
   std::vector<sensors::TagDetection> tags;
   std::size_t i = 0, found = 0;
   for (auto _ : state) {
-    detector.detect(frames[i++ % frames.size()], g.camera, g.world, tags);
+    const std::size_t k = i++ % frames.size();
+    if (poses)
+      detector.detect(frames[k], g.camera, g.world, (*poses)[k], tags);
+    else
+      detector.detect(frames[k], g.camera, g.world, tags);
     found += tags.size();
   }
   state.counters["tags_per_frame"] =
@@ -120,6 +126,19 @@ void BM_TagDetection(benchmark::State& state) {
   detect_each(state, frames);
 }
 BENCHMARK(BM_TagDetection)->Unit(benchmark::kMillisecond);
+
+/// BM_TagDetection's frames searched only where a tag can be (detector.regions, the default).
+void BM_TagDetectionInRegions(benchmark::State& state) {
+  test::GlScene& g = test::gl_scene();
+  std::vector<sensors::RgbdFrame> frames;
+  const std::vector<Pose2> poses = sample_poses();
+  for (const Pose2& p : poses) {
+    frames.emplace_back();
+    g.kinect->capture(p, frames.back());
+  }
+  detect_each(state, frames, &poses);
+}
+BENCHMARK(BM_TagDetectionInRegions)->Unit(benchmark::kMillisecond);
 
 /// The camera effects of a level (kinect.rgb) on a rendered frame: arg 0 clean-but-noisy
 /// (noise and exposure only, the base at rest), 1 the same turning at 1 rad/s (motion blur too).

@@ -48,6 +48,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.detector.sigma, b.detector.sigma);
   EXPECT_EQ(a.detector.threads, b.detector.threads);
   EXPECT_EQ(a.detector.refine_edges, b.detector.refine_edges);
+  EXPECT_EQ(a.detector.regions, b.detector.regions);
   EXPECT_EQ(a.learning.hidden, b.learning.hidden);
   EXPECT_EQ(a.learning.alpha_nn, b.learning.alpha_nn);
   EXPECT_EQ(a.learning.beta_nn, b.learning.beta_nn);
@@ -115,7 +116,7 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"kinect.rgb",
        {"level", "shading", "read_noise", "shot_noise", "exposure_time", "exposure_jitter"}},
       {"scan", {"scan_height", "range_min", "range_max", "sectors"}},
-      {"detector", {"family", "decimate", "sigma", "threads", "refine_edges"}},
+      {"detector", {"family", "decimate", "sigma", "threads", "refine_edges", "regions"}},
       {"detection",
        {"miss_rate", "false_positive_rate", "false_positive_ids", "misclassification_rate",
         "dropout_rate", "dropout_frames", "confirm_frames", "rate_table"}},

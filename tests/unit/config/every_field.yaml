@@ -35,6 +35,7 @@ detector:
   sigma: 0.8
   threads: 4
   refine_edges: false
+  regions: false
 detection:
   miss_rate: 0.1
   false_positive_rate: 0.05

@@ -1,0 +1,51 @@
+#pragma once
+/// Where in a Kinect frame a world tag can be (issue 18): the tag detector searches only these
+/// regions instead of the whole frame. A tag is a candidate when it faces the camera and lies
+/// within range; its region is the box of its projected corners, padded (motion blur, the
+/// detector's thresholding tiles), aligned to the detector's decimation grid so that apriltag
+/// sees the same pixels it would in the full frame, and clipped to the image. Overlapping
+/// regions are merged. A tag that straddles the camera plane cannot be boxed: then the whole
+/// frame is searched. The set is a superset of what the detector could find: occlusion is not
+/// tested (an occluded tag's region is searched and holds nothing).
+
+#include <vector>
+
+#include "engine/core/pose2.h"
+#include "engine/sensors/camera_model.h"
+#include "engine/world/world.h"
+
+namespace sar::sensors {
+
+/// A rectangle of pixels [x0, x1) x [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+  long area() const { return static_cast<long>(width()) * height(); }
+  bool overlaps(const PixelRect& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+};
+
+/// How generous the regions are.
+struct TagRegionParams {
+  double max_distance = 5.0;   ///< m, the detector's range; tags farther are not candidates
+  double range_margin = 0.6;   ///< m added to it (the pose estimate's error, the tag's size)
+  int min_pad = 24;            ///< px around the projected box at least (blur reaches ~19 px)
+  double pad_fraction = 0.25;  ///< and this fraction of the box's larger side
+  int align = 8;               ///< px grid the regions snap to (4 x the detector's decimation)
+  /// Above this fraction of the frame the regions save nothing: search the whole frame.
+  double full_frame_fraction = 0.6;
+};
+
+/// The regions of a frame from `camera` on a base at `base`.
+struct TagRegions {
+  bool full_frame = false;         ///< search the whole frame (regions is then empty)
+  std::vector<PixelRect> regions;  ///< disjoint; empty and !full_frame: nothing to search
+};
+
+/// The regions to search; `out` is reused.
+void tag_regions(const CameraModel& camera, const Pose2& base, const world::World& world,
+                 const TagRegionParams& params, TagRegions& out);
+
+}  // namespace sar::sensors

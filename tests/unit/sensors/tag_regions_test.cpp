@@ -1,0 +1,96 @@
+// tag_regions: the regions of a frame the detector searches hold every tag that faces the
+// camera within range, padded and on the decimation grid; a frame with no such tag has none.
+#include "engine/sensors/tag_regions.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/world/world_loader.h"
+
+namespace sar::sensors {
+namespace {
+
+const world::World& paper_room() {
+  static const world::World w =
+      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
+  return w;
+}
+
+/// A base 2 m in front of tag `t`, looking at it.
+Pose2 facing(const world::Tag& t, double distance) {
+  const double x = t.center.x() + distance * t.normal.x(),
+               y = t.center.y() + distance * t.normal.y();
+  return {x, y, std::atan2(-t.normal.y(), -t.normal.x())};
+}
+
+bool holds(const PixelRect& r, const Eigen::Vector2d& p) {
+  return p.x() >= r.x0 && p.x() < r.x1 && p.y() >= r.y0 && p.y() < r.y1;
+}
+
+TEST(TagRegions, ATagInFrontLiesInsideOneAlignedRegion) {
+  const world::World& w = paper_room();
+  const CameraModel camera;
+  const world::Tag& tag = w.tags.front();
+  const Pose2 base = facing(tag, 2.0);
+  TagRegions out;
+  tag_regions(camera, base, w, {}, out);
+  ASSERT_FALSE(out.full_frame);
+  ASSERT_FALSE(out.regions.empty());
+  bool inside = false;
+  for (const PixelRect& r : out.regions) {
+    EXPECT_EQ(r.x0 % 8, 0);
+    EXPECT_EQ(r.y0 % 8, 0);
+    EXPECT_GE(r.x0, 0);
+    EXPECT_LE(r.x1, camera.intrinsics.width);
+    EXPECT_LE(r.y1, camera.intrinsics.height);
+    bool all = true;
+    for (const Eigen::Vector3d& c : tag.corners()) all = all && holds(r, *camera.project(base, c));
+    inside = inside || all;
+  }
+  EXPECT_TRUE(inside) << "no region holds the tag's four corners";
+  for (std::size_t i = 0; i < out.regions.size(); ++i)
+    for (std::size_t k = i + 1; k < out.regions.size(); ++k)
+      EXPECT_FALSE(out.regions[i].overlaps(out.regions[k])) << "regions overlap";
+}
+
+TEST(TagRegions, NoRegionForATagBehindTheCameraOrOutOfRange) {
+  const world::World& w = paper_room();
+  const CameraModel camera;
+  const world::Tag& tag = w.tags.front();
+  TagRegions out;
+  // Turned away from the tag, 2 m in front of it: it is behind the camera.
+  Pose2 away = facing(tag, 2.0);
+  away.yaw += 3.14159;
+  tag_regions(camera, away, w, {}, out);
+  for (const PixelRect& r : out.regions)
+    for (const Eigen::Vector3d& c : tag.corners()) {
+      const auto p = camera.project(away, c);
+      EXPECT_FALSE(p && holds(r, *p));
+    }
+  // A range of 0.5 m leaves no tag in range of a base 2 m away.
+  TagRegionParams near;
+  near.max_distance = 0.5;
+  near.range_margin = 0.0;
+  tag_regions(camera, facing(tag, 2.0), w, near, out);
+  EXPECT_FALSE(out.full_frame);
+  EXPECT_TRUE(out.regions.empty());
+}
+
+TEST(TagRegions, ATagAcrossTheCameraPlaneMeansTheWholeFrame) {
+  const world::World& w = paper_room();
+  const CameraModel camera;
+  const world::Tag& tag = w.tags.front();
+  // The optical centre beside the tag's plane, 5 cm out and level with it: two corners in
+  // front, two behind.
+  Pose2 beside = facing(tag, 0.05 + 0.087);
+  beside.yaw += 3.14159 / 2;
+  TagRegions out;
+  tag_regions(camera, beside, w, {}, out);
+  EXPECT_TRUE(out.full_frame);
+  EXPECT_TRUE(out.regions.empty());
+}
+
+}  // namespace
+}  // namespace sar::sensors
