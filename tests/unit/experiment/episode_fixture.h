@@ -9,15 +9,12 @@
 #include "engine/experiment/episode_runner.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::experiment::test {
 
 /// The paper's room, loaded once.
-inline const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// The agent `policy` (built by name) acting in the paper's room; the runner is not reset yet.
 struct Episode {

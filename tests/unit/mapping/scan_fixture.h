@@ -17,17 +17,14 @@
 #include "engine/world/ray_cast.h"
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::mapping::test {
 
 inline constexpr float kNoReturn = std::numeric_limits<float>::infinity();
 
 /// The paper room (10 x 10 m, inner wall faces at +-5 m, a 2 x 2 m box in the middle).
-inline const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// A scan of the given beams (bearing, range) with range limits [0, range_max].
 inline sensors::LaserScan beams(const std::vector<std::pair<double, float>>& bearing_range,

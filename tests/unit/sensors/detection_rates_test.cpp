@@ -12,6 +12,7 @@
 #include "engine/core/error.h"
 #include "engine/sensors/geometric_sensors.h"
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sensors {
 namespace {
@@ -86,11 +87,7 @@ TEST(DetectionRates, MalformedCsvIsRefusedWithItsLine) {
       << error_of(cut);
 }
 
-const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// The share of frames in which the geometric backend detects tag `id` from pose.
 double measured_rate(const DetectionRates& rates, const Pose2& pose, int id, const Motion& motion,

@@ -12,17 +12,14 @@
 #include <gtest/gtest.h>
 
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sensors {
 namespace {
 
 constexpr double kHalfPi = 1.5707963267948966;
 
-const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 CameraModel camera() { return CameraModel::from_config(KinectConfig{}); }
 

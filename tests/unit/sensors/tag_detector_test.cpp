@@ -12,15 +12,12 @@
 #include "engine/core/error.h"
 #include "engine/world/tag_bitmap.h"
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sensors {
 namespace {
 
-const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 const CameraModel& kinect() {
   static const CameraModel c = CameraModel::from_config(KinectConfig{});

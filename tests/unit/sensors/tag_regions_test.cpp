@@ -8,15 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sensors {
 namespace {
 
-const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// A base 2 m in front of tag `t`, looking at it.
 Pose2 facing(const world::Tag& t, double distance) {

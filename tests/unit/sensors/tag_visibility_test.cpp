@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sensors {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// 10 x 10 m like the paper room; a 0.2 m pillar at (0, 2); tag 0 mid north wall at (0, 4.999)
 /// facing -y, tag 2 mid west wall at (-4.999, 0) facing +x.

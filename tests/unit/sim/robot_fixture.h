@@ -11,15 +11,12 @@
 #include "engine/sim/robot.h"
 #include "engine/world/world.h"
 #include "engine/world/world_loader.h"
+#include "tests/support/paper_room.h"
 
 namespace sar::sim::test {
 
 /// The paper room (10 x 10 m, inner wall faces at +-5 m, a 2 x 2 m box in the middle).
-inline const world::World& paper_room() {
-  static const world::World w =
-      world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
-  return w;
-}
+using ::sar::test::paper_room;
 
 /// Degrees to radians.
 inline double deg(double d) { return d * kPi / 180.0; }
