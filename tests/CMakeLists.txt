@@ -184,6 +184,9 @@ sar_cli_test(ExperimentNoiseNeedsTheRateTableOfItsLevels 2 "^error: .*nosuch.csv
 sar_cli_test(ExperimentWorkerEvalConfigNeedsEvalWorlds 2 "^error: --eval-config needs --eval-world" experiment worker --arm random --sensors geometric --eval-config ${CMAKE_CURRENT_SOURCE_DIR}/../assets/config/paper.yaml --out ${SAR_CLI_OUT}/x.json)
 add_test(NAME Cli.CalibrateDetectorMeasuresRatesTheGeometricBackendDrawsOn
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/calibrate)
+add_test(NAME Cli.CalibratePhysicsComparesSettingsWithTheReference
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_physics.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/calibrate_physics)
+sar_cli_test(CalibratePhysicsRejectsAnAccuracyOfZero 2 "^error: --accuracies: '0' is not a number in" calibrate physics --accuracies 1e-3,0 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(CalibrateRejectsAnUnknownLevel 2 "^error: --levels: 'dim' is not one of clean, low, medium, high" calibrate detector --levels dim --out ${SAR_CLI_OUT}/x)
 sar_cli_test(CalibrateRejectsADistanceOutOfRange 2 "^error: --distances: '9' is not a number in \\[0.3, 6\\]" calibrate detector --distances 1,9 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(GeometricSensorsAtACameraLevelNeedTheRateTable 2 "^error: .*nosuch.csv: no such file" eval --policy random --sensors geometric --max-steps 2 --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml)

@@ -206,6 +206,7 @@ void add_calibrate_command(CLI::App& app) {
                   "assets/calibration/ or name it in detection.rate_table)")
       ->required();
   det->callback([o] { run_calibrate(*o); });
+  add_calibrate_physics_command(*cmd);
 }
 
 }  // namespace sar::cli

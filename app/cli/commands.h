@@ -34,5 +34,7 @@ void add_gui_command(CLI::App& app);
 void add_world_command(CLI::App& app);
 /// sar calibrate detector.
 void add_calibrate_command(CLI::App& app);
+/// sar calibrate physics (app/cli/calibrate_physics.cpp), under `calibrate`.
+void add_calibrate_physics_command(CLI::App& calibrate);
 
 }  // namespace sar::cli

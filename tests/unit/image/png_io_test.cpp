@@ -42,7 +42,11 @@ TEST(PngIo, SixteenBitGreyRoundTripsExactly) {
 }
 
 TEST(PngIo, WriteLeavesNoTemporaryFileBehind) {
-  const std::string path = temp_path("clean.png");
+  // A directory of its own: CTest runs the other PngIo tests at the same time, and their
+  // writes in progress have temporary files of their own.
+  const std::string dir = std::string(SAR_TEST_OUTPUT_DIR) + "/png_io_clean";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/clean.png";
   write_png(path, Image{2, 2, 1, {0, 64, 128, 255}});
   for (const auto& e :
        std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
