@@ -1,7 +1,10 @@
 // MPI for sweeps (mpi_link.h).
 #include "app/cli/mpi_link.h"
 
+#include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <thread>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -48,11 +51,38 @@ void send(int dest, int tag, const std::string& data) {
     throw RuntimeFailure("MPI: cannot send to rank " + std::to_string(dest));
 }
 
-bool try_receive(int from, int& source, int& tag, std::string& data) {
+bool send_until(int dest, int tag, const std::string& data, const std::function<bool()>& give_up) {
+  // The buffer must outlive a send nobody waits for any more: such a copy is left behind.
+  auto* buffer = new std::string(data);
+  MPI_Request request;
+  if (MPI_Isend(buffer->data(), static_cast<int>(buffer->size()), MPI_CHAR, dest, tag,
+                MPI_COMM_WORLD, &request) != MPI_SUCCESS) {
+    delete buffer;
+    throw RuntimeFailure("MPI: cannot send to rank " + std::to_string(dest));
+  }
+  for (;;) {
+    int done = 0;
+    if (MPI_Test(&request, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS) {
+      delete buffer;
+      throw RuntimeFailure("MPI: cannot send to rank " + std::to_string(dest));
+    }
+    if (done) {
+      delete buffer;
+      return true;
+    }
+    if (give_up()) {
+      MPI_Request_free(&request);
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+bool try_receive(int from, int& source, int& tag, std::string& data, int want) {
   int flag = 0;
   MPI_Status status;
-  if (MPI_Iprobe(from < 0 ? MPI_ANY_SOURCE : from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status) !=
-      MPI_SUCCESS)
+  if (MPI_Iprobe(from < 0 ? MPI_ANY_SOURCE : from, want < 0 ? MPI_ANY_TAG : want, MPI_COMM_WORLD,
+                 &flag, &status) != MPI_SUCCESS)
     throw RuntimeFailure("MPI: probe failed");
   if (!flag) return false;
   int count = 0;
@@ -82,7 +112,11 @@ Session::~Session() = default;
 
 void send(int, int, const std::string&) { throw LogicError("mpi::send: built without MPI"); }
 
-bool try_receive(int, int&, int&, std::string&) {
+bool send_until(int, int, const std::string&, const std::function<bool()>&) {
+  throw LogicError("mpi::send_until: built without MPI");
+}
+
+bool try_receive(int, int&, int&, std::string&, int) {
   throw LogicError("mpi::try_receive: built without MPI");
 }
 

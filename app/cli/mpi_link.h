@@ -4,6 +4,7 @@
 /// without MPI too (CMake option SAR_WITH_MPI); then launched() still tells that it was started
 /// by mpirun, so that N copies do not each run the whole sweep.
 
+#include <functional>
 #include <string>
 
 namespace sar::cli::mpi {
@@ -38,8 +39,12 @@ bool finalize_skipped();
 
 /// Sends `data` to rank `dest` with `tag` (blocking until it can be reused).
 void send(int dest, int tag, const std::string& data);
-/// A message waiting from `from` (-1: any rank), received into source, tag and data; false
-/// when none is waiting. Never blocks.
-bool try_receive(int from, int& source, int& tag, std::string& data);
+/// Sends `data` to rank `dest`, waiting until it is taken or `give_up()` (asked every
+/// millisecond) says to stop waiting: for a peer that may be dead, or gone, which a blocking send
+/// would wait for forever. False when it gave up (the message may still arrive, or never).
+bool send_until(int dest, int tag, const std::string& data, const std::function<bool()>& give_up);
+/// A message waiting from `from` (-1: any rank) with `want` tag (-1: any), received into
+/// source, tag and data; false when none is waiting. Never blocks.
+bool try_receive(int from, int& source, int& tag, std::string& data, int want = -1);
 
 }  // namespace sar::cli::mpi

@@ -356,9 +356,20 @@ void stop_sweep_ranks(int ranks) noexcept {
   const bool dead = !dead_ranks().empty();
   if (dead) mpi::skip_finalize();
   for (int k = 1; k < ranks; ++k) {
-    if (std::find(dead_ranks().begin(), dead_ranks().end(), k) != dead_ranks().end()) continue;
     try {
-      mpi::send(k, kStop, dead ? "skip-finalize" : "");
+      // A rank taken for dead may only have been slow: it is told too, but for 2 s at most (a
+      // dead one never takes the message), so that it does not wait for work after rank 0 has
+      // gone. Meanwhile anything it sends is taken and dropped, so that it can hear the stop.
+      const auto start = Clock::now();
+      const bool taken_for_dead =
+          std::find(dead_ranks().begin(), dead_ranks().end(), k) != dead_ranks().end();
+      mpi::send_until(k, kStop, dead ? "skip-finalize" : "", [&] {
+        int source = 0, tag = 0;
+        std::string data;
+        while (mpi::try_receive(k, source, tag, data)) {
+        }
+        return taken_for_dead && seconds_since(start) > 2.0;
+      });
     } catch (const std::exception&) {
       // A rank that cannot hear any more has nothing to stop.
     }
@@ -368,19 +379,31 @@ void stop_sweep_ranks(int ranks) noexcept {
 void serve_sweep() {
   std::unique_ptr<Child> child;
   Clock::time_point beat;
-  for (;;) {
+  bool stopped = false;
+  // Sends to rank 0, unless it says stop meanwhile (it may be waiting for nothing more: a rank it
+  // took for dead is told to stop, and its late messages are never taken).
+  auto send = [&](int tag, const std::string& data) {
+    return mpi::send_until(0, tag, data, [&] {
+      int source = 0, got = 0;
+      std::string message;
+      if (!mpi::try_receive(0, source, got, message, kStop)) return false;
+      if (message == "skip-finalize") mpi::skip_finalize();
+      stopped = true;
+      return true;
+    });
+  };
+  while (!stopped) {
     int source = 0, tag = 0;
     std::string data;
     if (mpi::try_receive(0, source, tag, data)) {
       if (tag == kStop) {
-        if (child) kill_child(*child);
         if (data == "skip-finalize") mpi::skip_finalize();
-        return;
+        break;
       }
       if (tag == kAssign && !child) {
         child = start_child(task_of(data));
         beat = Clock::now();
-        mpi::send(0, kProgress, child->task.id + " 0");
+        send(kProgress, child->task.id + " 0");
       }
       continue;
     }
@@ -396,7 +419,7 @@ void serve_sweep() {
     if (open) {
       if (seconds_since(beat) >= 1.0) {
         beat = Clock::now();
-        mpi::send(0, kProgress, child->task.id + " " + std::to_string(child->done));
+        send(kProgress, child->task.id + " " + std::to_string(child->done));
       }
       continue;
     }
@@ -404,8 +427,9 @@ void serve_sweep() {
     const nlohmann::json j = {{"id", child->task.id}, {"ok", o.ok},   {"result", o.result},
                               {"error", o.error},     {"log", o.log}, {"child_s", o.child_s}};
     child.reset();
-    mpi::send(0, kResult, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    send(kResult, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   }
+  if (child) kill_child(*child);
 }
 
 }  // namespace sar::cli

@@ -72,8 +72,12 @@ grep -q "warning: rank 2 fell silent" "$dir/dead.log" || { cat "$dir/dead.log"; 
 same "$dir/single" "$dir/dead"
 
 # Rank 1 stops (SIGSTOP) longer than the timeout, is taken for dead, and comes back: its late
-# result is dropped if its run was done elsewhere, and it is still told to stop at the end.
-"$mpirun" --oversubscribe --enable-recovery -n 3 "$sar" experiment run "$dir/spec.yaml" \
+# result is dropped if its run was done elsewhere, and it is still told to stop at the end. Twice
+# the seeds, so that the sweep is still running when it comes back.
+sed 's/count: 2}/count: 4}/' "$dir/spec.yaml" > "$dir/long.yaml"
+"$sar" experiment run "$dir/long.yaml" --out "$dir/long_single" --jobs 2 > /dev/null 2>&1 ||
+  fail "the long single-process sweep"
+"$mpirun" --oversubscribe --enable-recovery -n 3 "$sar" experiment run "$dir/long.yaml" \
   --out "$dir/slow" --rank-timeout 2 > /dev/null 2> "$dir/slow.log" &
 launcher=$!
 slow=$(rank_running 1)
@@ -84,5 +88,5 @@ kill -CONT "$slow"
 wait "$launcher" || { cat "$dir/slow.log"; fail "the sweep with a slow rank failed"; }
 grep -q "warning: rank 1 fell silent" "$dir/slow.log" || { cat "$dir/slow.log"; fail "not taken for dead"; }
 grep -q "warning: rank 1 is heard from again" "$dir/slow.log" || { cat "$dir/slow.log"; fail "not back"; }
-same "$dir/single" "$dir/slow"
+same "$dir/long_single" "$dir/slow"
 echo ok
