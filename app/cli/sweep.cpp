@@ -368,7 +368,8 @@ void stop_sweep_ranks(int ranks) noexcept {
         std::string data;
         while (mpi::try_receive(k, source, tag, data)) {
         }
-        return taken_for_dead && seconds_since(start) > 2.0;
+        // A rank that died idle was never taken for dead: 30 s for it.
+        return seconds_since(start) > (taken_for_dead ? 2.0 : 30.0);
       });
     } catch (const std::exception&) {
       // A rank that cannot hear any more has nothing to stop.
