@@ -206,19 +206,26 @@ struct Group {
   std::vector<const Row*> rows;
 };
 
-std::string summary_line(const Group& g, bool by_world) {
+/// The measures of a group: what summary.csv and the printed table say of it.
+struct GroupStats {
+  int ok = 0, failed = 0, resets = 0;
+  experiment::Quartiles explore, pairs;  ///< steps to explore, to find all pairs
+  double coverage_median = 0, found_median = 0, false_reports_mean = 0;  ///< ok > 0 only
+  bool classifier = false;
+  experiment::ClassifierCounts pooled;
+};
+
+GroupStats stats_of(const Group& g) {
+  GroupStats st;
   std::vector<long> explore, pairs;
   std::vector<double> coverage, found;
   double false_reports = 0;
-  int ok = 0, failed = 0, resets = 0;
-  bool classifier = false;
-  experiment::ClassifierCounts pooled;
   for (const Row* r : g.rows) {
     if (!r->stored->ok) {
-      ++failed;
+      ++st.failed;
       continue;
     }
-    ++ok;
+    ++st.ok;
     const nlohmann::json& j = r->stored->result;
     explore.push_back(j.at("steps_to_explore").get<long>());
     pairs.push_back(j.at("steps_to_all_pairs").get<long>());
@@ -226,26 +233,37 @@ std::string summary_line(const Group& g, bool by_world) {
     found.push_back(j.at("pairs_found").get<double>() /
                     std::max(1, j.at("valid_pairs").get<int>()));
     false_reports += j.at("false_reports").get<int>();
-    resets += j.at("physics_resets").get<int>();
+    st.resets += j.at("physics_resets").get<int>();
     if (const nlohmann::json& c = j.at("classifier"); !c.is_null()) {
-      classifier = true;
-      pooled.true_positives += c.at("true_positives").get<int>();
-      pooled.false_positives += c.at("false_positives").get<int>();
-      pooled.false_negatives += c.at("false_negatives").get<int>();
-      pooled.true_negatives += c.at("true_negatives").get<int>();
+      st.classifier = true;
+      st.pooled.true_positives += c.at("true_positives").get<int>();
+      st.pooled.false_positives += c.at("false_positives").get<int>();
+      st.pooled.false_negatives += c.at("false_negatives").get<int>();
+      st.pooled.true_negatives += c.at("true_negatives").get<int>();
     }
   }
-  const experiment::Quartiles ex = experiment::steps_quartiles(explore);
-  const experiment::Quartiles vi = experiment::steps_quartiles(pairs);
+  st.explore = experiment::steps_quartiles(explore);
+  st.pairs = experiment::steps_quartiles(pairs);
+  if (st.ok > 0) {
+    st.coverage_median = experiment::quantile(coverage, 0.5);
+    st.found_median = experiment::quantile(found, 0.5);
+    st.false_reports_mean = false_reports / st.ok;
+  }
+  return st;
+}
+
+std::string summary_line(const Group& g, bool by_world) {
+  const GroupStats st = stats_of(g);
+  const bool ok = st.ok > 0;
   std::ostringstream s;
-  s << g.arm << "," << g.condition << "," << (by_world ? g.world + "," : "") << ok << "," << failed
-    << "," << (ok ? fixed(ex.success_rate(), 4) : "") << "," << fixed_or_blank(ex.median, 1) << ","
-    << (ok ? fixed(vi.success_rate(), 4) : "") << "," << fixed_or_blank(vi.median, 1) << ","
-    << (ok ? fixed(experiment::quantile(coverage, 0.5), 4) : "") << ","
-    << (ok ? fixed(experiment::quantile(found, 0.5), 4) : "") << ","
-    << (ok ? fixed(false_reports / ok, 4) : "") << ","
-    << (classifier ? fixed_or_blank(pooled.precision(), 4) : "") << ","
-    << (classifier ? fixed_or_blank(pooled.recall(), 4) : "") << "," << resets << "\n";
+  s << g.arm << "," << g.condition << "," << (by_world ? g.world + "," : "") << st.ok << ","
+    << st.failed << "," << (ok ? fixed(st.explore.success_rate(), 4) : "") << ","
+    << fixed_or_blank(st.explore.median, 1) << "," << (ok ? fixed(st.pairs.success_rate(), 4) : "")
+    << "," << fixed_or_blank(st.pairs.median, 1) << "," << (ok ? fixed(st.coverage_median, 4) : "")
+    << "," << (ok ? fixed(st.found_median, 4) : "") << ","
+    << (ok ? fixed(st.false_reports_mean, 4) : "") << ","
+    << (st.classifier ? fixed_or_blank(st.pooled.precision(), 4) : "") << ","
+    << (st.classifier ? fixed_or_blank(st.pooled.recall(), 4) : "") << "," << st.resets << "\n";
   return s.str();
 }
 
@@ -448,28 +466,17 @@ void run_spec(const RunSpecOptions& o, int ranks) {
   std::printf("%-16s %-14s %5s  %-18s  %-18s  %8s  %6s\n", "arm", "condition", "runs",
               "explored: rate med", "all pairs: rate med", "coverage", "false");
   for (const Group& g : groups(rows, spec, false)) {
-    std::vector<long> ex, vi;
-    std::vector<double> cov;
-    double fr = 0;
-    for (const Row* r : g.rows)
-      if (r->stored->ok) {
-        ex.push_back(r->stored->result.at("steps_to_explore").get<long>());
-        vi.push_back(r->stored->result.at("steps_to_all_pairs").get<long>());
-        cov.push_back(r->stored->result.at("coverage").get<double>());
-        fr += r->stored->result.at("false_reports").get<int>();
-      }
-    const experiment::Quartiles e = experiment::steps_quartiles(ex),
-                                v = experiment::steps_quartiles(vi);
+    const GroupStats st = stats_of(g);
     auto text = [&](const experiment::Quartiles& q) {
       char buf[48];
       std::snprintf(buf, sizeof buf, "%3.0f%% %s", 100 * q.success_rate(),
                     q.median ? fixed(*q.median, 0).c_str() : "never");
       return std::string(buf);
     };
-    std::printf("%-16s %-14s %5zu  %-18s  %-18s  %8s  %6s\n", g.arm.c_str(), g.condition.c_str(),
-                ex.size(), text(e).c_str(), text(v).c_str(),
-                cov.empty() ? "" : fixed(experiment::quantile(cov, 0.5), 3).c_str(),
-                ex.empty() ? "" : fixed(fr / static_cast<double>(ex.size()), 2).c_str());
+    std::printf("%-16s %-14s %5d  %-18s  %-18s  %8s  %6s\n", g.arm.c_str(), g.condition.c_str(),
+                st.ok, text(st.explore).c_str(), text(st.pairs).c_str(),
+                st.ok ? fixed(st.coverage_median, 3).c_str() : "",
+                st.ok ? fixed(st.false_reports_mean, 2).c_str() : "");
   }
   std::printf("wrote %s/{runs.csv, summary.csv, summary_by_world.csv, timing.csv, figures}\n",
               o.out.c_str());

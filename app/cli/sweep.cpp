@@ -1,10 +1,8 @@
 // The scheduler of sar experiment run (sweep.h).
 #include "app/cli/sweep.h"
 
-#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,7 +14,6 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -28,8 +25,6 @@
 #include "app/cli/progress.h"
 #include "app/cli/worker_pool.h"
 #include "engine/core/error.h"
-
-extern char** environ;
 
 namespace sar::cli {
 namespace {
@@ -72,33 +67,18 @@ std::string temp_log_path() {
 }
 
 std::unique_ptr<Child> start_child(const SweepTask& task) {
-  static const std::string exe = self_executable();
   auto c = std::make_unique<Child>();
   c->task = task;
   c->log_path = temp_log_path();
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0)
-    throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
-  std::vector<std::string> args = {exe};
-  args.insert(args.end(), task.args.begin(), task.args.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, c->log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   c->started = Clock::now();
-  const int rc = posix_spawn(&c->pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
+  try {
+    const SpawnedSar child = spawn_self(task.args, c->log_path);
+    c->pid = child.pid;
+    c->out = child.out;
+  } catch (const RuntimeFailure&) {
     std::remove(c->log_path.c_str());
-    throw RuntimeFailure("cannot start a run: " + std::string(std::strerror(rc)));
+    throw;
   }
-  c->out = fds[0];
   return c;
 }
 
@@ -135,10 +115,7 @@ std::string read_tail(const std::string& path) {
 
 /// The last line of a child's stderr, without the "error: " every sar error starts with.
 std::string last_line(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
+  std::string last = last_nonempty_line(text);
   if (last.rfind("error: ", 0) == 0) last.erase(0, 7);
   return last;
 }
@@ -226,7 +203,6 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
   for (const SweepTask& t : tasks) planned += t.cost;
   Progress progress(options.title, planned);
   std::vector<std::unique_ptr<Child>> local;
-  std::map<std::string, Clock::time_point> dispatched;  // local tasks' hand-out time
   std::vector<Remote> remote(static_cast<std::size_t>(std::max(0, ranks - 1)));
   std::size_t finished = 0;
   long finished_cost = 0;
@@ -258,7 +234,6 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
 
   while (finished < tasks.size()) {
     while (static_cast<int>(local.size()) < options.local_slots && !queue.empty()) {
-      dispatched[queue.front().id] = Clock::now();
       local.push_back(start_child(queue.front()));
       queue.pop_front();
     }
@@ -288,7 +263,7 @@ void run_sweep(std::vector<SweepTask> tasks, int ranks, const SweepOptions& opti
       if (pump(c)) continue;
       SweepOutcome o = finish(c);
       o.rank = 0;
-      o.wall_s = seconds_since(dispatched[c.task.id]);
+      o.wall_s = seconds_since(c.started);  // handed out when it was started
       complete(c.task, std::move(o));
       local[i].reset();
     }

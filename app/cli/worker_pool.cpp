@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "app/cli/progress.h"
 #include "engine/core/error.h"
@@ -25,34 +26,15 @@ namespace fs = std::filesystem;
 
 std::string last_line_of(const std::string& path) {
   std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return last_nonempty_line(text.str());
 }
 
-void start(WorkerJob& job, const std::string& exe) {
-  int fds[2];
-  if (pipe2(fds, O_CLOEXEC) != 0)
-    throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
-  std::vector<std::string> args = {exe};
-  args.insert(args.end(), job.args.begin(), job.args.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, job.log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int rc = posix_spawn(&job.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  close(fds[1]);
-  if (rc != 0) {
-    close(fds[0]);
-    throw RuntimeFailure("cannot start a worker: " + std::string(std::strerror(rc)));
-  }
-  job.pipe = fds[0];
+void start(WorkerJob& job) {
+  const SpawnedSar child = spawn_self(job.args, job.log);
+  job.pid = child.pid;
+  job.pipe = child.out;
 }
 
 /// Reads what a worker printed; returns false at end of file.
@@ -72,6 +54,41 @@ bool drain(WorkerJob& job) {
 
 }  // namespace
 
+std::string last_nonempty_line(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+SpawnedSar spawn_self(const std::vector<std::string>& args, const std::string& log) {
+  static const std::string exe = self_executable();
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0)
+    throw RuntimeFailure(std::string("pipe: ") + std::strerror(errno));
+  std::vector<std::string> argv_text = {exe};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  SpawnedSar child;
+  const int rc = posix_spawn(&child.pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (rc != 0) {
+    close(fds[0]);
+    throw RuntimeFailure("cannot start a worker: " + std::string(std::strerror(rc)));
+  }
+  child.out = fds[0];
+  return child;
+}
+
 std::string self_executable() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -80,7 +97,6 @@ std::string self_executable() {
 }
 
 void run_workers(std::vector<WorkerJob>& jobs, int parallel, const std::string& title) {
-  const std::string exe = self_executable();
   long planned = 0;
   for (const WorkerJob& j : jobs) planned += j.total;
   Progress progress(title, planned);
@@ -89,7 +105,7 @@ void run_workers(std::vector<WorkerJob>& jobs, int parallel, const std::string& 
   std::string failure;
   while (finished < static_cast<int>(jobs.size())) {
     while (failure.empty() && running < parallel && next < jobs.size()) {
-      start(jobs[next++], exe);
+      start(jobs[next++]);
       ++running;
     }
     if (running == 0) break;

@@ -28,6 +28,17 @@ struct WorkerJob {
 /// The path of the running executable (/proc/self/exe).
 std::string self_executable();
 
+/// A copy of sar itself, started by spawn_self().
+struct SpawnedSar {
+  pid_t pid = -1;
+  int out = -1;  ///< the read end of its stdout
+};
+/// Starts self_executable() with `args` (after the executable's name), its stdout a pipe, its
+/// stderr written to the file `log`; throws sar::RuntimeFailure when it cannot start.
+SpawnedSar spawn_self(const std::vector<std::string>& args, const std::string& log);
+/// The last line of text that is not empty ("" for none).
+std::string last_nonempty_line(const std::string& text);
+
 /// Runs the jobs, longest first as listed, at most `parallel` at once, with one progress display
 /// titled `title`. Once one fails no new one starts; when every started job has ended, throws
 /// sar::RuntimeFailure naming the first failure and the last line of its log.

@@ -32,14 +32,14 @@ sed -e 's/^sensors: rendered/sensors: geometric/' -e 's/^seeds: .*/seeds: {first
   { cat "$dir/paper_spec.log"; fail "the paper spec"; }
 "$sar" experiment paper --sensors geometric --seeds 1 --first-seed 3 --max-steps 120 --jobs 2 \
   --out "$dir/paper_cmd" > /dev/null 2>&1 || fail "sar experiment paper"
-cols=steps,steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,precision,recall,bumped_steps,physics_resets
-pick() {  # pick CSV: arm,seed and the measures, sorted
-  awk -F, -v want="$cols" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) at[$i] = i; next }
-    { line = $at["arm"] "," $at["seed"]; for (k = 1; k <= n; k++) line = line "," $at[w[k]]; print line }' "$1" | sort
+pick() {  # pick KEY COLUMNS CSV: per row arm, KEY and COLUMNS (comma-separated names), sorted
+  awk -F, -v key="$1" -v want="$2" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) at[$i] = i; next }
+    { line = $at["arm"] "," $at[key]; for (k = 1; k <= n; k++) line = line "," $at[w[k]]; print line }' "$3" | sort
 }
-diff <(pick "$dir/paper_spec/runs.csv") <(pick "$dir/paper_cmd/runs.csv") ||
+cols=steps,steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,precision,recall,bumped_steps,physics_resets
+diff <(pick seed "$cols" "$dir/paper_spec/runs.csv") <(pick seed "$cols" "$dir/paper_cmd/runs.csv") ||
   fail "the paper spec's runs differ from sar experiment paper's"
-[ "$(pick "$dir/paper_spec/runs.csv" | wc -l)" = 6 ] || fail "the paper spec has no 6 runs"
+[ "$(pick seed "$cols" "$dir/paper_spec/runs.csv" | wc -l)" = 6 ] || fail "the paper spec has no 6 runs"
 
 # 1b. Arms that train elsewhere than they are judged, against sar experiment generalise.
 sed -e 's/^train_seeds: .*/train_seeds: [1000, 1001]/' -e 's/^test_seeds: .*/test_seeds: [2000]/' \
@@ -66,13 +66,9 @@ EOF
 "$sar" experiment generalise --set "$dir/tiny.yaml" --seeds 1 --first-seed 7 --train-steps 120 \
   --max-steps 150 --jobs 2 --out "$dir/gen_cmd" > /dev/null 2>&1 || fail "sar experiment generalise"
 cols=steps,steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,bumped_steps,physics_resets
-pick_world() {  # pick_world CSV: arm,world and the measures, sorted
-  awk -F, -v want="$cols" 'NR == 1 { n = split(want, w, ","); for (i = 1; i <= NF; i++) at[$i] = i; next }
-    { line = $at["arm"] "," $at["world"]; for (k = 1; k <= n; k++) line = line "," $at[w[k]]; print line }' "$1" | sort
-}
-diff <(pick_world "$dir/gen_spec/runs.csv") <(pick_world "$dir/gen_cmd/runs.csv") ||
+diff <(pick world "$cols" "$dir/gen_spec/runs.csv") <(pick world "$cols" "$dir/gen_cmd/runs.csv") ||
   fail "the generalise spec's runs differ from sar experiment generalise's"
-[ "$(pick_world "$dir/gen_spec/runs.csv" | wc -l)" = 12 ] || fail "the generalise spec has no 12 runs"
+[ "$(pick world "$cols" "$dir/gen_spec/runs.csv" | wc -l)" = 12 ] || fail "the generalise spec has no 12 runs"
 
 # 2. A sweep, and the same sweep again.
 cat > "$dir/spec.yaml" <<EOF
