@@ -1,10 +1,10 @@
 // Detecting tags only where a tag can be (detector.regions, tag_regions.h) finds what searching
 // the whole frame finds. Along real trajectories — the random walk and the frontier agent in
-// three worlds, geometric episodes whose every Kinect frame is then rendered — the ids found in
-// the regions must equal the whole frame's on >= 99.5 % of frames, with the same corners, on
-// clean frames and (every fourth) on frames of camera level high turning at 1 rad/s (noise and
-// 19 px of motion blur). The frames include tags cut by the image edge and tags behind an
-// occluder (counted, and required). The detection time of both is printed, from the same frames.
+// four worlds (one generated), geometric episodes whose every Kinect frame is then rendered — the
+// ids found in the regions must equal the whole frame's on >= 99.5 % of frames, with the same
+// corners, on clean frames and (every fourth) on frames of camera level high turning at 1 rad/s
+// (noise and 19 px of motion blur). The frames include tags cut by the image edge and tags behind
+// an occluder (counted, and required). The detection time of both is printed, from the same frames.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -29,7 +30,14 @@
 namespace sar::test {
 namespace {
 
-const char* const kWorlds[] = {"paper_room", "two_rooms", "office"};
+/// The worlds: three drawn by hand and one generated (where a whole rendered episode once
+/// parted from the whole frame's; docs/results/regions_check).
+std::vector<std::pair<std::string, GlWorld*>> worlds() {
+  return {{"paper_room", &gl_world("paper_room")},
+          {"two_rooms", &gl_world("two_rooms")},
+          {"office", &gl_world("office")},
+          {"small_2007", &gl_generated_world("small", 2007)}};
+}
 
 /// The pose of every Kinect frame of an episode of `arm` with geometric sensors.
 std::vector<Pose2> poses_of(const world::World& w, const std::string& arm, std::uint64_t seed,
@@ -74,13 +82,15 @@ TEST(TagRegionDetection, EqualsTheWholeFrameAlongRealTrajectories) {
     sensors::TagDetector detector(g.config.detector);
     sensors::CameraEffects camera_effects(effects, g.camera, 7);
     const sensors::Motion turning{0.0, 1.0};
-    int frames = 0, same = 0, with_tags = 0, cut_by_edge = 0, occluded = 0, searched_none = 0;
+    int frames = 0, same = 0, with_tags = 0, same_corners = 0, cut_by_edge = 0, occluded = 0,
+        searched_none = 0;
+    std::vector<double> differences;
     double worst_corner = 0.0, full_s = 0.0, regions_s = 0.0;
     sensors::RgbdFrame frame;
     std::vector<sensors::TagDetection> full, in_regions;
     sensors::TagRegions regions;
-    for (const char* world_name : kWorlds) {
-      GlWorld& w = gl_world(world_name);
+    for (const auto& [world_name, world] : worlds()) {
+      GlWorld& w = *world;
       std::vector<Pose2> poses;
       for (const auto& [arm, seed, steps] : {std::tuple{"random", 3, 40L}, {"frontier", 1, 80L}}) {
         const std::vector<Pose2> p =
@@ -104,7 +114,12 @@ TEST(TagRegionDetection, EqualsTheWholeFrameAlongRealTrajectories) {
         const bool equal = ids_of(full) == ids_of(in_regions);
         same += equal;
         with_tags += !full.empty();
-        if (equal) worst_corner = std::max(worst_corner, corner_difference(full, in_regions));
+        if (equal) {
+          const double d = corner_difference(full, in_regions);
+          worst_corner = std::max(worst_corner, d);
+          same_corners += !full.empty() && d == 0.0;
+          if (!full.empty()) differences.push_back(d);
+        }
         sensors::tag_regions(g.camera, pose, w.world, {}, regions);
         searched_none += !regions.full_frame && regions.regions.empty();
         for (const world::Tag& tag : w.world.tags) {
@@ -115,18 +130,27 @@ TEST(TagRegionDetection, EqualsTheWholeFrameAlongRealTrajectories) {
         }
         if (!equal)
           std::printf("  %s %s (%.3f, %.3f, %.3f): whole frame %zu tags, regions %zu\n",
-                      blurred ? "high, turning" : "clean", world_name, pose.x, pose.y, pose.yaw,
-                      full.size(), in_regions.size());
+                      blurred ? "high, turning" : "clean", world_name.c_str(), pose.x, pose.y,
+                      pose.yaw, full.size(), in_regions.size());
       }
       w.kinect->set_shaded(false);
     }
     const double percent = 100.0 * same / frames;
+    std::sort(differences.begin(), differences.end());
+    const auto quantile = [&differences](double q) {
+      return differences.empty()
+                 ? 0.0
+                 : differences[static_cast<std::size_t>(q * (differences.size() - 1))];
+    };
+    std::printf("  corner differences: median %.2g px, 95th percentile %.2g px\n", quantile(0.5),
+                quantile(0.95));
     std::printf(
         "%s: %d frames (%d with tags, %d searched nowhere; tag views cut by the edge %d, "
-        "occluded %d): same ids on %.2f %%, corners within %.3f px; detection %.2f ms a frame "
+        "occluded %d): same ids on %.2f %%, corners within %.3f px (bit-equal on %d of the frames "
+        "with tags); detection %.2f ms a frame "
         "in the whole frame, %.2f ms in the regions (%.1fx)\n",
         blurred ? "level high, turning at 1 rad/s" : "clean", frames, with_tags, searched_none,
-        cut_by_edge, occluded, percent, worst_corner, 1e3 * full_s / frames,
+        cut_by_edge, occluded, percent, worst_corner, same_corners, 1e3 * full_s / frames,
         1e3 * regions_s / frames, full_s / regions_s);
     ASSERT_GE(frames, blurred ? 150 : 600);
     EXPECT_GE(with_tags, blurred ? 20 : 200);

@@ -1,6 +1,7 @@
 #include "tests/support/gl_scene.h"
 
 #include "engine/config/config_loader.h"
+#include "engine/world/world_generator.h"
 #include "engine/world/world_loader.h"
 #include "render/overview_renderer.h"
 
@@ -24,17 +25,37 @@ GlScene& gl_scene() {
   return *s;
 }
 
-GlWorld& gl_world(const std::string& name) {
-  static std::map<std::string, GlWorld*> worlds;  // never destroyed, like gl_scene()
-  GlWorld*& w = worlds[name];
+namespace {
+
+/// The uploads by name, never destroyed (like gl_scene()); `load` makes the world on first use.
+template <typename Load>
+GlWorld& uploaded(const std::string& key, Load load) {
+  static std::map<std::string, GlWorld*> worlds;
+  GlWorld*& w = worlds[key];
   if (w == nullptr) {
     GlScene& g = gl_scene();
     w = new GlWorld();
-    w->world = world::load_world(asset_path("worlds/" + name + ".yaml"), g.config.robot.radius);
+    w->world = load();
     w->scene = std::make_unique<render::SceneRenderer>(w->world, g.config.robot, g.camera);
     w->kinect = std::make_unique<render::KinectRenderer>(*w->scene, g.camera);
   }
   return *w;
+}
+
+}  // namespace
+
+GlWorld& gl_world(const std::string& name) {
+  return uploaded(name, [&name] {
+    return world::load_world(asset_path("worlds/" + name + ".yaml"),
+                             gl_scene().config.robot.radius);
+  });
+}
+
+GlWorld& gl_generated_world(const std::string& set, std::uint64_t seed) {
+  return uploaded("generated " + set + "_" + std::to_string(seed), [&] {
+    return world::generate_world(
+        world::load_generator_params(asset_path("worlds/sets/" + set + ".yaml")), seed);
+  });
 }
 
 image::Image GlScene::rgb(const Pose2& pose) {

@@ -1,6 +1,7 @@
 #pragma once
 /// GlScene: one headless EGL context and the paper room uploaded once, shared by the GL tests.
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -43,6 +44,9 @@ struct GlWorld {
 /// The process-wide upload of assets/worlds/<name>.yaml, loaded for gl_scene()'s robot radius
 /// (created on first use, on the calling thread).
 GlWorld& gl_world(const std::string& name);
+/// The same for the world `sar world generate --set <set> --seed <seed>` writes, set being a
+/// file of assets/worlds/sets/ (named "<set>_<seed>", like the spec's generated worlds).
+GlWorld& gl_generated_world(const std::string& set, std::uint64_t seed);
 
 /// Path of a file under the repository's assets/.
 std::string asset_path(const std::string& relative);
