@@ -187,6 +187,7 @@ add_test(NAME Cli.CalibrateDetectorMeasuresRatesTheGeometricBackendDrawsOn
 add_test(NAME Cli.CalibratePhysicsComparesSettingsWithTheReference
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_physics.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/calibrate_physics)
 sar_cli_test(CalibratePhysicsRejectsAnAccuracyOfZero 2 "^error: --accuracies: '0' is not a number in" calibrate physics --accuracies 1e-3,0 --out ${SAR_CLI_OUT}/x)
+sar_cli_test(CalibratePhysicsRejectsAnUnknownIntegrator 2 "^error: --integrators: 'rk4' is not one of rk3, rkm, rkf, rk2, euler2" calibrate physics --integrators rk3,rk4 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(CalibrateRejectsAnUnknownLevel 2 "^error: --levels: 'dim' is not one of clean, low, medium, high" calibrate detector --levels dim --out ${SAR_CLI_OUT}/x)
 sar_cli_test(CalibrateRejectsADistanceOutOfRange 2 "^error: --distances: '9' is not a number in \\[0.3, 6\\]" calibrate detector --distances 1,9 --out ${SAR_CLI_OUT}/x)
 sar_cli_test(GeometricSensorsAtACameraLevelNeedTheRateTable 2 "^error: .*nosuch.csv: no such file" eval --policy random --sensors geometric --max-steps 2 --config ${CMAKE_CURRENT_SOURCE_DIR}/cli/missing_rate_table.yaml)

@@ -1,7 +1,8 @@
-// sar calibrate physics (issue 18, step 2): Simbody's RK3 at each sim.accuracy and sim.max_step
-// against a reference at 1e-6, over random 100-action sequences that run into walls: the pose
-// after the last action, the bump events of every action, and the physics time. It says which
-// settings keep the pose within 1 cm and 1 degree with the same bumps, and the fastest of them.
+// sar calibrate physics (issue 18, step 2): Simbody's integrators (sim.integrator) at each
+// sim.accuracy and sim.max_step against a reference of the config's integrator at 1e-6, over random
+// 100-action sequences that run into walls: the pose after the last action, the bump events of
+// every action, and the physics time. It says which settings keep the pose within 1 cm and 1 degree
+// with the same bumps, and the fastest of them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,6 +37,7 @@ struct PhysicsOptions {
   std::uint64_t seed = 1;
   std::string accuracies = "1e-5,1e-4,3e-4,1e-3,3e-3,1e-2,3e-2";
   std::string max_steps = "0.02";
+  std::string integrators = "rk3";
   double reference = 1e-6;
   double max_position_error = 0.01;  // m
   double max_yaw_error_deg = 1.0;
@@ -140,8 +142,23 @@ void run_calibrate_physics(const PhysicsOptions& o) {
 
   const std::vector<std::vector<sim::Action>> sequences =
       make_sequences(o.sequences, o.actions, o.seed);
-  auto traces_of = [&](double accuracy, double max_step) {
+  std::vector<std::string> integrators;
+  {
+    std::stringstream list(o.integrators);
+    for (std::string name; std::getline(list, name, ',');) {
+      if (std::find(std::begin(kSimIntegrators), std::end(kSimIntegrators), name) ==
+          std::end(kSimIntegrators)) {
+        std::string names;
+        for (const char* n : kSimIntegrators) names += (names.empty() ? "" : ", ") + std::string(n);
+        throw InputError("--integrators: '" + name + "' is not one of " + names);
+      }
+      integrators.push_back(name);
+    }
+  }
+  if (integrators.empty()) throw InputError("--integrators: empty list");
+  auto traces_of = [&](const std::string& integrator, double accuracy, double max_step) {
     Config c = base;
+    c.sim.integrator = integrator;
     c.sim.accuracy = accuracy;
     c.sim.max_step = max_step;
     std::vector<Trace> per_world;
@@ -149,12 +166,15 @@ void run_calibrate_physics(const PhysicsOptions& o) {
     return per_world;
   };
   std::fprintf(stderr,
-               "calibrate physics: reference (accuracy %g, max_step %g s), %zu worlds x %d "
+               "calibrate physics: reference (%s, accuracy %g, max_step %g s), %zu worlds x %d "
                "sequences x %d actions\n",
-               o.reference, base.sim.max_step, loaded.size(), o.sequences, o.actions);
-  const std::vector<Trace> reference = traces_of(o.reference, base.sim.max_step);
+               base.sim.integrator.c_str(), o.reference, base.sim.max_step, loaded.size(),
+               o.sequences, o.actions);
+  const std::vector<Trace> reference =
+      traces_of(base.sim.integrator, o.reference, base.sim.max_step);
 
   struct Row {
+    std::string integrator;
     double accuracy, max_step, ms, pos_med, pos_max, yaw_med, yaw_max;
     int mismatches, ref_bumps, diverged;
     int within, sequences;  ///< sequences ending within the limits, of all
@@ -162,60 +182,66 @@ void run_calibrate_physics(const PhysicsOptions& o) {
   };
   std::vector<Row> rows;
   double default_ms = 0.0;
-  for (const double max_step : max_steps)
-    for (const double accuracy : accuracies) {
-      std::fprintf(stderr, "calibrate physics: accuracy %g, max_step %g s\n", accuracy, max_step);
-      const std::vector<Trace> traces = traces_of(accuracy, max_step);
-      Row r{accuracy, max_step, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, false};
-      double seconds = 0.0;
-      long actions = 0;
-      std::vector<double> pos, yaw;
-      for (std::size_t w = 0; w < traces.size(); ++w) {
-        seconds += traces[w].seconds;
-        actions += traces[w].actions;
-        r.diverged += traces[w].diverged;
-        const Comparison c = compare(traces[w], reference[w]);
-        r.mismatches += c.bump_mismatches;
-        r.ref_bumps += c.reference_bumps;
-        pos.insert(pos.end(), c.position_error.begin(), c.position_error.end());
-        yaw.insert(yaw.end(), c.yaw_error.begin(), c.yaw_error.end());
+  for (const std::string& integrator : integrators)
+    for (const double max_step : max_steps)
+      for (const double accuracy : accuracies) {
+        std::fprintf(stderr, "calibrate physics: %s, accuracy %g, max_step %g s\n",
+                     integrator.c_str(), accuracy, max_step);
+        const std::vector<Trace> traces = traces_of(integrator, accuracy, max_step);
+        Row r{integrator, accuracy, max_step, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, false};
+        double seconds = 0.0;
+        long actions = 0;
+        std::vector<double> pos, yaw;
+        for (std::size_t w = 0; w < traces.size(); ++w) {
+          seconds += traces[w].seconds;
+          actions += traces[w].actions;
+          r.diverged += traces[w].diverged;
+          const Comparison c = compare(traces[w], reference[w]);
+          r.mismatches += c.bump_mismatches;
+          r.ref_bumps += c.reference_bumps;
+          pos.insert(pos.end(), c.position_error.begin(), c.position_error.end());
+          yaw.insert(yaw.end(), c.yaw_error.begin(), c.yaw_error.end());
+        }
+        for (std::size_t i = 0; i < pos.size(); ++i)
+          r.within += pos[i] < o.max_position_error &&
+                      yaw[i] * 180.0 / std::numbers::pi < o.max_yaw_error_deg;
+        r.sequences = static_cast<int>(pos.size());
+        r.ms = actions > 0 ? 1e3 * seconds / static_cast<double>(actions) : 0.0;
+        if (integrator == base.sim.integrator && accuracy == base.sim.accuracy &&
+            max_step == base.sim.max_step)
+          default_ms = r.ms;
+        r.pos_med = experiment::quantile(pos, 0.5);
+        r.pos_max = *std::max_element(pos.begin(), pos.end());
+        r.yaw_med = experiment::quantile(yaw, 0.5) * 180.0 / std::numbers::pi;
+        r.yaw_max = *std::max_element(yaw.begin(), yaw.end()) * 180.0 / std::numbers::pi;
+        r.qualifies = r.pos_max < o.max_position_error && r.yaw_max < o.max_yaw_error_deg &&
+                      r.mismatches == 0 && r.diverged == 0;
+        rows.push_back(r);
       }
-      for (std::size_t i = 0; i < pos.size(); ++i)
-        r.within += pos[i] < o.max_position_error &&
-                    yaw[i] * 180.0 / std::numbers::pi < o.max_yaw_error_deg;
-      r.sequences = static_cast<int>(pos.size());
-      r.ms = actions > 0 ? 1e3 * seconds / static_cast<double>(actions) : 0.0;
-      if (accuracy == base.sim.accuracy && max_step == base.sim.max_step) default_ms = r.ms;
-      r.pos_med = experiment::quantile(pos, 0.5);
-      r.pos_max = *std::max_element(pos.begin(), pos.end());
-      r.yaw_med = experiment::quantile(yaw, 0.5) * 180.0 / std::numbers::pi;
-      r.yaw_max = *std::max_element(yaw.begin(), yaw.end()) * 180.0 / std::numbers::pi;
-      r.qualifies = r.pos_max < o.max_position_error && r.yaw_max < o.max_yaw_error_deg &&
-                    r.mismatches == 0 && r.diverged == 0;
-      rows.push_back(r);
-    }
   std::ostringstream csv;
-  csv << "accuracy,max_step,ms_per_action,speed_vs_default,position_error_median_m,"
+  csv << "integrator,accuracy,max_step,ms_per_action,speed_vs_default,position_error_median_m,"
          "position_error_max_m,yaw_error_median_deg,yaw_error_max_deg,bump_mismatches,"
          "reference_bumps,diverged,sequences_within,sequences,qualifies\n";
   std::printf(
-      "%d worlds x %d sequences x %d actions against accuracy %g; the default is "
-      "accuracy %g, max_step %g s\n",
-      static_cast<int>(loaded.size()), o.sequences, o.actions, o.reference, base.sim.accuracy,
-      base.sim.max_step);
-  std::printf("%-9s %-8s %10s %7s %22s %22s %9s %7s %9s\n", "accuracy", "max_step", "ms/action",
-              "speed", "pos err med/max (cm)", "yaw err med/max (deg)", "bumps", "within",
-              "qualifies");
+      "%d worlds x %d sequences x %d actions against %s at accuracy %g; the default is "
+      "%s, accuracy %g, max_step %g s\n",
+      static_cast<int>(loaded.size()), o.sequences, o.actions, base.sim.integrator.c_str(),
+      o.reference, base.sim.integrator.c_str(), base.sim.accuracy, base.sim.max_step);
+  std::printf("%-10s %-9s %-8s %10s %7s %22s %22s %9s %7s %9s\n", "integrator", "accuracy",
+              "max_step", "ms/action", "speed", "pos err med/max (cm)", "yaw err med/max (deg)",
+              "bumps", "within", "qualifies");
   for (const Row& r : rows) {
     const std::string speed = default_ms > 0.0 && r.ms > 0.0 ? fixed(default_ms / r.ms, 2) : "";
-    csv << r.accuracy << "," << r.max_step << "," << fixed(r.ms, 4) << "," << speed << ","
-        << fixed(r.pos_med, 6) << "," << fixed(r.pos_max, 6) << "," << fixed(r.yaw_med, 4) << ","
-        << fixed(r.yaw_max, 4) << "," << r.mismatches << "," << r.ref_bumps << "," << r.diverged
-        << "," << r.within << "," << r.sequences << "," << (r.qualifies ? 1 : 0) << "\n";
-    std::printf("%-9g %-8g %10.3f %6sx %10.2f / %-9.2f %10.3f / %-9.3f %4d/%-4d %3d/%-3d %9s\n",
-                r.accuracy, r.max_step, r.ms, speed.c_str(), 100 * r.pos_med, 100 * r.pos_max,
-                r.yaw_med, r.yaw_max, r.mismatches, r.ref_bumps, r.within, r.sequences,
-                r.qualifies ? "yes" : "no");
+    csv << r.integrator << "," << r.accuracy << "," << r.max_step << "," << fixed(r.ms, 4) << ","
+        << speed << "," << fixed(r.pos_med, 6) << "," << fixed(r.pos_max, 6) << ","
+        << fixed(r.yaw_med, 4) << "," << fixed(r.yaw_max, 4) << "," << r.mismatches << ","
+        << r.ref_bumps << "," << r.diverged << "," << r.within << "," << r.sequences << ","
+        << (r.qualifies ? 1 : 0) << "\n";
+    std::printf(
+        "%-10s %-9g %-8g %10.3f %6sx %10.2f / %-9.2f %10.3f / %-9.3f %4d/%-4d %3d/%-3d %9s\n",
+        r.integrator.c_str(), r.accuracy, r.max_step, r.ms, speed.c_str(), 100 * r.pos_med,
+        100 * r.pos_max, r.yaw_med, r.yaw_max, r.mismatches, r.ref_bumps, r.within, r.sequences,
+        r.qualifies ? "yes" : "no");
   }
   write_file_atomic(o.out + "/physics_accuracy.csv", csv.str());
   const Row* fastest = nullptr;
@@ -224,9 +250,10 @@ void run_calibrate_physics(const PhysicsOptions& o) {
   if (fastest)
     std::printf(
         "fastest setting within %.0f cm and %.0f deg after %d actions with the same bumps: "
-        "accuracy %g, max_step %g s, %.3f ms/action (%.2fx the default's)\n",
-        100 * o.max_position_error, o.max_yaw_error_deg, o.actions, fastest->accuracy,
-        fastest->max_step, fastest->ms, default_ms > 0 ? default_ms / fastest->ms : 0.0);
+        "%s, accuracy %g, max_step %g s, %.3f ms/action (%.2fx the default's)\n",
+        100 * o.max_position_error, o.max_yaw_error_deg, o.actions, fastest->integrator.c_str(),
+        fastest->accuracy, fastest->max_step, fastest->ms,
+        default_ms > 0 ? default_ms / fastest->ms : 0.0);
   else
     std::printf(
         "no setting stays within %.0f cm and %.0f deg after %d actions with the same "
@@ -257,6 +284,9 @@ void add_calibrate_physics_command(CLI::App& calibrate) {
   cmd->add_option("--accuracies", o->accuracies, "sim.accuracy values, comma-separated")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "sim.max_step values in s, comma-separated")
+      ->capture_default_str();
+  cmd->add_option("--integrators", o->integrators,
+                  "sim.integrator names, comma-separated (rk3, rkm, rkf, rk2, euler2)")
       ->capture_default_str();
   cmd->add_option("--reference", o->reference, "The reference's sim.accuracy")
       ->check(CLI::Range(1e-12, 1e-3))

@@ -92,6 +92,7 @@ sim:                          # Simbody and the action controller (docs/architec
   contact_dissipation: 1.0    # s/m, Hunt-Crossley dissipation
   contact_friction: 0.3       # Coulomb friction coefficient between the base and obstacles
   traction: 0.6               # wheel-floor friction coefficient: the drive force is at most 0.6 m g
+  integrator: rk3             # Simbody's integrator: rk3, rkm, rkf, rk2 or euler2 (sar calibrate physics measures them)
 
 rewards:                      # reward terms (paper §III.III-§III.V give their shape, not their sizes)
   bump: -1.0                  # collision: a bumper pressed during the step

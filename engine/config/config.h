@@ -157,7 +157,13 @@ struct SimConfig {
   double contact_dissipation = 1.0;  ///< s/m, Hunt-Crossley dissipation
   double contact_friction = 0.3;     ///< Coulomb coefficient, base vs obstacles
   double traction = 0.6;             ///< wheel-floor friction: drive force <= traction m g
+  /// Simbody's error-controlled integrator: rk3 (RungeKutta3), rkm (RungeKuttaMerson), rkf
+  /// (RungeKuttaFeldberg), rk2 (RungeKutta2), euler2 (SemiExplicitEuler2); kSimIntegrators.
+  std::string integrator = "rk3";
 };
+
+/// The names sim.integrator accepts, in the order `sar calibrate physics` measures them.
+inline constexpr const char* kSimIntegrators[] = {"rk3", "rkm", "rkf", "rk2", "euler2"};
 
 /// The frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9;
 /// engine/agents/frontier_policy.h).

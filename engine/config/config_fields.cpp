@@ -155,6 +155,16 @@ constexpr ConfigField<S> kSim[] = {
     {"contact_dissipation", &S::contact_dissipation, Range::closed(0.0, 100.0)},
     {"contact_friction", &S::contact_friction, Range::closed(0.0, 10.0)},
     {"traction", &S::traction, Range{0.0, 10.0, true, false}},
+    {"integrator", &S::integrator, Range::any(),
+     [](const YamlValue& value, const S& s) {
+       std::string names;
+       for (const char* n : kSimIntegrators) {
+         if (s.integrator == n) return;
+         names += (names.empty() ? "" : ", ") + std::string(n);
+       }
+       value.fail("'" + s.integrator + "' is not one of " + names);
+     },
+     AddedLater{"issue 18"}},
 };
 
 using W = RewardConfig;

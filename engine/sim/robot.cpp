@@ -23,6 +23,17 @@ constexpr double kGravity = 9.81;    // m/s^2
 constexpr double kWheelBase = 0.23;  // m, Kobuki wheel separation
 constexpr double kEps = 1e-9;        // s, time comparisons
 
+/// Simbody's integrator named by sim.integrator (config.h kSimIntegrators).
+std::unique_ptr<SimTK::Integrator> make_integrator(const std::string& name,
+                                                   const SimTK::System& system) {
+  if (name == "rk3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  if (name == "rkm") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  if (name == "rkf") return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+  if (name == "rk2") return std::make_unique<SimTK::RungeKutta2Integrator>(system);
+  if (name == "euler2") return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+  throw InputError("sim.integrator: '" + name + "' is not one of rk3, rkm, rkf, rk2, euler2");
+}
+
 // Action controller. Speeds follow a trapezoid: ramp up at the acceleration, cruise, and
 // brake on min(sqrt(2 a e), gain e), which ends on a linear approach with no chatter. The error
 // e is measured to where the base would come to rest if the wheels stopped now, so the servo's
@@ -178,7 +189,7 @@ struct Robot::Impl {
   SimTK::MobilizedBody::Planar base;
   const ObstacleContact* contact = nullptr;
   SimTK::State initial;
-  std::unique_ptr<SimTK::RungeKutta3Integrator> integrator;
+  std::unique_ptr<SimTK::Integrator> integrator;
   double first_step = 0.0;       // s, the integrator's first step after initialize() without a hint
   std::vector<Rect2> obstacles;  // footprints, for the tunnelling check
   double bounds[4] = {0, 0, 0, 0};                // the world's box: min x, min y, max x, max y
@@ -220,7 +231,7 @@ Robot::Impl::Impl(const world::World& w, const Config& c)
 
   initial = system.realizeTopology();
   system.realizeModel(initial);
-  integrator = std::make_unique<SimTK::RungeKutta3Integrator>(system);
+  integrator = make_integrator(c.sim.integrator, system);
   integrator->setAccuracy(c.sim.accuracy);
   integrator->setMaximumStepSize(c.sim.max_step);
   integrator->setAllowInterpolation(false);      // every returned state is a real step end

@@ -25,7 +25,7 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x4FF4A220B24E2F4AULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x752DEBDEC5177B10ULL);
 }
 
 TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {

@@ -80,6 +80,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.sim.contact_dissipation, b.sim.contact_dissipation);
   EXPECT_EQ(a.sim.contact_friction, b.sim.contact_friction);
   EXPECT_EQ(a.sim.traction, b.sim.traction);
+  EXPECT_EQ(a.sim.integrator, b.sim.integrator);
   EXPECT_EQ(a.rewards.bump, b.rewards.bump);
   EXPECT_EQ(a.rewards.proximity_distance, b.rewards.proximity_distance);
   EXPECT_EQ(a.rewards.proximity_penalty, b.rewards.proximity_penalty);
@@ -129,7 +130,7 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"sim",
        {"accuracy", "max_step", "control_period", "sensor_period", "forward_distance",
         "timeout_factor", "bump_force", "contact_stiffness", "contact_dissipation",
-        "contact_friction", "traction"}},
+        "contact_friction", "traction", "integrator"}},
       {"rewards",
        {"bump", "proximity_distance", "proximity_penalty", "forward", "exploration", "victim",
         "frontier_progress"}},
@@ -234,6 +235,11 @@ TEST(ConfigLoader, ReadsTheKinectRgbSectionNestedInKinect) {
 TEST(ConfigLoader, RejectsAnUnknownCameraLevelWithItsLine) {
   EXPECT_EQ(error_of("kinect:\n  rgb:\n    level: blurry\n"),
             "c.yaml:3: kinect.rgb.level: 'blurry' is not one of clean, low, medium, high");
+}
+
+TEST(ConfigLoader, RejectsAnUnknownIntegratorWithItsLine) {
+  EXPECT_EQ(error_of("sim:\n  accuracy: 0.001\n  integrator: rk4\n"),
+            "c.yaml:3: sim.integrator: 'rk4' is not one of rk3, rkm, rkf, rk2, euler2");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKeyOfTheKinectRgbSection) {

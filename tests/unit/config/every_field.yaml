@@ -80,6 +80,7 @@ sim:
   contact_dissipation: 0.5
   contact_friction: 0.4
   traction: 0.7
+  integrator: euler2
 rewards:
   bump: -2.0
   proximity_distance: 0.8

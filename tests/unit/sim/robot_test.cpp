@@ -45,6 +45,27 @@ TEST(Robot, ForwardLandsWithinTwoCentimetres) {
               1e3 * errors[errors.size() / 2]);
 }
 
+TEST(Robot, EveryIntegratorDrivesTheActionsToTheirTargets) {
+  // sim.integrator picks Simbody's integrator; each must land a forward and a turn (and they are
+  // really different integrators: their end poses are not all bit-equal).
+  std::vector<Pose2> ends;
+  for (const char* name : kSimIntegrators) {
+    Config c;
+    c.sim.integrator = name;
+    Robot robot(paper_room(), c);
+    const Pose2 start = free_start_poses().front();
+    robot.reset(start);
+    const ActionResult f = robot.execute(Action::Forward);
+    EXPECT_NEAR(along(start, f.end_pose, start.yaw), 0.5, 0.02) << name;
+    const ActionResult t = robot.execute(Action::L30);
+    EXPECT_NEAR(wrap_angle(t.end_pose.yaw - f.end_pose.yaw), deg(30), deg(2)) << name;
+    ends.push_back(t.end_pose);
+  }
+  EXPECT_TRUE(std::any_of(ends.begin(), ends.end(), [&](const Pose2& p) {
+    return p.x != ends.front().x || p.y != ends.front().y || p.yaw != ends.front().yaw;
+  }));
+}
+
 TEST(Robot, ForwardHoldsTheStartHeadingAgainstADisturbance) {
   // The base is still spinning left when the action starts: the controller turns it back onto
   // the start heading and steers back onto the start line.
