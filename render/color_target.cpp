@@ -50,12 +50,4 @@ void ColorTarget::read_rgb(std::vector<std::uint8_t>& out) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 
-void ColorTarget::blit_to_default(int width, int height) const {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
 }  // namespace sar::render

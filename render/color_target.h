@@ -21,8 +21,6 @@ class ColorTarget {
   void begin(float r, float g, float b);
   /// Reads the target as RGB8, top row first.
   void read_rgb(std::vector<std::uint8_t>& out) const;
-  /// Copies the target onto the default framebuffer's (0, 0, width, height) (a window).
-  void blit_to_default(int width, int height) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -22,12 +22,21 @@ void turbo(double t, std::uint8_t rgb[3]) {
 
 image::Image colorize_depth(const std::vector<float>& depth, int width, int height, double near,
                             double far) {
-  image::Image img{width, height, 3, std::vector<std::uint8_t>(depth.size() * 3, 0)};
+  image::Image img;
+  colorize_depth(depth, width, height, near, far, img);
+  return img;
+}
+
+void colorize_depth(const std::vector<float>& depth, int width, int height, double near, double far,
+                    image::Image& out) {
+  out.width = width;
+  out.height = height;
+  out.channels = 3;
+  out.pixels.assign(depth.size() * 3, 0);
   for (std::size_t i = 0; i < depth.size(); ++i) {
     if (!std::isfinite(depth[i])) continue;  // invalid or too near stays black
-    turbo((static_cast<double>(depth[i]) - near) / (far - near), &img.pixels[3 * i]);
+    turbo((static_cast<double>(depth[i]) - near) / (far - near), &out.pixels[3 * i]);
   }
-  return img;
 }
 
 std::vector<std::uint16_t> depth_to_millimetres(const std::vector<float>& depth) {

@@ -69,6 +69,10 @@ void KinectRenderer::to_kinect_depth(sensors::RgbdFrame& frame, int first_row, i
 
 void KinectRenderer::capture(const Pose2& base, sensors::RgbdFrame& frame) {
   draw(base);
+  finish(frame);
+}
+
+void KinectRenderer::finish(sensors::RgbdFrame& frame) {
   read_color(frame);
   to_rgb(frame);
   to_grey(frame);

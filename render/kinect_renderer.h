@@ -31,6 +31,8 @@ class KinectRenderer : public sensors::RgbdSource {
   void begin(const Pose2& base) override;
   /// Waits for the frame begun last and reads back what capture_depth_rows() reads.
   void finish_depth_rows(sensors::RgbdFrame& frame, int first_row, int rows) override;
+  /// Waits for the frame begun last and reads all of it back, as capture() does.
+  void finish(sensors::RgbdFrame& frame);
 
   /// The camera it renders for.
   const sensors::CameraModel& camera() const { return camera_; }

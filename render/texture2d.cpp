@@ -31,4 +31,13 @@ void Texture2D::upload(int width, int height, int channels, const std::uint8_t* 
   glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
 }
 
+void Texture2D::upload_rows(int first_row, int rows, int channels, const std::uint8_t* pixels) {
+  if (rows <= 0) return;
+  const GLenum format = channels == 4 ? GL_RGBA : channels == 3 ? GL_RGB : GL_RED;
+  glBindTexture(GL_TEXTURE_2D, id_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first_row, width_, rows, format, GL_UNSIGNED_BYTE,
+                  pixels + static_cast<std::size_t>(first_row) * width_ * channels);
+}
+
 }  // namespace sar::render

@@ -19,6 +19,9 @@ class Texture2D {
 
   /// Uploads width x height pixels of 1, 3 or 4 bytes each, top row first (row 0 = v 0).
   void upload(int width, int height, int channels, const std::uint8_t* pixels);
+  /// Uploads rows [first_row, first_row + rows) of an image the texture already holds the size
+  /// of; `pixels` is the whole image (of `channels` bytes a pixel), top row first.
+  void upload_rows(int first_row, int rows, int channels, const std::uint8_t* pixels);
 
   GLuint id() const { return id_; }
   int width() const { return width_; }

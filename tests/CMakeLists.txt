@@ -264,6 +264,9 @@ sar_gui_cli_test(GuiHeadlessNeedsAScreenshot 2 "^error: --headless: needs --scre
 sar_gui_cli_test(GuiUnknownModeIsAnError 2 "^error: --mode: fly not in" --mode fly)
 sar_gui_cli_test(GuiUnknownFlagIsAnError 2 "^error: .*--bogus" --bogus)
 sar_gui_cli_test(GuiBadSpeedIsAnError 2 "^error: --speed: " --speed 3)
+sar_gui_cli_test(GuiFramesNeedHeadless 2 "^error: --frames: only applies with --headless" --frames 10)
+sar_gui_cli_test(GuiQuitAfterIsForTheWindow 2 "^error: --quit-after: only applies to the window" --headless --steps 1 --screenshot x.png --quit-after 5)
+sar_gui_cli_test(GuiFrameSyncIsForTheWindow 2 "^error: --frame-sync: only applies to the window" --headless --steps 1 --screenshot x.png --frame-sync)
 sar_gui_cli_test(GuiHeadlessRejectsAGarbageCheckpoint 2 "^error: .*garbage.ckpt: not a sar checkpoint"
                  --headless --screenshot ${SAR_CLI_OUT}/gui.png --sensors geometric
                  --load ${CMAKE_CURRENT_SOURCE_DIR}/cli/garbage.ckpt)

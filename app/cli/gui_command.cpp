@@ -59,7 +59,27 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--tau-decay", o->tau_decay,
                   "Training steps tau decays over (default: --steps headless, else 1000)")
       ->check(CLI::Range(1L, 100000000L));
-  cmd->callback([o, steps, play] {
+  CLI::Option* frames =
+      cmd->add_option("--frames", o->frames,
+                      "Headless: draw and time this many more frames, and print the frame-time "
+                      "breakdown (each GL stage finished before the next)")
+          ->check(CLI::Range(1L, 1000000L));
+  CLI::Option* quit_after =
+      cmd->add_option("--quit-after", o->quit_after,
+                      "Window: quit this many seconds after the UI is ready (and print its fps "
+                      "and frame-time breakdown)")
+          ->check(CLI::Range(0.1, 1e6));
+  CLI::Option* frame_sync = cmd->add_flag(
+      "--frame-sync", o->frame_sync,
+      "Window: finish the GL work of every stage before timing the next, so the frame-time "
+      "breakdown gives each stage its own drawing (costs some fps)");
+  cmd->callback([o, steps, play, frames, quit_after, frame_sync] {
+    if (!o->headless && frames->count() > 0)
+      throw InputError("--frames: only applies with --headless");
+    if (o->headless && quit_after->count() > 0)
+      throw InputError("--quit-after: only applies to the window (not --headless)");
+    if (o->headless && frame_sync->count() > 0)
+      throw InputError("--frame-sync: only applies to the window (not --headless)");
     check(*o, steps->count() > 0, play->count() > 0);
     const Scene scene = load_scene(o->scene);
     if (!o->screenshot.empty()) ensure_writable_file(o->screenshot, "--screenshot");

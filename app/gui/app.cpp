@@ -1,5 +1,7 @@
 #include "app/gui/app.h"
 
+#include <chrono>
+
 #include <imgui.h>
 
 #include "app/gui/controls_panel.h"
@@ -29,11 +31,14 @@ void configure_imgui() {
   style.FramePadding = ImVec2(5, 2);
   style.ItemSpacing = ImVec2(6, 3);
   style.ScrollbarSize = 10.0f;
+  // Opaque, so that the UI target's clear (ui_target.cpp) is the panels' background exactly.
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;
 }
 
 GuiApp::GuiApp(const app::Scene& scene, CommandQueue& queue, SnapshotBuffer& snapshots,
                const AppSettings& settings)
-    : ui_{scene, sensors::CameraModel::from_config(scene.config.kinect), queue, settings.headless},
+    : ui_{scene, sensors::CameraModel::from_config(scene.config.kinect), queue, settings.headless,
+          FrameProfile(settings.sync_frame_profile)},
       snapshots_(snapshots),
       scene_(std::make_unique<render::SceneRenderer>(scene.world, scene.config.robot, ui_.camera)),
       controls_(std::make_unique<ControlsPanel>(settings.seed, settings.checkpoint)),
@@ -99,6 +104,7 @@ void GuiApp::on_key(Key key) {
 }
 
 void GuiApp::frame(float width, float height, double ui_fps) {
+  const auto start = FrameProfile::Clock::now();
   refresh();
   ImGui::NewFrame();
   const Snapshot& s = snapshot_;
@@ -111,6 +117,10 @@ void GuiApp::frame(float width, float height, double ui_fps) {
       ImGui::TextWrapped("error: %s", s.fatal_message.c_str());
     ImGui::End();
   } else {
+    // Textures first: an upload after GL work was queued waits for that work (llvmpipe).
+    kinect_->update_images(s, ui_);
+    costmap_->update_texture(s, ui_);
+    view3d_->update_texture(s, ui_);
     controls_->draw(l.controls, s, ui_);
     draw_qvalues_panel(l.qvalues, s);
     view3d_->draw(l.view3d, s, ui_);
@@ -123,6 +133,8 @@ void GuiApp::frame(float width, float height, double ui_fps) {
     draw_status_bar(l.status, s, ui_, ui_fps);
   }
   ImGui::Render();
+  ui_.profile.set_ui_total(
+      std::chrono::duration<double, std::milli>(FrameProfile::Clock::now() - start).count());
 }
 
 }  // namespace sar::gui

@@ -30,6 +30,7 @@ struct AppSettings {
   bool headless = false;
   std::uint64_t seed = 1;
   std::string checkpoint = "gui.ckpt";  ///< the controls' checkpoint path
+  bool sync_frame_profile = false;      ///< glFinish() after each GL stage (frame_profile.h)
 };
 
 /// The UI; construct and use on the thread whose GL context is current.
@@ -59,6 +60,8 @@ class GuiApp {
   /// Centres of the Play button and the teleop mode button after the last frame (display pixels).
   ImVec2 play_button() const { return ui_.play_button; }
   ImVec2 teleop_button() const { return ui_.teleop_button; }
+  /// Where the frames' time goes; the host times Render and Present, the panels the rest.
+  FrameProfile& profile() { return ui_.profile; }
 
  private:
   void teleop(sim::Action a);

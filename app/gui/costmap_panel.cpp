@@ -26,8 +26,17 @@ void CostmapPanel::upload(const Snapshot& s) {
   const mapping::GridGeometry& g = s.map_geometry;
   if (g.cells() == 0 || s.map_cells.size() != static_cast<std::size_t>(g.cells())) return;
   rgb_.resize(static_cast<std::size_t>(g.cells()) * 3);
-  for (int row = 0; row < g.height; ++row) {
-    const int y = g.height - 1 - row;  // north up
+  // Only the grid rows whose cells or frontier marks changed are rebuilt and uploaded.
+  RowSpan span = rows_.update(s.map_cells, g.width, g.height);
+  const bool whole = span.first == 0 && span.last == g.height;
+  for (const Eigen::Vector2i& c : frontier_)
+    if (g.contains(c.x(), c.y())) span.add(c.y());
+  for (const Eigen::Vector2i& c : s.frontier_cells)
+    if (g.contains(c.x(), c.y())) span.add(c.y());
+  frontier_ = s.frontier_cells;
+  if (span.empty()) return;
+  for (int y = span.first; y < span.last; ++y) {
+    const int row = g.height - 1 - y;  // north up
     for (int x = 0; x < g.width; ++x) {
       const std::uint8_t v = s.map_cells[static_cast<std::size_t>(g.index(x, y))];
       put(&rgb_[(static_cast<std::size_t>(row) * g.width + x) * 3],
@@ -40,17 +49,23 @@ void CostmapPanel::upload(const Snapshot& s) {
     if (g.contains(c.x(), c.y()))
       put(&rgb_[(static_cast<std::size_t>(g.height - 1 - c.y()) * g.width + c.x()) * 3],
           palette::kFrontier);
-  texture_.upload(g.width, g.height, 3, rgb_.data());
+  if (whole || texture_.width() != g.width || texture_.height() != g.height)
+    texture_.upload(g.width, g.height, 3, rgb_.data());
+  else  // image rows run north to south: grid rows [first, last) are these
+    texture_.upload_rows(g.height - span.last, span.last - span.first, 3, rgb_.data());
+}
+
+void CostmapPanel::update_texture(const Snapshot& s, UiContext& ui) {
+  if (s.version == version_) return;
+  const FrameProfile::Scope timed(ui.profile, FrameStage::PanelTextures);
+  upload(s);
+  version_ = s.version;
 }
 
 void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
   char title[64];
   std::snprintf(title, sizeof title, "Cost map: coverage %.1f %%###costmap", 100.0 * s.coverage);
   if (begin_panel(title, r, ImGuiWindowFlags_NoScrollbar)) {
-    if (s.version != version_) {
-      upload(s);
-      version_ = s.version;
-    }
     const mapping::GridGeometry& g = s.map_geometry;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float legend_h =

@@ -23,6 +23,9 @@ struct GuiOptions {
   bool play = false;        ///< windowed: start running
   std::string speed = "1";  ///< steps per UI frame: 1, 2, 5, 10, 50 or max
   long tau_decay = 0;       ///< steps tau decays over; 0: --steps when headless, else 1000
+  long frames = 0;          ///< headless: frames to draw and time after the first three
+  double quit_after = 0.0;  ///< windowed: s after the UI is ready to quit by itself (0: never)
+  bool frame_sync = false;  ///< glFinish() after every GL stage of a frame (frame_profile.h)
 };
 
 /// The simulation settings the options ask for.

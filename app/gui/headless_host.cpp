@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "app/gui/app.h"
+#include "app/gui/frame_profile.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/ui_target.h"
@@ -53,8 +54,9 @@ void run_headless(const app::Scene& scene, const GuiOptions& o) {
   queue.push(cmd::RunSteps{o.steps});
   const long pushed = queue.pushed();
 
+  // --frames: the frame-time breakdown of drawing the UI, each GL stage finished before the next.
   GuiApp app(scene, queue, snapshots,
-             AppSettings{true, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
+             AppSettings{true, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load, o.frames > 0});
   // Wait for the worker to apply both commands and finish the steps.
   for (;;) {
     app.refresh();
@@ -67,17 +69,31 @@ void run_headless(const app::Scene& scene, const GuiOptions& o) {
   if (app.snapshot().error) std::rethrow_exception(app.snapshot().error);
 
   UiTarget target;
-  for (int frame = 0; frame < 3; ++frame) {  // ImGui settles its layout over the first frames
+  FrameProfile& profile = app.profile();
+  // ImGui settles its layout over the first three frames; with --frames, that many more are drawn
+  // and timed (the screenshot is the last frame's: the same pixels).
+  const long frames = 3 + o.frames;
+  for (long frame = 0; frame < frames; ++frame) {
+    if (frame == 3) profile = FrameProfile(true);
+    profile.begin_frame();
     io.DisplaySize = ImVec2(static_cast<float>(o.width), static_cast<float>(o.height));
     io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
     io.DeltaTime = 1.0f / 60.0f;
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui_ImplOpenGL3_NewFrame();
     app.frame(io.DisplaySize.x, io.DisplaySize.y, -1.0);
-    target.render(o.width, o.height);
+    {
+      const FrameProfile::Scope timed(profile, FrameStage::Render);
+      target.render(o.width, o.height);
+    }
+    profile.end_frame();
   }
   image::write_png(o.screenshot, target.read_rgb());
   worker.stop();
+  if (o.frames > 0)
+    std::fprintf(stderr, "gui: %ld frames at %dx%d, %d triangles, frame time %s\n",
+                 profile.frames(), o.width, o.height, ImGui::GetDrawData()->TotalIdxCount / 3,
+                 profile.summary(true).c_str());
   std::fprintf(stderr, "wrote %s (%dx%d) after %ld steps (%s sensors, seed %llu)\n",
                o.screenshot.c_str(), o.width, o.height, app.snapshot().step,
                app.snapshot().sensors.c_str(), static_cast<unsigned long long>(o.sim.seed));

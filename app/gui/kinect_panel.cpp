@@ -20,15 +20,45 @@ KinectPanel::KinectPanel(const render::SceneRenderer& scene, const UiContext& ui
 }
 
 void KinectPanel::upload(const sensors::RgbdFrame& f, double depth_min, double depth_max) {
-  rgb_.upload(f.width, f.height, 3, f.rgb.data());
-  const image::Image d = render::colorize_depth(f.depth, f.width, f.height, depth_min, depth_max);
-  depth_.upload(d.width, d.height, 3, d.pixels.data());
+  const int factor = f.width >= 2 * kShownWidth ? 2 : 1;
+  if (factor == 1) {
+    rgb_.upload(f.width, f.height, 3, f.rgb.data());
+    render::colorize_depth(f.depth, f.width, f.height, depth_min, depth_max, depth_rgb_);
+  } else {
+    // The panel shows the sensor's 640 x 480 at about 250 x 190: half the resolution looks the
+    // same (the texture's linear filter skipped texels at full size) and costs a quarter to
+    // colour-map and upload. RGB is box-filtered; depth keeps the top-left sample of each 2 x 2,
+    // so that a NaN stays a NaN rather than blurring into its neighbours.
+    const int w = f.width / 2, h = f.height / 2;
+    const std::size_t row = static_cast<std::size_t>(f.width) * 3;
+    half_rgb_.resize(static_cast<std::size_t>(w) * h * 3);
+    half_depth_.resize(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* a = f.rgb.data() + static_cast<std::size_t>(2 * y) * row;
+      const std::uint8_t* b = a + row;
+      std::uint8_t* out = half_rgb_.data() + static_cast<std::size_t>(y) * w * 3;
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t i = static_cast<std::size_t>(6 * x + c);
+          out[3 * x + c] = static_cast<std::uint8_t>((a[i] + a[i + 3] + b[i] + b[i + 3] + 2) / 4);
+        }
+      const float* d = f.depth.data() + static_cast<std::size_t>(2 * y) * f.width;
+      float* dout = half_depth_.data() + static_cast<std::size_t>(y) * w;
+      for (int x = 0; x < w; ++x) dout[x] = d[2 * x];
+    }
+    rgb_.upload(w, h, 3, half_rgb_.data());
+    render::colorize_depth(half_depth_, w, h, depth_min, depth_max, depth_rgb_);
+  }
+  depth_.upload(depth_rgb_.width, depth_rgb_.height, 3, depth_rgb_.pixels.data());
   have_ = true;
 }
 
-void KinectPanel::update_images(const Snapshot& s) {
+void KinectPanel::update_images(const Snapshot& s, UiContext& ui) {
+  const FrameProfile::Scope timed(ui.profile, FrameStage::KinectPreview);
   if (s.has_frame) {
     previewing_ = false;
+    preview_pending_ = false;
+    preview_pose_ = kNoPose;
     if (s.frame_id != frame_id_) {
       upload(s.frame, preview_camera_.depth_min, preview_camera_.depth_max);
       frame_id_ = s.frame_id;
@@ -37,13 +67,21 @@ void KinectPanel::update_images(const Snapshot& s) {
   }
   previewing_ = true;
   frame_id_ = -1;
-  if (have_ && s.observation.pose.x == preview_pose_.x && s.observation.pose.y == preview_pose_.y &&
-      s.observation.pose.yaw == preview_pose_.yaw)
-    return;
-  preview_.capture(s.observation.pose, preview_frame_);
+  // The preview is pipelined: begun in one frame, read back in the next, so that llvmpipe draws
+  // it while the UI builds and draws the rest (a read-back right away waited for it, ~1 ms). The
+  // panel shows the robot one UI frame late.
+  if (preview_pending_) {
+    preview_.finish(preview_frame_);
+    upload(preview_frame_, preview_camera_.depth_min, preview_camera_.depth_max);
+    preview_pending_ = false;
+  }
+  const Pose2& pose = s.observation.pose;
+  if (pose.x == preview_pose_.x && pose.y == preview_pose_.y && pose.yaw == preview_pose_.yaw)
+    return;  // begun or shown already
+  preview_.begin(pose);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  upload(preview_frame_, preview_camera_.depth_min, preview_camera_.depth_max);
-  preview_pose_ = s.observation.pose;
+  preview_pose_ = pose;
+  preview_pending_ = true;
 }
 
 void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size,
@@ -95,7 +133,6 @@ void KinectPanel::draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& s
 
 void KinectPanel::draw(const Rect& r, const Snapshot& s, UiContext& ui) {
   if (begin_panel("Kinect", r, ImGuiWindowFlags_NoScrollbar)) {
-    update_images(s);
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
     const float line = ImGui::GetTextLineHeightWithSpacing();

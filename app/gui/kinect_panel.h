@@ -10,6 +10,7 @@
 #include "app/gui/layout.h"
 #include "app/gui/snapshot.h"
 #include "app/gui/ui_context.h"
+#include "image/image.h"
 #include "render/kinect_renderer.h"
 #include "render/scene_renderer.h"
 #include "render/texture2d.h"
@@ -21,10 +22,12 @@ class KinectPanel {
  public:
   /// scene: the UI thread's renderer (not owned); the preview renders at half the Kinect size.
   KinectPanel(const render::SceneRenderer& scene, const UiContext& ui);
+  /// Brings the images up to date with the snapshot (the preview's render reads its pixels back,
+  /// which waits for the GL work queued before it: GuiApp calls this before any other drawing).
+  void update_images(const Snapshot& s, UiContext& ui);
   void draw(const Rect& r, const Snapshot& s, UiContext& ui);
 
  private:
-  void update_images(const Snapshot& s);
   void upload(const sensors::RgbdFrame& f, double depth_min, double depth_max);
   void draw_tags(const Snapshot& s, const ImVec2& p0, const ImVec2& size,
                  const UiContext& ui) const;
@@ -36,7 +39,14 @@ class KinectPanel {
   bool have_ = false;
   bool previewing_ = false;
   long frame_id_ = -1;
-  Pose2 preview_pose_{1e9, 1e9, 0.0};
+  static constexpr Pose2 kNoPose{1e9, 1e9, 0.0};
+  Pose2 preview_pose_ = kNoPose;        ///< of the preview begun or shown last
+  bool preview_pending_ = false;        ///< a preview was begun and not read back yet
+  image::Image depth_rgb_;              ///< the colour-mapped depth, reused
+  std::vector<std::uint8_t> half_rgb_;  ///< a sensor frame at half resolution, reused
+  std::vector<float> half_depth_;
+  /// About the width the panel shows an image at (1280 x 800): frames twice as wide are halved.
+  static constexpr int kShownWidth = 320;
 };
 
 }  // namespace sar::gui

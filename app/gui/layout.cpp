@@ -36,10 +36,24 @@ Layout layout_for(float width, float height) {
 bool begin_panel(const char* title, const Rect& r, int extra_flags) {
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+  // The panels tile the display, and the UI target is cleared to the window background's colour
+  // (ui_target.cpp): a background per panel would only fill every pixel a second time, blended,
+  // which llvmpipe pays for at 1280 x 800 in every frame.
   const int flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                    ImGuiWindowFlags_NoBringToFrontOnFocus | extra_flags;
-  return ImGui::Begin(title, nullptr, flags);
+                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoBackground |
+                    extra_flags;
+  const bool open = ImGui::Begin(title, nullptr, flags);
+  // ImGui draws no border around a window without background: draw it as ImGui would have
+  // (AddRect of the window's rect in the border colour), over the whole window, not its content.
+  const ImVec2 p = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  const ImVec2 q(p.x + size.x, p.y + size.y);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->PushClipRect(p, q, false);
+  dl->AddRect(p, q, ImGui::GetColorU32(ImGuiCol_Border), 0.0f, 0,
+              ImGui::GetStyle().WindowBorderSize);
+  dl->PopClipRect();
+  return open;
 }
 
 }  // namespace sar::gui

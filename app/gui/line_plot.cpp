@@ -58,7 +58,7 @@ void line_plot(const char* title, const std::vector<PlotSeries>& series, long fi
       if (pts.size() == 1)
         dl->AddCircleFilled(pts[0], 1.5f, color);
       else if (pts.size() > 1)
-        dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, 0, 1.2f);
+        dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, 0, 1.0f);
       pts.clear();
     };
     for (const PlotSeries& s : series) {

@@ -23,6 +23,20 @@ void draw_status_bar(const Rect& r, const Snapshot& s, const UiContext& ui, doub
         s.running ? "RUNNING" : "PAUSED", s.step, s.episode, s.episode_step, t / 3600,
         (t / 60) % 60, t % 60, rates, mode_info(s.mode).id, s.sensors.c_str(),
         static_cast<unsigned long long>(s.seed));
+    if (!ui.headless && ImGui::IsItemHovered()) {
+      // Where the UI's frames go, the mean over the last second (app/gui/frame_profile.h).
+      ImGui::BeginTooltip();
+      ImGui::TextUnformatted(ui.profile.sync() ? "frame time, ms (GL finished per stage)"
+                                               : "frame time, ms (UI thread)");
+      double sum = 0.0;
+      for (std::size_t i = 0; i < kFrameStages; ++i) {
+        const double ms = ui.profile.mean_ms()[i];
+        ImGui::Text("%-9s %6.2f", frame_stage_name(static_cast<FrameStage>(i)), ms);
+        sum += ms;
+      }
+      ImGui::Text("%-9s %6.2f", "sum", sum);
+      ImGui::EndTooltip();
+    }
   }
   ImGui::End();
   ImGui::PopStyleVar();

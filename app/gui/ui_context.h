@@ -9,6 +9,7 @@
 
 #include "app/common/scene.h"
 #include "app/gui/command_queue.h"
+#include "app/gui/frame_profile.h"
 #include "engine/sensors/camera_model.h"
 
 namespace sar::gui {
@@ -19,6 +20,7 @@ struct UiContext {
   sensors::CameraModel camera;
   CommandQueue& queue;
   bool headless = false;  ///< no wall-clock numbers, no window
+  FrameProfile profile;   ///< where the frames' time goes (the panels time their GL work)
 
   bool screenshot_requested = false;
   bool quit_requested = false;

@@ -105,8 +105,11 @@ void View3DPanel::upload_costmap(const Snapshot& s) {
   const mapping::GridGeometry& g = s.map_geometry;
   if (s.map_cells.size() != static_cast<std::size_t>(g.cells()) || g.cells() == 0) return;
   rgba_.resize(static_cast<std::size_t>(g.cells()) * 4);
-  for (int row = 0; row < g.height; ++row) {
-    const int y = g.height - 1 - row;  // image row 0 is the north edge
+  // Only the grid rows whose cells changed are rebuilt and uploaded.
+  const RowSpan span = rows_.update(s.map_cells, g.width, g.height);
+  if (span.empty()) return;
+  for (int y = span.first; y < span.last; ++y) {
+    const int row = g.height - 1 - y;  // image row 0 is the north edge
     for (int x = 0; x < g.width; ++x) {
       const std::uint8_t v = s.map_cells[static_cast<std::size_t>(g.index(x, y))];
       std::uint8_t* p = &rgba_[(static_cast<std::size_t>(row) * g.width + x) * 4];
@@ -119,16 +122,24 @@ void View3DPanel::upload_costmap(const Snapshot& s) {
       }
     }
   }
-  costmap_.upload(g.width, g.height, 4, rgba_.data());
+  if (costmap_.width() != g.width || costmap_.height() != g.height ||
+      (span.first == 0 && span.last == g.height))
+    costmap_.upload(g.width, g.height, 4, rgba_.data());
+  else
+    costmap_.upload_rows(g.height - span.last, span.last - span.first, 4, rgba_.data());
+}
+
+void View3DPanel::update_texture(const Snapshot& s, UiContext& ui) {
+  if (s.version == costmap_version_) return;
+  const FrameProfile::Scope timed(ui.profile, FrameStage::PanelTextures);
+  upload_costmap(s);
+  costmap_version_ = s.version;
 }
 
 void View3DPanel::render(int width, int height, const Snapshot& s, UiContext& ui) {
+  const FrameProfile::Scope timed(ui.profile, FrameStage::View3D);
   if (!target_ || target_->width() != width || target_->height() != height)
     target_ = std::make_unique<render::Framebuffer>(width, height);
-  if (s.version != costmap_version_) {
-    upload_costmap(s);
-    costmap_version_ = s.version;
-  }
   const render::ViewCamera cam = camera_.camera(width, height);
   target_->begin(0.16f, 0.17f, 0.20f);
   // Lit from a lamp at the eye that reaches the orbit's target: faces turned away read darker,

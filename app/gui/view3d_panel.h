@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/gui/layout.h"
+#include "app/gui/row_tracker.h"
 #include "app/gui/snapshot.h"
 #include "app/gui/ui_context.h"
 #include "render/framebuffer.h"
@@ -21,6 +22,8 @@ class View3DPanel {
  public:
   /// scene: the UI thread's renderer of the world (not owned).
   View3DPanel(const render::SceneRenderer& scene, const world::World& world);
+  /// Brings the floor's cost-map texture up to date (before any drawing, like CostmapPanel's).
+  void update_texture(const Snapshot& s, UiContext& ui);
   void draw(const Rect& r, const Snapshot& s, UiContext& ui);
 
  private:
@@ -40,6 +43,7 @@ class View3DPanel {
   bool show_map_ = true, show_scan_ = true, show_trail_ = true;
   std::uint64_t costmap_version_ = 0;
   std::vector<std::uint8_t> rgba_;
+  RowTracker rows_;  ///< the map's rows as last uploaded
   std::vector<render::OverlayVertex> lines_, triangles_;
 };
 

@@ -16,6 +16,7 @@
 #include <imgui.h>
 
 #include "app/gui/app.h"
+#include "app/gui/frame_profile.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/ui_target.h"
@@ -145,15 +146,19 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
   if (steps_per_frame(o) != 1) queue.push(cmd::SetSpeed{steps_per_frame(o)});
   {
     GuiApp app(scene, queue, snapshots,
-               AppSettings{false, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load});
+               AppSettings{false, o.sim.seed, o.load.empty() ? "gui.ckpt" : o.load, o.frame_sync});
+    FrameProfile& profile = app.profile();
     UiTarget target;
     const auto start = Clock::now();
     auto fps_start = start;
     long frames = 0, fps_frames = 0;
     double fps = 0.0;
     bool announced = false;
+    Clock::time_point ready_at{}, next_frame = start;
+    long frames_at_ready = 0;
+    constexpr auto kFramePeriod = std::chrono::microseconds(16667);
     while (!glfwWindowShouldClose(win.window) && !app.quit_requested()) {
-      const auto frame_start = Clock::now();
+      profile.begin_frame();
       glfwPollEvents();
       for (Key k : win.events.keys) app.on_key(k);
       win.events.keys.clear();
@@ -169,11 +174,18 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
       }
       const ImVec2 display = ImGui::GetIO().DisplaySize;
       app.frame(display.x, display.y, fps);
-      target.render(fb_w, fb_h);
-      target.present(fb_w, fb_h);
-      glfwSwapBuffers(win.window);
+      const bool screenshot = app.take_screenshot_request();
+      if (screenshot) target.render(fb_w, fb_h);  // the same draw data, as headless draws it
+      {
+        const FrameProfile::Scope timed(profile, FrameStage::Render);
+        UiTarget::render_to_window(fb_w, fb_h);
+      }
+      {
+        const FrameProfile::Scope timed(profile, FrameStage::Present);
+        glfwSwapBuffers(win.window);
+      }
       queue.tick_frame();
-      if (app.take_screenshot_request()) {
+      if (screenshot) {
         const std::string path = screenshot_path(o, app.snapshot().step);
         try {
           image::write_png(path, target.read_rgb());
@@ -184,6 +196,7 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
         }
         std::fflush(stderr);
       }
+      profile.end_frame();
       ++frames;
       ++fps_frames;
       const double w = std::chrono::duration<double>(Clock::now() - fps_start).count();
@@ -202,19 +215,35 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
             static_cast<double>(app.teleop_button().x), static_cast<double>(app.teleop_button().y));
         std::fflush(stderr);
         announced = true;
+        ready_at = Clock::now();
+        frames_at_ready = frames;
       }
-      // At most 60 frames a second: the UI leaves the cores to the simulation.
-      std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16667));
+      if (announced && o.quit_after > 0.0 &&
+          Clock::now() - ready_at >= std::chrono::duration<double>(o.quit_after))
+        break;
+      // 60 frames a second on average, no more: the UI leaves the cores to the simulation. The
+      // deadlines are a fixed grid, so a frame that wakes late is made up by the next; a frame
+      // more than a period late restarts the grid (no burst of frames after a stall).
+      next_frame += kFramePeriod;
+      const auto now = Clock::now();
+      if (now > next_frame + kFramePeriod) next_frame = now;
+      std::this_thread::sleep_until(next_frame);
     }
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    const auto end = Clock::now();
+    const double seconds = std::chrono::duration<double>(end - start).count();
+    const double since_ready =
+        announced ? std::chrono::duration<double>(end - ready_at).count() : 0.0;
     worker->stop();
     const WorkerTotals t = worker->totals();
-    std::fprintf(stderr,
-                 "gui: quit after %ld frames in %.1f s (%.1f fps); %ld steps in %.1f s of stepping "
-                 "(%.1f steps/s, %.0fx real time)\n",
-                 frames, seconds, frames / std::max(1e-9, seconds), t.steps, t.busy_seconds,
-                 t.steps / std::max(1e-9, t.busy_seconds),
-                 t.sim_seconds / std::max(1e-9, t.busy_seconds));
+    std::fprintf(
+        stderr,
+        "gui: quit after %ld frames in %.1f s (%.1f fps; %.1f fps since ready); %ld steps "
+        "in %.1f s of stepping (%.1f steps/s, %.0fx real time)\n",
+        frames, seconds, frames / std::max(1e-9, seconds),
+        since_ready > 0.0 ? static_cast<double>(frames - frames_at_ready) / since_ready : 0.0,
+        t.steps, t.busy_seconds, t.steps / std::max(1e-9, t.busy_seconds),
+        t.sim_seconds / std::max(1e-9, t.busy_seconds));
+    std::fprintf(stderr, "gui: frame time %s\n", profile.summary(true).c_str());
   }
   worker.reset();
 }
