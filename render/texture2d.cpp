@@ -31,7 +31,9 @@ void Texture2D::upload(int width, int height, int channels, const std::uint8_t* 
   glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
 }
 
-void Texture2D::upload_rows(int first_row, int rows, int channels, const std::uint8_t* pixels) {
+void Texture2D::upload_rows(int width, int height, int channels, const std::uint8_t* pixels,
+                            int first_row, int rows) {
+  if (width != width_ || height != height_) return upload(width, height, channels, pixels);
   if (rows <= 0) return;
   const GLenum format = channels == 4 ? GL_RGBA : channels == 3 ? GL_RGB : GL_RED;
   glBindTexture(GL_TEXTURE_2D, id_);

@@ -19,9 +19,10 @@ class Texture2D {
 
   /// Uploads width x height pixels of 1, 3 or 4 bytes each, top row first (row 0 = v 0).
   void upload(int width, int height, int channels, const std::uint8_t* pixels);
-  /// Uploads rows [first_row, first_row + rows) of an image the texture already holds the size
-  /// of; `pixels` is the whole image (of `channels` bytes a pixel), top row first.
-  void upload_rows(int first_row, int rows, int channels, const std::uint8_t* pixels);
+  /// Uploads rows [first_row, first_row + rows) of a width x height image (`pixels` is all of
+  /// it, top row first): the whole image when the texture has another size.
+  void upload_rows(int width, int height, int channels, const std::uint8_t* pixels, int first_row,
+                   int rows);
 
   GLuint id() const { return id_; }
   int width() const { return width_; }

@@ -142,19 +142,9 @@ void run_calibrate_physics(const PhysicsOptions& o) {
 
   const std::vector<std::vector<sim::Action>> sequences =
       make_sequences(o.sequences, o.actions, o.seed);
-  std::vector<std::string> integrators;
-  {
-    std::stringstream list(o.integrators);
-    for (std::string name; std::getline(list, name, ',');) {
-      if (std::find(std::begin(kSimIntegrators), std::end(kSimIntegrators), name) ==
-          std::end(kSimIntegrators)) {
-        std::string names;
-        for (const char* n : kSimIntegrators) names += (names.empty() ? "" : ", ") + std::string(n);
-        throw InputError("--integrators: '" + name + "' is not one of " + names);
-      }
-      integrators.push_back(name);
-    }
-  }
+  const std::vector<std::string> integrators = split_list(o.integrators);
+  for (const std::string& name : integrators)
+    if (!is_sim_integrator(name)) throw InputError("--integrators: " + not_a_sim_integrator(name));
   if (integrators.empty()) throw InputError("--integrators: empty list");
   auto traces_of = [&](const std::string& integrator, double accuracy, double max_step) {
     Config c = base;

@@ -28,7 +28,6 @@ void CostmapPanel::upload(const Snapshot& s) {
   rgb_.resize(static_cast<std::size_t>(g.cells()) * 3);
   // Only the grid rows whose cells or frontier marks changed are rebuilt and uploaded.
   RowSpan span = rows_.update(s.map_cells, g.width, g.height);
-  const bool whole = span.first == 0 && span.last == g.height;
   for (const Eigen::Vector2i& c : frontier_)
     if (g.contains(c.x(), c.y())) span.add(c.y());
   for (const Eigen::Vector2i& c : s.frontier_cells)
@@ -49,10 +48,9 @@ void CostmapPanel::upload(const Snapshot& s) {
     if (g.contains(c.x(), c.y()))
       put(&rgb_[(static_cast<std::size_t>(g.height - 1 - c.y()) * g.width + c.x()) * 3],
           palette::kFrontier);
-  if (whole || texture_.width() != g.width || texture_.height() != g.height)
-    texture_.upload(g.width, g.height, 3, rgb_.data());
-  else  // image rows run north to south: grid rows [first, last) are these
-    texture_.upload_rows(g.height - span.last, span.last - span.first, 3, rgb_.data());
+  // Image rows run north to south: grid rows [first, last) are these.
+  texture_.upload_rows(g.width, g.height, 3, rgb_.data(), g.height - span.last,
+                       span.last - span.first);
 }
 
 void CostmapPanel::update_texture(const Snapshot& s, UiContext& ui) {

@@ -20,8 +20,7 @@ KinectPanel::KinectPanel(const render::SceneRenderer& scene, const UiContext& ui
 }
 
 void KinectPanel::upload(const sensors::RgbdFrame& f, double depth_min, double depth_max) {
-  const int factor = f.width >= 2 * kShownWidth ? 2 : 1;
-  if (factor == 1) {
+  if (f.width < 2 * kShownWidth) {
     rgb_.upload(f.width, f.height, 3, f.rgb.data());
     render::colorize_depth(f.depth, f.width, f.height, depth_min, depth_max, depth_rgb_);
   } else {

@@ -8,20 +8,15 @@ namespace sar::gui {
 namespace {
 
 /// The panels draw no background of their own (layout.cpp begin_panel): the clear is it.
-void clear_to_window_background() {
-  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(bg.x, bg.y, bg.z, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-}
+ImVec4 window_background() { return ImGui::GetStyle().Colors[ImGuiCol_WindowBg]; }
 
 }  // namespace
 
 void UiTarget::render(int width, int height) {
   if (!target_ || target_->width() != width || target_->height() != height)
     target_ = std::make_unique<render::ColorTarget>(width, height);
-  target_->begin(0.0f, 0.0f, 0.0f);
-  clear_to_window_background();
+  const ImVec4 bg = window_background();
+  target_->begin(bg.x, bg.y, bg.z);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -29,7 +24,10 @@ void UiTarget::render(int width, int height) {
 void UiTarget::render_to_window(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
-  clear_to_window_background();
+  glDisable(GL_SCISSOR_TEST);
+  const ImVec4 bg = window_background();
+  glClearColor(bg.x, bg.y, bg.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

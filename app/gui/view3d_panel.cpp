@@ -122,11 +122,9 @@ void View3DPanel::upload_costmap(const Snapshot& s) {
       }
     }
   }
-  if (costmap_.width() != g.width || costmap_.height() != g.height ||
-      (span.first == 0 && span.last == g.height))
-    costmap_.upload(g.width, g.height, 4, rgba_.data());
-  else
-    costmap_.upload_rows(g.height - span.last, span.last - span.first, 4, rgba_.data());
+  // Image rows run north to south: grid rows [first, last) are these.
+  costmap_.upload_rows(g.width, g.height, 4, rgba_.data(), g.height - span.last,
+                       span.last - span.first);
 }
 
 void View3DPanel::update_texture(const Snapshot& s, UiContext& ui) {

@@ -165,6 +165,20 @@ struct SimConfig {
 /// The names sim.integrator accepts, in the order `sar calibrate physics` measures them.
 inline constexpr const char* kSimIntegrators[] = {"rk3", "rkm", "rkf", "rk2", "euler2"};
 
+/// Whether sim.integrator accepts `name`.
+inline bool is_sim_integrator(const std::string& name) {
+  for (const char* n : kSimIntegrators)
+    if (name == n) return true;
+  return false;
+}
+
+/// "'<name>' is not one of rk3, rkm, ...": the message every check of an integrator name gives.
+inline std::string not_a_sim_integrator(const std::string& name) {
+  std::string names;
+  for (const char* n : kSimIntegrators) names += (names.empty() ? "" : ", ") + std::string(n);
+  return "'" + name + "' is not one of " + names;
+}
+
 /// The frontier exploration baseline (Yamauchi 1997, docs/architecture.md §9;
 /// engine/agents/frontier_policy.h).
 /// Target rule: among the 8-connected frontier clusters of at least min_cluster_size cells that

@@ -157,12 +157,7 @@ constexpr ConfigField<S> kSim[] = {
     {"traction", &S::traction, Range{0.0, 10.0, true, false}},
     {"integrator", &S::integrator, Range::any(),
      [](const YamlValue& value, const S& s) {
-       std::string names;
-       for (const char* n : kSimIntegrators) {
-         if (s.integrator == n) return;
-         names += (names.empty() ? "" : ", ") + std::string(n);
-       }
-       value.fail("'" + s.integrator + "' is not one of " + names);
+       if (!is_sim_integrator(s.integrator)) value.fail(not_a_sim_integrator(s.integrator));
      },
      AddedLater{"issue 18"}},
 };

@@ -31,7 +31,7 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const std::string& name,
   if (name == "rkf") return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
   if (name == "rk2") return std::make_unique<SimTK::RungeKutta2Integrator>(system);
   if (name == "euler2") return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
-  throw InputError("sim.integrator: '" + name + "' is not one of rk3, rkm, rkf, rk2, euler2");
+  throw InputError("sim.integrator: " + not_a_sim_integrator(name));
 }
 
 // Action controller. Speeds follow a trapezoid: ramp up at the acceleration, cruise, and
