@@ -4,66 +4,23 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <mutex>
 #include <utility>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 extern "C" {
 #include <apriltag/apriltag.h>
-#include <apriltag/apriltag_pose.h>
 #include <apriltag/common/image_u8.h>
 #include <apriltag/common/matd.h>
 #include <apriltag/tag36h11.h>
 }
 
 #include "engine/core/error.h"
+#include "engine/sensors/tag_pose.h"
 
 namespace sar::sensors {
 namespace {
-
-/// Frees a pose matrix. Debian's libapriltag 3.3 does not export matd_destroy; a matd_t is one
-/// calloc'd block (header plus flexible array, see matd.h), which matd_destroy just free()s.
-void destroy_matrix(matd_t* m) { std::free(m); }
-
-/// Debian's libapriltag is built without NDEBUG, so its debug_print() writes diagnostics such as
-/// "fix_pose_ambiguities(): Error, more than one new minimum found." to stderr for ordinary
-/// fronto-parallel tags. Nothing of the library's may reach the user's terminal, so stderr is
-/// pointed at /dev/null around the pose estimate (one process-wide lock; other threads' stderr
-/// output during those microseconds would be lost too, and sar's own threads do not write then).
-class LibraryStderrMuted {
- public:
-  LibraryStderrMuted() : lock_(mutex()) {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, STDERR_FILENO);
-    if (null_fd >= 0) ::close(null_fd);
-  }
-  ~LibraryStderrMuted() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  LibraryStderrMuted(const LibraryStderrMuted&) = delete;
-  LibraryStderrMuted& operator=(const LibraryStderrMuted&) = delete;
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  int saved_ = -1;
-};
 
 /// apriltag's pixel (0, 0) spans [0, 1)^2, OpenCV's and CameraModel's is centred on (0, 0).
 constexpr double kApriltagPixelOffset = 0.5;
@@ -157,20 +114,19 @@ struct TagDetector::Impl {
     // apriltag puts pixel centres at +0.5 (AprilRobotics/apriltag#121); the pose must use the
     // principal point in its coordinates, the output is shifted to CameraModel's.
     const Intrinsics& in = camera.intrinsics;
-    apriltag_detection_info_t info{det,
-                                   tag->black_size(),
-                                   in.fx,
-                                   in.fy,
-                                   in.cx + kApriltagPixelOffset,
-                                   in.cy + kApriltagPixelOffset};
-    apriltag_pose_t pose{nullptr, nullptr};
-    {
-      const LibraryStderrMuted muted;
-      estimate_tag_pose(&info, &pose);
+    TagPoseInput input;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) input.H(r, c) = MATD_EL(det->H, r, c);
+    for (int i = 0; i < 4; ++i) {
+      input.corners[i][0] = det->p[i][0];
+      input.corners[i][1] = det->p[i][1];
     }
-    const Eigen::Vector3d t(MATD_EL(pose.t, 0, 0), MATD_EL(pose.t, 1, 0), MATD_EL(pose.t, 2, 0));
-    destroy_matrix(pose.R);
-    destroy_matrix(pose.t);
+    input.tag_size = tag->black_size();
+    input.fx = in.fx;
+    input.fy = in.fy;
+    input.cx = in.cx + kApriltagPixelOffset;
+    input.cy = in.cy + kApriltagPixelOffset;
+    const Eigen::Vector3d t = estimate_tag_pose(input).t;
     if (!(t.norm() <= limits.max_distance)) return false;
 
     out.id = det->id;

@@ -12,9 +12,10 @@
 ///   (y-down) image is bottom-left, bottom-right, top-right, top-left — i.e. they turn
 ///   clockwise on screen. World's Tag::corners() order (TL, TR, BR, BL) is
 ///   corners_px[3], [2], [1], [0].
-/// - The pose comes from estimate_tag_pose with tagsize = Tag::black_size() of the world's tag
-///   with that id; position_optical is the tag centre in the optical frame (z forward, x right,
-///   y down), distance its norm, bearing atan2(-x, z) (left positive, as the laser scan).
+/// - The pose comes from apriltag's estimate_tag_pose algorithm (tag_pose.h: the same steps on
+///   Eigen matrices) with tagsize = Tag::black_size() of the world's tag with that id;
+///   position_optical is the tag centre in the optical frame (z forward, x right, y down),
+///   distance its norm, bearing atan2(-x, z) (left positive, as the laser scan).
 /// Detections are dropped when their hamming distance exceeds max_hamming, when the id is not
 /// a tag of the world, and when the estimated distance exceeds max_distance (the sensing range
 /// the geometric sensor applies too, so both backends see the same tags).
