@@ -55,8 +55,17 @@ Framebuffer::~Framebuffer() {
 }
 
 void Framebuffer::begin(float clear_r, float clear_g, float clear_b) {
+  bind();
+  glDisable(GL_SCISSOR_TEST);  // the whole target
+  clear(clear_r, clear_g, clear_b);
+}
+
+void Framebuffer::bind() {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, width_, height_);
+}
+
+void Framebuffer::clear(float clear_r, float clear_g, float clear_b) {
   const float color[4] = {clear_r, clear_g, clear_b, 1.0f};
   const float no_depth[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferfv(GL_COLOR, 0, color);
@@ -110,6 +119,17 @@ void Framebuffer::read_rgba_bottom_up(std::vector<std::uint8_t>& out) {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+}
+
+void Framebuffer::read_rgba_rect_bottom_up(const sensors::PixelRect& r,
+                                           std::vector<std::uint8_t>& out) {
+  out.resize(static_cast<std::size_t>(std::max(0L, r.area())) * 4);
+  if (r.width() <= 0 || r.height() <= 0) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // Image row v is GL row height - 1 - v: the rect's bottom row y1 - 1 is GL row height - y1.
+  glReadPixels(r.x0, height_ - r.y1, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, out.data());
 }
 
 void Framebuffer::read_depth(std::vector<float>& out) {

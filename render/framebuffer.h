@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/sensors/rgbd_source.h"
 #include "render/gl.h"
 
 namespace sar::render {
@@ -19,6 +20,12 @@ class Framebuffer {
 
   /// Binds for drawing, sets the viewport and clears colour to `clear_rgb` and depth to none.
   void begin(float clear_r, float clear_g, float clear_b);
+  /// Binds for drawing and sets the viewport, clearing nothing (for draws scissored to parts of
+  /// the target, each cleared with clear() under its scissor).
+  void bind();
+  /// Clears colour, linear depth and the depth buffer as begin() does, within the scissor box
+  /// when the scissor test is on.
+  void clear(float clear_r, float clear_g, float clear_b);
   /// Reads the colour attachment as RGB8, top row first (glReadPixels is bottom-up).
   void read_rgb(std::vector<std::uint8_t>& out);
   /// Reads the colour attachment as RGBA8, top row first.
@@ -26,6 +33,9 @@ class Framebuffer {
   /// Reads the colour attachment as RGBA8 in GL's row order, bottom row first (no flip: the
   /// cheapest read-back, for callers that convert the pixels anyway).
   void read_rgba_bottom_up(std::vector<std::uint8_t>& out);
+  /// Reads the colour of image rect r (top-down coordinates, within the target) as RGBA8 in GL's
+  /// row order: out holds r.height() rows of r.width() pixels, the rect's bottom row first.
+  void read_rgba_rect_bottom_up(const sensors::PixelRect& r, std::vector<std::uint8_t>& out);
   /// Reads the linear depth attachment (metres along the view axis, 0 = nothing hit), top row
   /// first.
   void read_depth(std::vector<float>& out);

@@ -36,8 +36,9 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// The floor of the rendered backend: the same frames rendered, read back (what the rendered
-/// sensors read back: the grey image and the scan band of depth; all of it with noise on) and
+/// The floor of the rendered backend: the same frames rendered and read back (what the rendered
+/// sensors draw and read: the scan band of depth and the grey image where a tag can be; all of
+/// it with noise on) and
 /// searched for tags, with nothing else in the loop (no physics, scan, map or learning).
 /// `overlapped`: as the rendered sensors take them, llvmpipe drawing frame k + 1 while the
 /// detector reads frame k; otherwise one frame after the other. Wall and CPU seconds.
@@ -49,25 +50,39 @@ std::pair<double, double> floor_seconds(RenderSession& session, const Scene& sce
   const bool whole = scene.config.kinect.noise;
   overlapped = overlapped && !whole;
   std::array<sensors::RgbdFrame, 2> frames;
+  std::array<sensors::TagRegions, 2> regions;
+  sensors::FrameParts parts;
   std::vector<sensors::TagDetection> tags;
+  const bool in_regions = scene.config.detector.regions;
+  // What the rendered sensors draw and read of frame i: the scan band, and the grey image where a
+  // tag can be (all of it without regions).
+  const auto plan = [&](std::size_t i) -> const sensors::FrameParts& {
+    if (in_regions) detector.regions(session.camera(), poses[i], scene.world, regions[i % 2]);
+    parts.first_row = band.first_row();
+    parts.rows = band.rows();
+    parts.whole_grey = !in_regions || regions[i % 2].full_frame;
+    parts.grey = regions[i % 2].regions;
+    return parts;
+  };
   source.capture(poses.front(), frames[0]);  // sizes the buffers
   const WallClock::time_point start = WallClock::now();
   const double cpu_start = process_cpu_seconds();
-  if (overlapped) source.begin(poses.front());
+  if (overlapped) source.begin(poses.front(), plan(0));
   for (std::size_t i = 0; i < poses.size(); ++i) {
     sensors::RgbdFrame& frame = frames[i % 2];
     if (whole) {
+      if (in_regions) detector.regions(session.camera(), poses[i], scene.world, regions[i % 2]);
       source.capture(poses[i], frame);
     } else if (!overlapped) {
-      source.capture_depth_rows(poses[i], frame, band.first_row(), band.rows());
+      source.capture_parts(poses[i], frame, plan(i));
     } else {
-      source.finish_depth_rows(frame, band.first_row(), band.rows());
-      if (i + 1 < poses.size()) source.begin(poses[i + 1]);
+      source.finish_parts(frame);
+      if (i + 1 < poses.size()) source.begin(poses[i + 1], plan(i + 1));
     }
     // As the rendered sensors detect: in the regions where a tag can be, unless the config says
     // the whole frame.
-    if (scene.config.detector.regions)
-      detector.detect(frame, session.camera(), scene.world, poses[i], tags);
+    if (in_regions)
+      detector.detect(frame, session.camera(), scene.world, regions[i % 2], tags);
     else
       detector.detect(frame, session.camera(), scene.world, tags);
   }

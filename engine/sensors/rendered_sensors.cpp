@@ -47,7 +47,7 @@ void RenderedSensors::restore_random_state(const std::string& state) {
 void RenderedSensors::read_in_flight() const {
   if (read_ == submitted_) return;
   Slot& s = slot(read_);
-  source_.finish_depth_rows(s.rgbd, scan_.first_row(), scan_.rows());
+  source_.finish_parts(s.rgbd);
   s.partial = true;
   ++read_;
 }
@@ -61,6 +61,7 @@ void RenderedSensors::submit(const Pose2& pose) {
   s.pose = pose;
   s.motion = motion();
   ++submitted_;
+  if (regions_) detector_.regions(camera_, pose, world_, s.regions);
   if (noise_ || effects_) {
     source_.capture(pose, s.rgbd);
     if (noise_) noise_->apply(s.rgbd.depth);
@@ -68,7 +69,11 @@ void RenderedSensors::submit(const Pose2& pose) {
     s.partial = false;
     read_ = submitted_;
   } else {
-    source_.begin(pose);  // read back by the next submit() or collect()
+    parts_.first_row = scan_.first_row();
+    parts_.rows = scan_.rows();
+    parts_.whole_grey = !regions_ || s.regions.full_frame;
+    parts_.grey.assign(s.regions.regions.begin(), s.regions.regions.end());
+    source_.begin(pose, parts_);  // read back by the next submit() or collect()
   }
 }
 
@@ -86,7 +91,7 @@ void RenderedSensors::collect(SensorFrame& frame) {
   }
   const StageScope stage(Stage::Detect);
   if (regions_)
-    detector_.detect(s.rgbd, camera_, world_, s.pose, frame.tags);
+    detector_.detect(s.rgbd, camera_, world_, s.regions, frame.tags);
   else
     detector_.detect(s.rgbd, camera_, world_, frame.tags);
   std::sort(frame.tags.begin(), frame.tags.end(),

@@ -21,9 +21,12 @@ namespace sar::sensors {
 /// Frames go through a two-stage pipeline: submit() reads back the frame the source is drawing,
 /// if any, and starts drawing the new one; collect() scans and searches the oldest frame, so that
 /// llvmpipe's threads draw frame k + 1 while the detector reads frame k (and while Simbody runs).
-/// Only what sensing needs is read back (the grey image and the scan band of depth); last_frame()
-/// completes the frame for display. With Kinect noise or camera effects on, every frame is read
-/// back whole, at once (the noise runs over the whole image, in frame order).
+/// Only what sensing needs is drawn and read back: the scan band of depth, and the grey image in
+/// the regions where a tag can be (TagDetector::regions(), computed at submit(); the whole grey
+/// image when detector.regions is false or the regions cover most of the frame). last_frame()
+/// completes the frame for display, drawing it again whole when it was drawn in parts. With
+/// Kinect noise or camera effects on, every frame is drawn and read back whole, at once (the
+/// noise runs over the whole image, in frame order).
 class RenderedSensors : public Sensors {
  public:
   /// noise_seed seeds the Kinect noise, the camera effects (kinect.rgb) and the detection
@@ -49,6 +52,7 @@ class RenderedSensors : public Sensors {
   struct Slot {
     Pose2 pose;
     Motion motion;
+    TagRegions regions;  ///< where the detector searches this frame (detector.regions)
     RgbdFrame rgbd;
     bool partial = false;  ///< rgbd holds only what sensing needs
   };
@@ -64,6 +68,7 @@ class RenderedSensors : public Sensors {
   ScanGeometry scan_;
   TagDetector detector_;
   bool regions_ = true;  ///< detector.regions
+  FrameParts parts_;     ///< what the next frame must have, reused
   std::optional<KinectNoise> noise_;
   std::optional<CameraEffects> effects_;  ///< when kinect.rgb post-processes frames
   DetectionFaults faults_;

@@ -33,41 +33,62 @@ struct RgbdFrame {
   float depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width + u]; }
 };
 
+/// A rectangle of pixels [x0, x1) x [y0, y1), rows top-down.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+  int height() const { return y1 - y0; }
+  long area() const { return static_cast<long>(width()) * height(); }
+  bool overlaps(const PixelRect& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+};
+
+/// The parts of a frame the rendered sensors read: depth rows [first_row, first_row + rows) (the
+/// scan band), and the grey image inside `grey` (where a tag can be) or all of it (whole_grey).
+struct FrameParts {
+  int first_row = 0;
+  int rows = 0;
+  bool whole_grey = true;
+  std::vector<PixelRect> grey;  ///< disjoint, within the frame; read when !whole_grey
+};
+
 /// A producer of RGB-D frames for a robot at a pose. Implementations reuse the frame's buffers.
 class RgbdSource {
  public:
   virtual ~RgbdSource() = default;
   /// Fills frame with what the Kinect of a base at `base` sees.
   virtual void capture(const Pose2& base, RgbdFrame& frame) = 0;
-  /// As capture(), except that only what the rendered sensors need must be filled: grey (or rgb)
-  /// and depth rows [first_row, first_row + rows) (the scan band). The rest may keep an older
-  /// frame's values until complete(). A source that cannot save anything this way fills the whole
-  /// frame (the default).
-  virtual void capture_depth_rows(const Pose2& base, RgbdFrame& frame, int first_row, int rows) {
-    (void)first_row;
-    (void)rows;
+  /// As capture(), except that only `parts` must be filled: depth in the scan band and grey (or
+  /// rgb) where parts asks. The rest may keep an older frame's values until complete(); grey is
+  /// sized width * height all the same. A source that cannot save anything this way fills the
+  /// whole frame (the default).
+  virtual void capture_parts(const Pose2& base, RgbdFrame& frame, const FrameParts& parts) {
+    (void)parts;
     capture(base, frame);
   }
-  /// Fills in what capture_depth_rows() (or finish_depth_rows()) left out of frame, when the
-  /// source still holds that frame (nothing was drawn since); false when it does not, and the
-  /// frame has to be captured again. The default source leaves nothing out.
+  /// Fills in what capture_parts() (or finish_parts()) left out of frame, when the source still
+  /// holds all of that frame (nothing was drawn since, and it was drawn whole); false when it
+  /// does not, and the frame has to be captured again. The default source leaves nothing out.
   virtual bool complete(RgbdFrame& frame) {
     (void)frame;
     return true;
   }
 
-  /// capture_depth_rows() in two halves: begin() starts drawing the frame and returns while it
-  /// renders (on llvmpipe's threads), finish_depth_rows() waits for it and reads it back. Nothing
-  /// else may be captured in between. By default begin() remembers the pose and
-  /// finish_depth_rows() does all the work.
-  virtual void begin(const Pose2& base) { begun_ = base; }
-  /// The second half of capture_depth_rows() for the frame begun last.
-  virtual void finish_depth_rows(RgbdFrame& frame, int first_row, int rows) {
-    capture_depth_rows(begun_, frame, first_row, rows);
+  /// capture_parts() in two halves: begin() starts drawing the frame and returns while it
+  /// renders (on llvmpipe's threads), finish_parts() waits for it and reads back `parts`. Nothing
+  /// else may be captured in between. By default begin() remembers the pose and the parts and
+  /// finish_parts() does all the work.
+  virtual void begin(const Pose2& base, const FrameParts& parts) {
+    begun_ = base;
+    parts_ = parts;
   }
+  /// The second half of capture_parts() for the frame begun last.
+  virtual void finish_parts(RgbdFrame& frame) { capture_parts(begun_, frame, parts_); }
 
  private:
   Pose2 begun_;
+  FrameParts parts_;
 };
 
 }  // namespace sar::sensors

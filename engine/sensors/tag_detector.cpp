@@ -169,32 +169,41 @@ void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
 void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
                          const world::World& world, const Pose2& base,
                          std::vector<TagDetection>& out) {
-  detect_in(&base, frame, camera, world, out);
+  regions(camera, base, world, impl_->regions);
+  detect_in(&impl_->regions, frame, camera, world, out);
 }
 
-void TagDetector::detect_in(const Pose2* base, const RgbdFrame& frame, const CameraModel& camera,
-                            const world::World& world, std::vector<TagDetection>& out) {
+void TagDetector::detect(const RgbdFrame& frame, const CameraModel& camera,
+                         const world::World& world, const TagRegions& regions,
+                         std::vector<TagDetection>& out) {
+  detect_in(&regions, frame, camera, world, out);
+}
+
+void TagDetector::regions(const CameraModel& camera, const Pose2& base, const world::World& world,
+                          TagRegions& out) const {
+  TagRegionParams params;
+  params.max_distance = impl_->limits.max_distance;
+  // The thresholding tiles are 4 decimated pixels: regions on that grid see what the full
+  // frame's tiles see.
+  params.align = 4 * std::max(1, static_cast<int>(std::lround(impl_->detector->quad_decimate)));
+  tag_regions(camera, base, world, params, out);
+}
+
+void TagDetector::detect_in(const TagRegions* regions, const RgbdFrame& frame,
+                            const CameraModel& camera, const world::World& world,
+                            std::vector<TagDetection>& out) {
   out.clear();
   if (frame.width <= 0 || frame.height <= 0) return;
-  TagRegions& regions = impl_->regions;
-  if (base) {
-    TagRegionParams params;
-    params.max_distance = impl_->limits.max_distance;
-    // The thresholding tiles are 4 decimated pixels: regions on that grid see what the full
-    // frame's tiles see.
-    params.align = 4 * std::max(1, static_cast<int>(std::lround(impl_->detector->quad_decimate)));
-    tag_regions(camera, *base, world, params, regions);
-    if (!regions.full_frame && regions.regions.empty()) return;  // no tag can be in view
-  }
+  if (regions && !regions->full_frame && regions->regions.empty()) return;  // no tag in view
   // A source that made the grey image already (render/'s Kinect) saves the conversion.
   const bool has_grey = frame.grey.size() == static_cast<std::size_t>(frame.width) * frame.height;
   if (!has_grey) impl_->to_grey(frame);
   auto* pixels = const_cast<std::uint8_t*>(has_grey ? frame.grey.data() : impl_->grey.data());
-  if (!base || regions.full_frame) {
+  if (!regions || regions->full_frame) {
     impl_->search(pixels, frame.width, 0, 0, frame.width, frame.height, camera, world, out);
     return;
   }
-  for (const PixelRect& r : regions.regions) {
+  for (const PixelRect& r : regions->regions) {
     const int x1 = std::min(r.x1, frame.width), y1 = std::min(r.y1, frame.height);
     if (x1 > r.x0 && y1 > r.y0)
       impl_->search(pixels, frame.width, r.x0, r.y0, x1 - r.x0, y1 - r.y0, camera, world, out);

@@ -91,11 +91,20 @@ class TagDetector {
   /// nothing when there are none. The frame must be the one drawn at `base`.
   void detect(const RgbdFrame& frame, const CameraModel& camera, const world::World& world,
               const Pose2& base, std::vector<TagDetection>& out);
+  /// As detect() at `base`, in regions made by regions() for that base (a source that draws
+  /// only the regions needs them before the frame exists). Only the regions' grey is read.
+  void detect(const RgbdFrame& frame, const CameraModel& camera, const world::World& world,
+              const TagRegions& regions, std::vector<TagDetection>& out);
+  /// Where detect() at `base` searches: tag_regions() with the detector's range and its
+  /// decimation grid; out is reused.
+  void regions(const CameraModel& camera, const Pose2& base, const world::World& world,
+               TagRegions& out) const;
   /// The limits it applies.
   const TagDetectorLimits& limits() const;
 
  private:
-  void detect_in(const Pose2* base, const RgbdFrame& frame, const CameraModel& camera,
+  /// Searches the regions, or the whole frame when regions is null or says so.
+  void detect_in(const TagRegions* regions, const RgbdFrame& frame, const CameraModel& camera,
                  const world::World& world, std::vector<TagDetection>& out);
 
   struct Impl;

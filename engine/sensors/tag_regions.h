@@ -12,20 +12,10 @@
 
 #include "engine/core/pose2.h"
 #include "engine/sensors/camera_model.h"
+#include "engine/sensors/rgbd_source.h"
 #include "engine/world/world.h"
 
 namespace sar::sensors {
-
-/// A rectangle of pixels [x0, x1) x [y0, y1).
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  int width() const { return x1 - x0; }
-  int height() const { return y1 - y0; }
-  long area() const { return static_cast<long>(width()) * height(); }
-  bool overlaps(const PixelRect& o) const {
-    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
-  }
-};
 
 /// How generous the regions are.
 struct TagRegionParams {

@@ -29,15 +29,18 @@ BENCHMARK(BM_RenderAndReadback)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-/// What the rendered sensors read back: the grey image and the scan band of depth.
+/// What the rendered sensors read back without tag regions: the grey image and the scan band.
 void BM_RenderAndSensingReadback(benchmark::State& state) {
   test::GlScene& g = test::gl_scene();
   const sensors::ScanGeometry band(g.camera, g.config.scan);
   const std::vector<Pose2> poses = sample_poses();
+  sensors::FrameParts parts;  // the scan band and the whole grey image
+  parts.first_row = band.first_row();
+  parts.rows = band.rows();
   sensors::RgbdFrame frame;
   std::size_t i = 0;
   for (auto _ : state) {
-    g.kinect->capture_depth_rows(poses[i++ % poses.size()], frame, band.first_row(), band.rows());
+    g.kinect->capture_parts(poses[i++ % poses.size()], frame, parts);
     benchmark::DoNotOptimize(frame.grey.data());
   }
 }

@@ -1,12 +1,15 @@
 // RenderedSensors' pipeline (submit / collect, two frames in flight) senses exactly what
 // capture() senses, and last_frame() is always the whole frame last collected.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "engine/sensors/geometric_sensors.h"
+#include "engine/sensors/laser_scan.h"
 #include "engine/sensors/rendered_sensors.h"
+#include "engine/sensors/tag_detector.h"
 #include "tests/support/gl_scene.h"
 #include "tests/support/poses.h"
 
@@ -72,6 +75,33 @@ TEST(RenderedSensors, PipelinedFramesEqualCapturedOnes) {
     captured.capture(at[i], f);
     expect_same(got[i], f);
     with_tags += f.tags.empty() ? 0 : 1;
+  }
+  EXPECT_GE(with_tags, 3);
+}
+
+TEST(RenderedSensors, FramesDrawnInPartsSenseAsWholeFramesDo) {
+  // The sensors draw only the scan band and the tag regions; a whole frame searched in the same
+  // regions must give the same scan and the same detections, bit for bit.
+  GlScene& g = gl_scene();
+  ASSERT_TRUE(g.config.detector.regions);
+  sensors::RenderedSensors piped(*g.kinect, g.world, g.camera, g.config, 1);
+  const std::vector<Pose2> at = poses();
+  const std::vector<sensors::SensorFrame> got = pipelined(piped, at);
+  sensors::TagDetector detector(g.config.detector);
+  const sensors::ScanGeometry band(g.camera, g.config.scan);
+  sensors::RgbdFrame whole;
+  sensors::SensorFrame expected;
+  int with_tags = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    g.kinect->capture(at[i], whole);
+    expected.pose = at[i];
+    band.from_depth(whole, expected.scan);
+    detector.detect(whole, g.camera, g.world, at[i], expected.tags);
+    std::sort(expected.tags.begin(), expected.tags.end(),
+              [](const auto& a, const auto& b) { return a.id < b.id; });
+    sensors::pairs_in_view(expected.tags, g.world, expected.pairs);
+    expect_same(got[i], expected);
+    with_tags += expected.tags.empty() ? 0 : 1;
   }
   EXPECT_GE(with_tags, 3);
 }
