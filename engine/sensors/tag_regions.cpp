@@ -1,6 +1,7 @@
 #include "engine/sensors/tag_regions.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sar::sensors {
@@ -31,23 +32,39 @@ void tag_regions(const CameraModel& camera, const Pose2& base, const world::Worl
     if (tag.normal.dot(to_eye) <= 0.0) continue;  // seen from behind or edge-on: no decode
     if ((eye - tag.center).norm() > reach) continue;
     double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
-    int in_front = 0;
-    const std::array<Eigen::Vector3d, 4> corners = tag.corners();
-    for (const Eigen::Vector3d& c : corners) {
-      const Eigen::Vector3d p = optical_from_world * c;
-      if (p.z() <= kNearZ) continue;
-      ++in_front;
+    const auto extend = [&](const Eigen::Vector3d& p) {
       const double u = in.fx * p.x() / p.z() + in.cx, v = in.fy * p.y() / p.z() + in.cy;
       u0 = std::min(u0, u);
       v0 = std::min(v0, v);
       u1 = std::max(u1, u);
       v1 = std::max(v1, v);
+    };
+    std::array<Eigen::Vector3d, 4> p;
+    int in_front = 0;
+    const std::array<Eigen::Vector3d, 4> corners = tag.corners();
+    for (std::size_t k = 0; k < 4; ++k) {
+      p[k] = optical_from_world * corners[k];
+      in_front += p[k].z() > kNearZ;
     }
     if (in_front == 0) continue;  // wholly behind the camera
-    if (in_front < 4) {           // straddles the camera plane: no box to trust
-      out.full_frame = true;
-      out.regions.clear();
-      return;
+    if (in_front == 4) {
+      for (const Eigen::Vector3d& q : p) extend(q);
+    } else {
+      // Straddles the camera plane: the box of the part in front of it (the quad clipped to
+      // z >= kNearZ, Sutherland-Hodgman), cut to the frame and its least padding, since that
+      // part reaches far outside the frame.
+      for (std::size_t k = 0; k < 4; ++k) {
+        const Eigen::Vector3d& a = p[k];
+        const Eigen::Vector3d& b = p[(k + 1) % 4];
+        if (a.z() > kNearZ) extend(a);
+        if ((a.z() > kNearZ) != (b.z() > kNearZ))
+          extend(a + (kNearZ - a.z()) / (b.z() - a.z()) * (b - a));
+      }
+      u0 = std::max(u0, -static_cast<double>(params.min_pad));
+      v0 = std::max(v0, -static_cast<double>(params.min_pad));
+      u1 = std::min(u1, static_cast<double>(in.width + params.min_pad));
+      v1 = std::min(v1, static_cast<double>(in.height + params.min_pad));
+      if (u1 < u0 || v1 < v0) continue;
     }
     if (u1 < -params.min_pad || v1 < -params.min_pad || u0 > in.width + params.min_pad ||
         v0 > in.height + params.min_pad)

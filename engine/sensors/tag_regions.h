@@ -4,9 +4,9 @@
 /// within range; its region is the box of its projected corners, padded (motion blur, the
 /// detector's thresholding tiles), aligned to the detector's decimation grid so that apriltag
 /// sees the same pixels it would in the full frame, and clipped to the image. Overlapping
-/// regions are merged. A tag that straddles the camera plane cannot be boxed: then the whole
-/// frame is searched. The set is a superset of what the detector could find: occlusion is not
-/// tested (an occluded tag's region is searched and holds nothing).
+/// regions are merged. A tag that straddles the camera plane is boxed by its part in front of the
+/// camera. The set is a superset of what the detector could find: occlusion is not tested (an
+/// occluded tag's region is searched and holds nothing).
 
 #include <vector>
 
@@ -30,7 +30,8 @@ struct TagRegionParams {
 
 /// The regions of a frame from `camera` on a base at `base`.
 struct TagRegions {
-  bool full_frame = false;         ///< search the whole frame (regions is then empty)
+  bool full_frame = false;  ///< search the whole frame (regions is then empty): they cover most
+                            ///< of it
   std::vector<PixelRect> regions;  ///< disjoint; empty and !full_frame: nothing to search
 };
 

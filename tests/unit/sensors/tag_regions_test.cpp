@@ -3,6 +3,7 @@
 #include "engine/sensors/tag_regions.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -75,18 +76,48 @@ TEST(TagRegions, NoRegionForATagBehindTheCameraOrOutOfRange) {
   EXPECT_TRUE(out.regions.empty());
 }
 
-TEST(TagRegions, ATagAcrossTheCameraPlaneMeansTheWholeFrame) {
+TEST(TagRegions, ATagAcrossTheCameraPlaneIsBoxedByItsPartInFront) {
   const world::World& w = paper_room();
   const CameraModel camera;
   const world::Tag& tag = w.tags.front();
-  // The optical centre beside the tag's plane, 5 cm out and level with it: two corners in
-  // front, two behind.
-  Pose2 beside = facing(tag, 0.05 + 0.087);
-  beside.yaw += 3.14159 / 2;
-  TagRegions out;
-  tag_regions(camera, beside, w, {}, out);
-  EXPECT_TRUE(out.full_frame);
-  EXPECT_TRUE(out.regions.empty());
+  // The optical centre beside the tag's plane, 5 cm out and level with it, turned until the tag
+  // crosses the frame's edge: some corners in front of the camera plane, some behind.
+  for (const double turn : {1.2, 1.35, 1.5707963267948966}) {
+    Pose2 beside = facing(tag, 0.05 + 0.087);
+    beside.yaw += turn;
+    TagRegions out;
+    tag_regions(camera, beside, w, {}, out);
+    const Eigen::Isometry3d to_optical = camera.world_from_optical(beside).inverse();
+    const auto c = tag.corners();
+    int front = 0, seen = 0;
+    for (const auto& k : c) front += (to_optical * k).z() > 0.02;
+    ASSERT_GT(front, 0) << turn;
+    ASSERT_LT(front, 4) << turn;
+    // Every point of the tag that the camera sees lies in a region.
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 20; ++j) {
+        const Eigen::Vector3d top = c[0] + (c[1] - c[0]) * (i / 20.0);
+        const Eigen::Vector3d bottom = c[3] + (c[2] - c[3]) * (i / 20.0);
+        const Eigen::Vector3d point = top + (bottom - top) * (j / 20.0);
+        const auto px = camera.project(beside, point);
+        if (!px || px->x() < 0 || px->y() < 0 || px->x() >= camera.intrinsics.width ||
+            px->y() >= camera.intrinsics.height)
+          continue;
+        ++seen;
+        if (out.full_frame) continue;
+        bool inside = false;
+        for (const PixelRect& r : out.regions) inside = inside || holds(r, *px);
+        EXPECT_TRUE(inside) << "turn " << turn << ", point " << i << ", " << j;
+      }
+    EXPECT_GT(seen, 0) << turn;
+    // Turned along the wall, the part in front is a sliver at the frame's edge, not the frame.
+    if (turn == 1.5707963267948966) {
+      ASSERT_FALSE(out.full_frame);
+      ASSERT_EQ(out.regions.size(), 1u);
+      EXPECT_LT(out.regions[0].area(), camera.intrinsics.width * camera.intrinsics.height / 2);
+    }
+    std::printf("turn %.2f: %s\n", turn, out.full_frame ? "whole frame" : "regions");
+  }
 }
 
 }  // namespace
