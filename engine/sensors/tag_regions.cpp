@@ -4,16 +4,44 @@
 #include <array>
 #include <cmath>
 
+#include "engine/world/ray_cast.h"
+
 namespace sar::sensors {
 namespace {
 
 /// Nearest the camera may be to a corner before the projection of a box is not to be trusted.
 constexpr double kNearZ = 0.02;
+/// How far before a tag a ray's hit must be to hide it, m (tags sit 1 mm proud of their face).
+constexpr double kOcclusionMargin = 0.01;
 
 int floor_to(int v, int step) {
   return v >= 0 ? v / step * step : -((-v + step - 1) / step) * step;
 }
 int ceil_to(int v, int step) { return floor_to(v + step - 1, step); }
+
+/// Whether one obstacle at least as tall as the camera and the tag hides all of the tag from the
+/// camera: the floor-plane rays to both ends of its printed square both meet that obstacle before
+/// the tag. Then every ray in between does too (the obstacle is convex: the chord between the two
+/// hits cuts the triangle of camera and tag), so no pixel of the tag is in view. Tags hidden by
+/// several obstacles together are kept (a superset is what the regions promise).
+bool hidden_behind_one_obstacle(const world::World& world, const Eigen::Vector3d& eye,
+                                const world::Tag& tag) {
+  const double top = std::max(eye.z(), tag.center.z() + 0.5 * tag.size);
+  int hider = -1;
+  for (const double side : {-0.5, 0.5}) {
+    const Eigen::Vector2d end = tag.center.head<2>() + side * tag.size * tag.right;
+    const Eigen::Vector2d delta = end - eye.head<2>();
+    const double dist = delta.norm();
+    if (!(dist > kNearZ)) return false;
+    const auto hit = world::cast_ray(world, eye.head<2>(), delta / dist, dist);
+    // A hit at the tag's own face (or a hair before it) is no occlusion.
+    if (!hit || hit->distance >= dist - kOcclusionMargin) return false;
+    if (world.obstacles[static_cast<std::size_t>(hit->obstacle)].height < top) return false;
+    if (hider >= 0 && hit->obstacle != hider) return false;
+    hider = hit->obstacle;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -31,6 +59,7 @@ void tag_regions(const CameraModel& camera, const Pose2& base, const world::Worl
     const Eigen::Vector2d to_eye = eye.head<2>() - tag.center.head<2>();
     if (tag.normal.dot(to_eye) <= 0.0) continue;  // seen from behind or edge-on: no decode
     if ((eye - tag.center).norm() > reach) continue;
+    if (hidden_behind_one_obstacle(world, eye, tag)) continue;
     double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
     const auto extend = [&](const Eigen::Vector3d& p) {
       const double u = in.fx * p.x() / p.z() + in.cx, v = in.fy * p.y() / p.z() + in.cy;

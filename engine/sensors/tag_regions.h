@@ -1,12 +1,14 @@
 #pragma once
 /// Where in a Kinect frame a world tag can be (issue 18): the tag detector searches only these
-/// regions instead of the whole frame. A tag is a candidate when it faces the camera and lies
-/// within range; its region is the box of its projected corners, padded (motion blur, the
-/// detector's thresholding tiles), aligned to the detector's decimation grid so that apriltag
-/// sees the same pixels it would in the full frame, and clipped to the image. Overlapping
-/// regions are merged. A tag that straddles the camera plane is boxed by its part in front of the
-/// camera. The set is a superset of what the detector could find: occlusion is not tested (an
-/// occluded tag's region is searched and holds nothing).
+/// regions instead of the whole frame. A tag is a candidate when it faces the camera, lies within
+/// range and is not hidden wholly behind one obstacle at least as tall as the camera and the tag
+/// (the rays to both ends of the tag meet it first). Its region is the box of its projected
+/// corners, padded (motion blur, the detector's thresholding tiles), aligned to the detector's
+/// decimation grid so that apriltag sees the same pixels it would in the full frame, and clipped
+/// to the image. Overlapping regions are merged. A tag that straddles the camera plane is boxed
+/// by its part in front of the camera. The set is a superset of what the detector could find: a
+/// tag hidden in part, or by several obstacles together, keeps its region (searched, it holds
+/// nothing).
 
 #include <vector>
 

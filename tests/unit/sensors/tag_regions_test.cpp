@@ -1,5 +1,6 @@
 // tag_regions: the regions of a frame the detector searches hold every tag that faces the
-// camera within range, padded and on the decimation grid; a frame with no such tag has none.
+// camera within range and is not hidden behind a tall obstacle, padded and on the decimation
+// grid; a frame with no such tag has none.
 #include "engine/sensors/tag_regions.h"
 
 #include <cmath>
@@ -118,6 +119,47 @@ TEST(TagRegions, ATagAcrossTheCameraPlaneIsBoxedByItsPartInFront) {
     }
     std::printf("turn %.2f: %s\n", turn, out.full_frame ? "whole frame" : "regions");
   }
+}
+
+/// A 10 x 10 m room with one tag, mid north wall at (0, 5) facing -y, and a 1 m wide box of the
+/// given height at (x, 3) between it and a camera south of it.
+world::World room_with_box(double box_x, double box_height) {
+  char yaml[1024];
+  std::snprintf(yaml, sizeof yaml, R"(name: box_room
+walls:
+  - {name: north, center: [0.0, 5.1], size: [10.4, 0.2], height: 1.0}
+  - {name: south, center: [0.0, -5.1], size: [10.4, 0.2], height: 1.0}
+  - {name: east, center: [5.1, 0.0], size: [0.2, 10.4], height: 1.0}
+  - {name: west, center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}
+boxes:
+  - {name: box, center: [%.3f, 3.0], size: [1.0, 0.2], height: %.3f}
+tag_size: 0.5
+tag_z: 0.35
+tags:
+  - {id: 0, on: north, face: -y, offset: 0.0}
+start: {x: 0.0, y: -4.0, yaw: 1.5708}
+)",
+                box_x, box_height);
+  return world::parse_world(yaml, "box_room.yaml");
+}
+
+TEST(TagRegions, NoRegionForATagHiddenWhollyBehindATallObstacle) {
+  const CameraModel camera;
+  const Pose2 south{0.0, 1.0, 1.5707963267948966};  // 4 m from the tag, looking at it
+  TagRegions out;
+  // The box, 1 m tall (above the camera and the tag), hides every ray to the tag: no region.
+  tag_regions(camera, south, room_with_box(0.0, 1.0), {}, out);
+  EXPECT_FALSE(out.full_frame);
+  EXPECT_TRUE(out.regions.empty());
+  // A box lower than the camera hides nothing above it: the tag keeps its region.
+  tag_regions(camera, south, room_with_box(0.0, 0.2), {}, out);
+  EXPECT_EQ(out.regions.size(), 1u);
+  // A box that hides only part of the tag (its right end sticks out): kept.
+  tag_regions(camera, south, room_with_box(0.5, 1.0), {}, out);
+  EXPECT_EQ(out.regions.size(), 1u);
+  // Nothing in the way: kept.
+  tag_regions(camera, south, room_with_box(3.0, 1.0), {}, out);
+  EXPECT_EQ(out.regions.size(), 1u);
 }
 
 }  // namespace
