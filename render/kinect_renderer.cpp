@@ -28,9 +28,9 @@ void KinectRenderer::draw(const Pose2& base, const sensors::FrameParts* parts) {
     scene_.draw(view, std::nullopt, true, shaded_);
     return;
   }
-  // In parts: the scan band across the frame, then each grey rect less the rows of the band
-  // (the rects are disjoint, so are the boxes). Each box is cleared and drawn under its scissor;
-  // a pixel inside one is what a whole frame's draw makes of it.
+  // In parts: the scan band across the frame, then each grey rect less the rows of the band.
+  // Each box is cleared and drawn under its scissor, so a pixel inside one is what a whole
+  // frame's draw makes of it (boxes that overlapped would only be drawn twice).
   const int w = target_.width(), h = target_.height();
   for (const sensors::PixelRect& g : parts->grey) {
     const sensors::PixelRect r{std::max(g.x0, 0), std::max(g.y0, 0), std::min(g.x1, w),

@@ -22,8 +22,9 @@ class KinectRenderer : public sensors::RgbdSource {
   void capture(const Pose2& base, sensors::RgbdFrame& frame) override;
   /// What the rendered sensors read: only `parts` is drawn (each part under its own scissor
   /// box: the scan band and the grey rects, which llvmpipe then rasterises alone) and read back.
-  /// Inside them the pixels are those of a whole frame; rgb and the rest wait for complete(),
-  /// which draws again when the frame was drawn in parts (parts.whole_grey draws it whole).
+  /// Inside them the pixels are those of a whole frame. rgb and the rest wait for complete(),
+  /// which can fill them only when the frame was drawn whole (parts.whole_grey); a frame drawn
+  /// in parts has to be captured again.
   void capture_parts(const Pose2& base, sensors::RgbdFrame& frame,
                      const sensors::FrameParts& parts) override;
   /// Fills rgb and the rest of depth of the frame from the last capture_parts(), when the
