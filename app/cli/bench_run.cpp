@@ -38,8 +38,8 @@ double process_cpu_seconds() {
 
 /// The floor of the rendered backend: the same frames rendered and read back (what the rendered
 /// sensors draw and read: the scan band of depth and the grey image where a tag can be; all of
-/// it with noise on) and
-/// searched for tags, with nothing else in the loop (no physics, scan, map or learning).
+/// it with noise on) and searched for tags, with nothing else in the loop (no physics, scan, map
+/// or learning).
 /// `overlapped`: as the rendered sensors take them, llvmpipe drawing frame k + 1 while the
 /// detector reads frame k; otherwise one frame after the other. Wall and CPU seconds.
 std::pair<double, double> floor_seconds(RenderSession& session, const Scene& scene,
