@@ -1,6 +1,12 @@
 #include "render/texture2d.h"
 
 namespace sar::render {
+namespace {
+
+/// The GL pixel format of 1, 3 or 4 channels of bytes.
+GLenum format_of(int channels) { return channels == 4 ? GL_RGBA : channels == 3 ? GL_RGB : GL_RED; }
+
+}  // namespace
 
 Texture2D::Texture2D(bool nearest) {
   glGenTextures(1, &id_);
@@ -15,7 +21,7 @@ Texture2D::Texture2D(bool nearest) {
 Texture2D::~Texture2D() { glDeleteTextures(1, &id_); }
 
 void Texture2D::upload(int width, int height, int channels, const std::uint8_t* pixels) {
-  const GLenum format = channels == 4 ? GL_RGBA : channels == 3 ? GL_RGB : GL_RED;
+  const GLenum format = format_of(channels);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (width != width_ || height != height_) {
@@ -35,7 +41,7 @@ void Texture2D::upload_rows(int width, int height, int channels, const std::uint
                             int first_row, int rows) {
   if (width != width_ || height != height_) return upload(width, height, channels, pixels);
   if (rows <= 0) return;
-  const GLenum format = channels == 4 ? GL_RGBA : channels == 3 ? GL_RGB : GL_RED;
+  const GLenum format = format_of(channels);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first_row, width_, rows, format, GL_UNSIGNED_BYTE,

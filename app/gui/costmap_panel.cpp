@@ -48,9 +48,8 @@ void CostmapPanel::upload(const Snapshot& s) {
     if (g.contains(c.x(), c.y()))
       put(&rgb_[(static_cast<std::size_t>(g.height - 1 - c.y()) * g.width + c.x()) * 3],
           palette::kFrontier);
-  // Image rows run north to south: grid rows [first, last) are these.
-  texture_.upload_rows(g.width, g.height, 3, rgb_.data(), g.height - span.last,
-                       span.last - span.first);
+  const RowSpan image = span.flipped(g.height);
+  texture_.upload_rows(g.width, g.height, 3, rgb_.data(), image.first, image.last - image.first);
 }
 
 void CostmapPanel::update_texture(const Snapshot& s, UiContext& ui) {

@@ -15,6 +15,9 @@ struct RowSpan {
   int first = 0;
   int last = 0;
   bool empty() const { return first >= last; }
+  /// The same rows counted from the other end of a grid `height` rows tall: a grid's rows run
+  /// south to north, its image's north to south.
+  RowSpan flipped(int height) const { return {height - last, height - first}; }
   /// Widens the span to hold row y.
   void add(int y) {
     if (empty()) {

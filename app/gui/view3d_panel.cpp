@@ -122,9 +122,8 @@ void View3DPanel::upload_costmap(const Snapshot& s) {
       }
     }
   }
-  // Image rows run north to south: grid rows [first, last) are these.
-  costmap_.upload_rows(g.width, g.height, 4, rgba_.data(), g.height - span.last,
-                       span.last - span.first);
+  const RowSpan image = span.flipped(g.height);
+  costmap_.upload_rows(g.width, g.height, 4, rgba_.data(), image.first, image.last - image.first);
 }
 
 void View3DPanel::update_texture(const Snapshot& s, UiContext& ui) {

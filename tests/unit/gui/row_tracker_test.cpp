@@ -26,6 +26,16 @@ TEST(RowTracker, SpansEveryRowFirstAndAfterAResize) {
   EXPECT_EQ(t.update(cells, 6, 5).last, 5);
 }
 
+TEST(RowSpan, FlippedCountsTheSameRowsFromTheOtherEnd) {
+  // Grid rows 1 and 2 of 5 (south up) are image rows 2 and 3 (north down).
+  const RowSpan image = RowSpan{1, 3}.flipped(5);
+  EXPECT_EQ(image.first, 2);
+  EXPECT_EQ(image.last, 4);
+  const RowSpan all = RowSpan{0, 5}.flipped(5);
+  EXPECT_EQ(all.first, 0);
+  EXPECT_EQ(all.last, 5);
+}
+
 TEST(RowTracker, SpansFromTheFirstToTheLastChangedRow) {
   RowTracker t;
   std::vector<std::uint8_t> cells(10 * 20, 0);
