@@ -8,10 +8,21 @@
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
 #include "engine/core/error.h"
+#include "engine/core/unfinished_outputs.h"
 
 namespace sar::cli {
+namespace {
+
+/// The one line of a failure: its message, its control characters escaped, and where the
+/// outputs of a run that did not finish went.
+void print_error(const std::string& message) {
+  std::cerr << "error: " << one_line(message + unfinished_outputs_note()) << "\n";
+}
+
+}  // namespace
 
 int run(int argc, char** argv) {
+  install_signal_handlers();
   CLI::App app{"sar: reinforcement-learning robot search and rescue (simulator and trainer)",
                "sar"};
   app.require_subcommand(1);
@@ -34,8 +45,8 @@ int run(int argc, char** argv) {
     known = known || (argc > 1 && sub->get_name() == argv[1]);
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {
-    std::cerr << "error: unknown subcommand '" << argv[1] << "' (expected one of: " << names
-              << ")\n";
+    print_error(std::string("unknown subcommand '") + argv[1] + "' (expected one of: " + names +
+                ")");
     return 2;
   }
   // A subcommand with subcommands of its own (`sar experiment paper`) names them the same way.
@@ -48,8 +59,8 @@ int run(int argc, char** argv) {
       found = found || sub->get_name() == argv[2];
     }
     if (!parent->get_subcommands({}).empty() && !found) {
-      std::cerr << "error: unknown " << argv[1] << " '" << argv[2]
-                << "' (expected one of: " << listed << ")\n";
+      print_error(std::string("unknown ") + argv[1] + " '" + argv[2] +
+                  "' (expected one of: " + listed + ")");
       return 2;
     }
   }
@@ -68,19 +79,19 @@ int run(int argc, char** argv) {
     return 0;
   } catch (const CLI::ParseError& e) {
     // A subcommand's --help is raised as CallForHelp too, caught above; what is left is misuse.
-    std::cerr << "error: " << e.what() << "\n";
+    print_error(e.what());
     return 2;
   } catch (const InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    print_error(e.what());
     return 2;
   } catch (const RuntimeFailure& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    print_error(e.what());
     return 1;
   } catch (const LogicError& e) {
-    std::cerr << "error: internal error (a bug in sar, please report it): " << e.what() << "\n";
+    print_error(std::string("internal error (a bug in sar, please report it): ") + e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "error: internal failure: " << e.what() << "\n";
+    print_error(std::string("internal failure: ") + e.what());
     return 1;
   }
   return 0;

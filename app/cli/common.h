@@ -15,10 +15,12 @@
 
 namespace sar::cli {
 
+using app::check_distinct_outputs;
 using app::ensure_writable_dir;
 using app::ensure_writable_file;
 using app::load_scene;
 using app::RenderSession;
+using app::same_file;
 using app::Scene;
 using app::SceneOptions;
 using app::SensorStack;

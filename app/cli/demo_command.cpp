@@ -9,6 +9,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/common/render_session.h"
+#include "engine/core/atomic_file.h"
+#include "engine/core/error.h"
 #include "image/png_io.h"
 #include "render/depth_colormap.h"
 
@@ -27,6 +29,8 @@ void run_demo(const DemoOptions& o) {
   ensure_writable_dir(dir, "--out");
   RenderSession session(scene);
   const auto& cam = session.camera();
+  // The frames replace those of an earlier demo only when this one succeeds.
+  StagedDirectory frames(dir);
   // A loop around the middle of the world, looking a little outward to see walls and tags.
   const Eigen::Vector2d c = scene.world.bounds.center();
   const double r = 0.3 * std::min(scene.world.bounds.sizes().x(), scene.world.bounds.sizes().y());
@@ -36,17 +40,20 @@ void run_demo(const DemoOptions& o) {
     Pose2 pose{c.x() + r * std::cos(a), c.y() + r * std::sin(a), a + 0.5 * std::numbers::pi + 0.6};
     pose.yaw = wrap_angle(pose.yaw);
     if (scene.world.blocked(pose.position(), scene.config.robot.radius)) continue;
-    char stem[64];
-    std::snprintf(stem, sizeof stem, "%s/%03d", dir.c_str(), i);
+    char stem[16];
+    std::snprintf(stem, sizeof stem, "%03d", i);
     const sensors::RgbdFrame& f = session.kinect(pose);
-    image::write_png(std::string(stem) + "_rgb.png", image::Image{f.width, f.height, 3, f.rgb});
+    image::write_png(frames.path(std::string(stem) + "_rgb.png"),
+                     image::Image{f.width, f.height, 3, f.rgb});
     image::write_png(
-        std::string(stem) + "_depth.png",
+        frames.path(std::string(stem) + "_depth.png"),
         render::colorize_depth(f.depth, f.width, f.height, cam.depth_min, cam.depth_max));
-    image::write_png(std::string(stem) + "_overview.png", session.overview(pose, 800, 600));
+    image::write_png(frames.path(std::string(stem) + "_overview.png"),
+                     session.overview(pose, 800, 600));
     ++written;
   }
-  std::cerr << "wrote " << 3 * written << " PNG frames under " << dir << "/\n";
+  frames.commit();
+  std::cerr << "wrote " << 3 * written << " PNG frames under " << one_line(dir) << "/\n";
 }
 
 }  // namespace

@@ -7,9 +7,11 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/interrupt.h"
 #include "app/cli/json_output.h"
 #include "app/cli/progress.h"
 #include "engine/core/error.h"
+#include "engine/core/unfinished_outputs.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/evaluation_episode.h"
@@ -30,6 +32,9 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   const Scene scene = load_scene(o.scene);
+  check_distinct_outputs(
+      {{"--out", o.out}},
+      {{"--world", o.scene.world_path}, {"--config", o.scene.config_path}, {"--load", o.load}});
   if (!o.out.empty()) ensure_writable_file(o.out, "--out");
   const bool trained = !experiment::learner_of(o.policy).empty() && o.policy != "random";
   if (!o.load.empty() && !trained)
@@ -58,7 +63,18 @@ void run_eval(const EvalOptions& o) {
   experiment::EvaluationEpisode evaluation(runner, max_steps);
   evaluation.start();
   Progress progress("eval " + o.policy, max_steps);
+  const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, keep the rows, exit
   while (!evaluation.done()) {
+    if (InterruptGuard::requested()) {
+      progress.finish();
+      csv.reset();  // the rows so far go to <out>.partial
+      std::fprintf(
+          stderr, "%s\n",
+          one_line("interrupted (" + std::string(InterruptGuard::name()) + ") after step " +
+                   std::to_string(evaluation.measures().steps) + unfinished_outputs_note())
+              .c_str());
+      throw ExitStatus{InterruptGuard::exit_status()};
+    }
     const experiment::StepRecord r = evaluation.step(tau);
     if (r.physics_reset)
       progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));

@@ -1,6 +1,11 @@
 #pragma once
-/// InterruptGuard: while it lives, SIGINT and SIGTERM only set a flag, so that a long run can
-/// finish its current step, write what it has (a final checkpoint, the CSV) and exit cleanly.
+/// Signals that end a run: SIGINT, SIGTERM and SIGHUP never leave a temporary file behind or
+/// replace a user's file (engine/core/unfinished_outputs.h).
+///
+/// Outside an InterruptGuard such a signal settles the files being written (each kept as
+/// "<name>.partial" or removed), prints one line saying so and ends the process by the signal.
+/// Inside one, the first SIGINT or SIGTERM only sets a flag, so that a long run can finish its
+/// step, keep what it has and exit cleanly; a second one ends the process as outside.
 
 namespace sar::cli {
 
@@ -10,7 +15,10 @@ struct ExitStatus {
   int status = 0;
 };
 
-/// Installs the handlers; the previous ones come back when it is destroyed.
+/// Installs the process's handlers (cli::run does, before anything is written).
+void install_signal_handlers();
+
+/// While it lives, SIGINT and SIGTERM are requests to stop (requested()).
 class InterruptGuard {
  public:
   InterruptGuard();
@@ -22,6 +30,8 @@ class InterruptGuard {
   static int requested();
   /// The conventional exit status for it: 128 + the signal number.
   static int exit_status() { return 128 + requested(); }
+  /// "SIGINT" or "SIGTERM".
+  static const char* name();
 };
 
 }  // namespace sar::cli

@@ -35,6 +35,7 @@
 #include "engine/config/config_hash.h"
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
+#include "engine/core/unfinished_outputs.h"
 #include "engine/experiment/experiment_spec.h"
 #include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/run_statistics.h"
@@ -156,6 +157,20 @@ struct Row {
   const Stored* stored;
 };
 
+/// Where a sweep's tables and figures go: DIR/NAME when every run succeeded, else
+/// DIR/NAME.partial (noted), so that the tables of a complete sweep are never replaced by those
+/// of one with failed runs.
+struct ResultFiles {
+  std::string dir;
+  bool complete = true;
+  std::string operator()(const std::string& name) const {
+    const std::string path = dir + "/" + name;
+    if (complete) return path;
+    note_unfinished(path, partial_path(path));
+    return partial_path(path);
+  }
+};
+
 std::string csv_text(std::string s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -170,7 +185,7 @@ std::string number_cell(const nlohmann::json& v) {
   return v.is_null() ? std::string() : fixed(v.get<double>(), 4);
 }
 
-void write_runs_csv(const std::string& path, const std::vector<Row>& rows,
+void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
                     const ExperimentSpec& spec) {
   std::ostringstream s;
   s << "id,arm,policy,world,condition,seed,train_steps,sensors,status,steps,max_steps,"
@@ -197,7 +212,7 @@ void write_runs_csv(const std::string& path, const std::vector<Row>& rows,
       s << ",,,,,,,,,,,,,," << csv_text(r.stored->error) << "\n";
     }
   }
-  write_file_atomic(path, s.str());
+  write_file_atomic(out("runs.csv"), s.str());
 }
 
 /// What the summaries measure over a group of runs.
@@ -282,7 +297,7 @@ std::vector<Group> groups(const std::vector<Row>& rows, const ExperimentSpec& sp
   return out;
 }
 
-void write_summaries(const std::string& dir, const std::vector<Row>& rows,
+void write_summaries(const ResultFiles& out, const std::vector<Row>& rows,
                      const ExperimentSpec& spec) {
   const std::string columns =
       "runs,failed,explore_success_rate,explore_median,all_pairs_success_rate,all_pairs_median,"
@@ -291,11 +306,11 @@ void write_summaries(const std::string& dir, const std::vector<Row>& rows,
   std::string summary = "arm,condition," + columns, by_world = "arm,condition,world," + columns;
   for (const Group& g : groups(rows, spec, false)) summary += summary_line(g, false);
   for (const Group& g : groups(rows, spec, true)) by_world += summary_line(g, true);
-  write_file_atomic(dir + "/summary.csv", summary);
-  write_file_atomic(dir + "/summary_by_world.csv", by_world);
+  write_file_atomic(out("summary.csv"), summary);
+  write_file_atomic(out("summary_by_world.csv"), by_world);
 }
 
-void write_timing_csv(const std::string& path, const std::vector<Row>& rows) {
+void write_timing_csv(const ResultFiles& out, const std::vector<Row>& rows) {
   std::ostringstream s;
   s << "id,arm,world,condition,seed,status,rank,wall_s,child_s,run_s\n";
   for (const Row& r : rows) {
@@ -308,10 +323,10 @@ void write_timing_csv(const std::string& path, const std::vector<Row>& rows) {
       << "," << (t.contains("rank") ? std::to_string(t.at("rank").get<int>()) : std::string())
       << "," << cell("wall_s") << "," << cell("child_s") << "," << cell("run_s") << "\n";
   }
-  write_file_atomic(path, s.str());
+  write_file_atomic(out("timing.csv"), s.str());
 }
 
-void write_figures(const std::string& dir, const std::vector<Row>& rows,
+void write_figures(const ResultFiles& out, const std::vector<Row>& rows,
                    const ExperimentSpec& spec) {
   for (const experiment::SpecCondition& c : spec.conditions) {
     std::vector<report::Series> exploration, victims;
@@ -349,7 +364,7 @@ void write_figures(const std::string& dir, const std::vector<Row>& rows,
       const bool ex = figure == "exploration";
       plot.title = (ex ? "Exploration: " : "Victims found: ") + what;
       plot.y_label = ex ? "coverage of the free space" : "fraction of the valid pairs found";
-      report::write_line_plot_png(dir + "/" + figure + "_" + c.name + ".png", plot,
+      report::write_line_plot_png(out(figure + "_" + c.name + ".png"), plot,
                                   ex ? exploration : victims);
     }
   }
@@ -371,7 +386,7 @@ void run_spec(const RunSpecOptions& o, int ranks) {
     for (const PlannedRun& r : plan) app::detection_rates_for(r.eval_config);
   }
   for (const char* sub : {"", "/runs", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
-  write_file_atomic(o.out + "/spec.yaml", read_text_file(o.spec, "experiment spec"));
+  const std::string spec_text = read_text_file(o.spec, "experiment spec");
 
   // By id: runs of one key (two arms or conditions that differ in name only) are one run.
   std::map<std::string, std::optional<Stored>> stored;
@@ -455,10 +470,13 @@ void run_spec(const RunSpecOptions& o, int ranks) {
     rows.push_back({&r, &*s});
     if (!s->ok) ++failed;
   }
-  write_runs_csv(o.out + "/runs.csv", rows, spec);
-  write_summaries(o.out, rows, spec);
-  write_timing_csv(o.out + "/timing.csv", rows);
-  write_figures(o.out, rows, spec);
+  // The spec goes with the tables it made.
+  const ResultFiles out{o.out, failed == 0};
+  write_file_atomic(out("spec.yaml"), spec_text);
+  write_runs_csv(out, rows, spec);
+  write_summaries(out, rows, spec);
+  write_timing_csv(out, rows);
+  write_figures(out, rows, spec);
 
   // The table: one line per arm and condition.
   std::printf("sar experiment run %s: %zu runs, %s sensors\n", spec.name.c_str(), plan.size(),
@@ -478,13 +496,16 @@ void run_spec(const RunSpecOptions& o, int ranks) {
                 st.ok ? fixed(st.coverage_median, 3).c_str() : "",
                 st.ok ? fixed(st.false_reports_mean, 2).c_str() : "");
   }
-  std::printf("wrote %s/{runs.csv, summary.csv, summary_by_world.csv, timing.csv, figures}\n",
-              o.out.c_str());
   std::fflush(stdout);
   if (failed > 0)
     throw RuntimeFailure(std::to_string(failed) + " of " + std::to_string(plan.size()) +
-                         " runs failed (runs.csv: status and error; logs in " + o.out +
+                         " runs failed (runs.csv.partial: status and error; logs in " + o.out +
                          "/logs); run the same command again to retry them");
+  std::printf(
+      "wrote %s/{spec.yaml, runs.csv, summary.csv, summary_by_world.csv, timing.csv, "
+      "figures}\n",
+      one_line(o.out).c_str());
+  std::fflush(stdout);
 }
 
 void run_spec_command(const RunSpecOptions& o) {

@@ -2,16 +2,21 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/json_output.h"
 #include "app/cli/progress.h"
+#include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
+#include "engine/core/unfinished_outputs.h"
 #include "engine/experiment/agent_factory.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/step_csv.h"
@@ -35,30 +40,64 @@ struct TrainOptions {
   long every = 100;
 };
 
-/// Saves the step's last Kinect frame as <dir>/step_NNNNNN_rgb.png and _depth.png.
-void save_frames(const std::string& dir, long step, const SensorStack& stack) {
+/// Saves the step's last Kinect frame as step_NNNNNN_rgb.png and _depth.png (staged: they reach
+/// the --frames directory when the run succeeds).
+void save_frames(StagedDirectory& dir, long step, const SensorStack& stack) {
   const sensors::RgbdFrame* f = stack.last_frame();
   const sensors::CameraModel* cam = stack.camera();
   char stem[64];
-  std::snprintf(stem, sizeof stem, "/step_%06ld", step);
-  image::write_png(dir + stem + "_rgb.png", image::Image{f->width, f->height, 3, f->rgb});
+  std::snprintf(stem, sizeof stem, "step_%06ld", step);
+  image::write_png(dir.path(std::string(stem) + "_rgb.png"),
+                   image::Image{f->width, f->height, 3, f->rgb});
   image::write_png(
-      dir + stem + "_depth.png",
+      dir.path(std::string(stem) + "_depth.png"),
       render::colorize_depth(f->depth, f->width, f->height, cam->depth_min, cam->depth_max));
 }
 
+/// The --save checkpoint: the periodic ones go to "<save>.partial", and only a run that
+/// succeeds writes <save> itself (and removes the .partial it wrote, or resumed from). However
+/// the run ends early, <save> is left as it was and the last periodic checkpoint is noted.
+class CheckpointOutput {
+ public:
+  /// resumed_from_partial: the run goes on from "<path>.partial", which it then owns.
+  CheckpointOutput(std::string path, bool resumed_from_partial)
+      : path_(std::move(path)), wrote_partial_(resumed_from_partial) {}
+  ~CheckpointOutput() {
+    if (!finished_ && wrote_partial_) note_unfinished(path_, partial_path(path_));
+  }
+  CheckpointOutput(const CheckpointOutput&) = delete;
+  CheckpointOutput& operator=(const CheckpointOutput&) = delete;
+
+  /// A periodic checkpoint, or the last one of an interrupted run.
+  void partial(const learning::Checkpoint& c) {
+    learning::save_checkpoint(partial_path(path_), c);
+    wrote_partial_ = true;
+  }
+  /// The checkpoint of a run that succeeded.
+  void finish(const learning::Checkpoint& c) {
+    learning::save_checkpoint(path_, c);
+    finished_ = true;
+    std::error_code ec;
+    if (wrote_partial_) std::filesystem::remove(partial_path(path_), ec);
+  }
+
+ private:
+  std::string path_;
+  bool wrote_partial_ = false;
+  bool finished_ = false;
+};
+
 /// The agent, the schedule and the episode in progress: what a resume needs to go on step for step.
-void save(const std::string& path, const Scene& scene, experiment::Agent& agent,
-          experiment::EpisodeRunner& runner, const experiment::TrainingRun& run) {
-  learning::save_checkpoint(
-      path, experiment::make_checkpoint(scene.config, agent.state(&runner.rng()), run.schedule(),
-                                        run.steps_done(), runner.episode(), runner));
+learning::Checkpoint checkpoint(const Scene& scene, experiment::Agent& agent,
+                                experiment::EpisodeRunner& runner,
+                                const experiment::TrainingRun& run) {
+  return experiment::make_checkpoint(scene.config, agent.state(&runner.rng()), run.schedule(),
+                                     run.steps_done(), runner.episode(), runner);
 }
 
 /// Stops the run before a non-finite number reaches the network's checkpoint (README "What is
 /// guaranteed").
-void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent,
-                  const std::string& save) {
+void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent) {
   const learning::QLearner* network = agent.learners.network.get();
   const char* what = !std::isfinite(r.reward.total())          ? "the reward"
                      : (network && !std::isfinite(r.choice.q)) ? "the chosen Q-value"
@@ -66,9 +105,8 @@ void check_finite(const experiment::StepRecord& r, const experiment::Agent& agen
                          ? "a network weight"
                          : nullptr;
   if (what == nullptr) return;
-  throw RuntimeFailure(
-      "step " + std::to_string(r.step) + ": " + what + " is not a finite number; training stopped" +
-      (save.empty() ? "" : " and " + save + " was left as it was (its last good state)"));
+  throw RuntimeFailure("step " + std::to_string(r.step) + ": " + what +
+                       " is not a finite number; training stopped before it reached a checkpoint");
 }
 
 /// Restores the checkpoint o.resume names into agent and runner and continues the run after its
@@ -101,15 +139,19 @@ void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
                     ", not the " + std::to_string(ckpt.schedule_steps) +
                     " steps the checkpoint's run planned");
   run.resume(first - 1);
-  std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", o.resume.c_str(), first,
+  std::fprintf(stderr, "resuming %s at step %ld, episode %d\n", one_line(o.resume).c_str(), first,
                runner.episode());
   for (const std::string& n : notes)
     std::fprintf(stderr, "note: %s, so the run differs from an unbroken one from here on\n",
-                 n.c_str());
+                 one_line(n).c_str());
 }
 
 int run_train(const TrainOptions& o) {
   const Scene scene = load_scene(o.scene);
+  check_distinct_outputs(
+      {{"--save", o.save}, {"--log", o.log}, {"--frames", o.frames}},
+      {{"--world", o.scene.world_path}, {"--config", o.scene.config_path}, {"--resume", o.resume}},
+      {{"--save", "--resume"}});
   if (!o.save.empty()) ensure_writable_file(o.save, "--save");
   if (!o.log.empty()) ensure_writable_file(o.log, "--log");
   if (!o.frames.empty()) ensure_writable_dir(o.frames, "--frames");
@@ -128,18 +170,24 @@ int run_train(const TrainOptions& o) {
     run.start();
   const long first = run.steps_done() + 1;
 
+  // Outputs replace the user's files only when the run succeeds (README "What is guaranteed").
+  std::optional<CheckpointOutput> save;
+  if (!o.save.empty())
+    save.emplace(o.save, !o.resume.empty() && same_file(o.resume, partial_path(o.save)));
   std::unique_ptr<experiment::StepCsv> csv;
   if (!o.log.empty()) csv = std::make_unique<experiment::StepCsv>(o.log);
+  std::optional<StagedDirectory> frames;
+  if (!o.frames.empty()) frames.emplace(o.frames);
   Progress progress("train", o.steps);
-  const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, save, exit
+  const InterruptGuard interrupt;  // SIGINT / SIGTERM: finish this step, keep what it has, exit
   while (!run.finished() && !InterruptGuard::requested()) {
     const experiment::StepRecord r = run.step();
     if (r.physics_reset)
       progress.warn(experiment::physics_reset_message(r, runner.physics_resets()));
-    check_finite(r, agent, o.save);
+    check_finite(r, agent);
     if (csv) csv->write(r);
-    if (!o.frames.empty() && r.step % o.every == 0) save_frames(o.frames, r.step, stack);
-    if (run.checkpoint_due()) save(o.save, scene, agent, runner, run);
+    if (frames && r.step % o.every == 0) save_frames(*frames, r.step, stack);
+    if (save && run.checkpoint_due()) save->partial(checkpoint(scene, agent, runner, run));
     char extra[96];
     std::snprintf(extra, sizeof extra, "episode %d  coverage %.2f  pairs %d", runner.episode(),
                   runner.coverage(), runner.pairs_found());
@@ -148,22 +196,33 @@ int run_train(const TrainOptions& o) {
   const long last = run.steps_done();
   const int completed = run.completed_episodes();
   progress.finish();
-  if (csv) csv->close();
-  if (!o.save.empty()) save(o.save, scene, agent, runner, run);
-  if (const int sig = InterruptGuard::requested()) {
-    std::fprintf(stderr, "interrupted (%s) after step %ld%s%s; continue with --resume\n",
-                 sig == SIGINT ? "SIGINT" : "SIGTERM", last,
-                 o.save.empty() ? "" : ", checkpoint saved to ", o.save.c_str());
+  if (InterruptGuard::requested()) {
+    // The checkpoint of the step it stopped after, beside the user's files, for --resume.
+    if (save) save->partial(checkpoint(scene, agent, runner, run));
+    const std::string resume_from = save ? partial_path(o.save) : "";
+    csv.reset();
+    frames.reset();
+    save.reset();
+    std::fprintf(stderr, "%s\n",
+                 one_line("interrupted (" + std::string(InterruptGuard::name()) + ") after step " +
+                          std::to_string(last) + unfinished_outputs_note() +
+                          (resume_from.empty() ? "" : "; continue with --resume " + resume_from))
+                     .c_str());
     return InterruptGuard::exit_status();
   }
+  if (csv) csv->close();
+  if (frames) frames->commit();
+  if (save) save->finish(checkpoint(scene, agent, runner, run));
   std::fprintf(
-      stderr,
-      "trained %ld steps (%s sensors, %.1f steps/s), %d episodes completed exploration%s%s%s\n",
-      o.steps - first + 1, stack.sensors().name(), progress.rate(), completed,
-      runner.physics_resets() > 0
-          ? (", " + std::to_string(runner.physics_resets()) + " physics resets").c_str()
-          : "",
-      o.save.empty() ? "" : "; saved ", o.save.c_str());
+      stderr, "%s\n",
+      one_line("trained " + std::to_string(o.steps - first + 1) + " steps (" +
+               stack.sensors().name() + " sensors, " + fixed(progress.rate(), 1) + " steps/s), " +
+               std::to_string(completed) + " episodes completed exploration" +
+               (runner.physics_resets() > 0
+                    ? ", " + std::to_string(runner.physics_resets()) + " physics resets"
+                    : "") +
+               (o.save.empty() ? "" : "; saved " + o.save))
+          .c_str());
   return 0;
 }
 

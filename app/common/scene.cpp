@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include "engine/config/config_loader.h"
 #include "engine/core/error.h"
+#include "engine/core/unfinished_outputs.h"
 #include "engine/sensors/camera_effects.h"
 #include "engine/world/world_loader.h"
 
@@ -97,6 +99,47 @@ void ensure_writable_file(const std::string& path, const std::string& flag) {
       !why.empty())
     throw InputError(flag + ": " +
                      (why.rfind("cannot", 0) == 0 ? why : "cannot write " + path + ": " + why));
+}
+
+namespace {
+
+/// The file a path names, resolved as far as it exists.
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
+  return ec ? std::filesystem::absolute(path).lexically_normal() : p;
+}
+
+}  // namespace
+
+bool same_file(const std::string& a, const std::string& b) { return resolved(a) == resolved(b); }
+
+void check_distinct_outputs(const std::vector<NamedPath>& outputs,
+                            const std::vector<NamedPath>& inputs,
+                            const std::vector<NamedPath>& allowed) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [flag, path] = outputs[i];
+    if (path.empty()) continue;
+    const std::filesystem::path file = resolved(path);
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const auto& [other_flag, other] = outputs[j];
+      if (other.empty()) continue;
+      const std::filesystem::path other_file = resolved(other);
+      if (file == other_file)
+        throw InputError(flag + " and " + other_flag + " name the same file (" + path +
+                         "): each output needs a file of its own");
+      if (file == resolved(partial_path(other)) || other_file == resolved(partial_path(path)))
+        throw InputError(flag + " (" + path + ") and " + other_flag + " (" + other +
+                         "): one is where the other's unfinished output goes (NAME.partial)");
+    }
+    for (const auto& [input_flag, input] : inputs) {
+      if (input.empty() || resolved(input) != file) continue;
+      if (std::find(allowed.begin(), allowed.end(), NamedPath{flag, input_flag}) != allowed.end())
+        continue;
+      throw InputError(flag + ": " + path + " is the " + input_flag +
+                       " input; writing it would replace that file");
+    }
+  }
 }
 
 }  // namespace sar::app

@@ -4,6 +4,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/config/config.h"
 #include "engine/sensors/detection_rates.h"
@@ -47,5 +49,19 @@ Scene load_scene(const SceneOptions& options);
 void ensure_writable_dir(const std::string& dir, const std::string& flag);
 /// The same for the directory an output file goes to; also refuses a path that is a directory.
 void ensure_writable_file(const std::string& path, const std::string& flag);
+
+/// Whether two paths name one file (links and relative paths resolved; a missing file counts by
+/// its path).
+bool same_file(const std::string& a, const std::string& b);
+/// A flag and the path it names.
+using NamedPath = std::pair<std::string, std::string>;
+/// Throws InputError unless the outputs of one command are distinct files, none of them another's
+/// "<name>.partial", and none of them one of its inputs (links and relative paths resolved), so
+/// that one output never overwrites another or an input. `allowed` lists (output flag, input
+/// flag) pairs that may name one file (--save over --resume: a run continued in place). Empty
+/// paths are skipped.
+void check_distinct_outputs(const std::vector<NamedPath>& outputs,
+                            const std::vector<NamedPath>& inputs = {},
+                            const std::vector<NamedPath>& allowed = {});
 
 }  // namespace sar::app

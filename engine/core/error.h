@@ -3,8 +3,10 @@
 /// failure of the machine (exit status 1), and a broken invariant — a bug in sar, which is
 /// neither the user's fault nor the machine's (reported as an internal error, exit status 1).
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sar {
 
@@ -38,6 +40,30 @@ class LogicError : public std::logic_error {
 inline InputError input_error(const std::string& file, int line, const std::string& message) {
   if (line > 0) return InputError(file + ":" + std::to_string(line) + ": " + message);
   return InputError(file + ": " + message);
+}
+
+/// Text with its control characters written as escapes (\n, \t, \r, \xHH), so that a message
+/// echoing user text (a name with a newline in it) stays one line.
+inline std::string one_line(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (ch == '\t') {
+      out += "\\t";
+    } else if (ch == '\r') {
+      out += "\\r";
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
 }
 
 }  // namespace sar

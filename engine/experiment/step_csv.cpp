@@ -22,17 +22,11 @@ const char* StepCsv::header() {
 }
 
 StepCsv::StepCsv(std::string path) {
-  file_.emplace(std::move(path));
+  file_.emplace(std::move(path), IfUnfinished::keep);
   std::fprintf(file_->stream(), "%s\n", header());
 }
 
-StepCsv::~StepCsv() {
-  try {
-    close();  // a run that ends early keeps the rows it wrote
-  } catch (const Error&) {
-    // Destructors must not throw; the log is lost only when the disk failed.
-  }
-}
+StepCsv::~StepCsv() = default;  // an uncommitted AtomicFile::keep: the rows go to .partial
 
 void StepCsv::write(const StepRecord& r) {
   std::FILE* f = file_->stream();
@@ -52,6 +46,13 @@ void StepCsv::write(const StepRecord& r) {
   field(f, r.pose.y, "%.4f");
   field(f, r.pose.yaw, "%.4f");
   std::fprintf(f, ",%d,%d,%d,%d\n", r.bumps.left, r.bumps.front, r.bumps.right, r.frames);
+}
+
+std::string StepCsv::keep_partial() {
+  if (!file_) return "";
+  std::string kept = file_->keep_partial();
+  file_.reset();
+  return kept;
 }
 
 void StepCsv::close() {

@@ -1,9 +1,10 @@
 #pragma once
 /// StepCsv: the per-step log of a training or evaluation run, one row per StepRecord.
 ///
-/// Rows go to "<path>.tmp.<pid>" as they come and the file is renamed to <path> by close() (or
-/// the destructor), so <path> is never a half-written file. Numbers are printed with fixed
-/// formats, so the same run gives byte-identical files.
+/// Rows go to "<path>.tmp.<pid>" as they come and the file is renamed to <path> by close(), when
+/// the run has ended well. A run that ends early (an error, a signal) never reaches close(): its
+/// rows are kept as "<path>.partial" and <path> is left as it was. Numbers are printed with
+/// fixed formats, so the same run gives byte-identical files.
 
 #include <optional>
 #include <string>
@@ -26,6 +27,8 @@ class StepCsv {
   void write(const StepRecord& r);
   /// Flushes, syncs and renames into place; throws RuntimeFailure on an I/O error.
   void close();
+  /// Keeps the rows so far as "<path>.partial" (an interrupted run); returns that name.
+  std::string keep_partial();
 
   /// The column names, comma-separated.
   static const char* header();

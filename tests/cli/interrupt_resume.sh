@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# A training run killed at any moment leaves its last checkpoint loadable, and --resume from it
-# takes exactly the steps of the unbroken run (the same CSV rows, the same final checkpoint, byte
-# for byte); SIGINT and SIGTERM finish the step, write a final checkpoint and the CSV, and exit
+# A training run killed at any moment leaves its last checkpoint loadable as CKPT.partial, and
+# --resume from it takes exactly the steps of the unbroken run (the same CSV rows, the same final
+# checkpoint, byte for byte); SIGINT and SIGTERM finish the step, keep the CSV and a final
+# checkpoint as NAME.partial beside the user's files (which stay as they were), and exit
 # 130 / 143; --resume goes on.
 set -uo pipefail
 sar=$1; dir=$2
@@ -20,17 +21,18 @@ steps=1500
 # SIGKILL at several moments after the first checkpoint: the checkpoint must always load, and a
 # resume from it must finish the run exactly as the unbroken one did.
 for delay in 0 0.3 0.9; do
-  rm -f "$dir/k.ckpt"
+  rm -f "$dir/k.ckpt" "$dir/k.ckpt.partial"
   "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --checkpoint-every 7 \
     --log "$dir/k.csv" 2>/dev/null &
   pid=$!
-  await "$dir/k.ckpt"
+  await "$dir/k.ckpt.partial"
   sleep "$delay"
   kill -KILL "$pid"; wait "$pid" 2>/dev/null
-  test -e "$dir/k.ckpt" || fail "no checkpoint after ${delay} s"
-  loads "$dir/k.ckpt" || fail "the checkpoint left by SIGKILL after ${delay} s does not load"
+  test -e "$dir/k.ckpt" && fail "a killed run must not write its --save checkpoint"
+  test -e "$dir/k.ckpt.partial" || fail "no checkpoint after ${delay} s"
+  loads "$dir/k.ckpt.partial" || fail "the checkpoint left by SIGKILL after ${delay} s does not load"
   test -e "$dir/k.csv" && fail "a killed run must not leave a half-written CSV in place"
-  "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --resume "$dir/k.ckpt" \
+  "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --resume "$dir/k.ckpt.partial" \
     --log "$dir/r.csv" 2> "$dir/r.err" || fail "--resume after SIGKILL at ${delay} s failed"
   first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$dir/r.err")
   test -n "$first" || fail "after SIGKILL at ${delay} s: the resume did not say where it starts: $(cat "$dir/r.err")"
@@ -38,6 +40,7 @@ for delay in 0 0.3 0.9; do
     fail "after SIGKILL at ${delay} s: steps $first-$steps of the resumed run differ from the unbroken run's"
   cmp -s "$dir/u.ckpt" "$dir/k.ckpt" ||
     fail "after SIGKILL at ${delay} s: the resumed run's final checkpoint differs from the unbroken run's"
+  test -e "$dir/k.ckpt.partial" && fail "after SIGKILL at ${delay} s: the run that finished left its .partial checkpoint"
   echo "SIGKILL after ${delay} s: resumed at step $first, steps $first-$steps identical to the unbroken run"
 done
 
@@ -49,23 +52,31 @@ test "$rc" -eq 2 || fail "resuming in another world: exit status $rc, want 2"
 test "$(wc -l < "$dir/w.err")" -eq 1 && grep -q "^error: .*u.ckpt: the saved episode does not fit this world and config" "$dir/w.err" ||
   fail "resuming in another world: $(cat "$dir/w.err")"
 
-# SIGINT and SIGTERM: a clean stop with a final checkpoint, then --resume finishes the run.
+# SIGINT and SIGTERM: a clean stop that replaces none of the user's files: the CSV and a final
+# checkpoint are kept as .partial beside them, then --resume finishes the run.
 for sig in INT TERM; do
   want=$([ "$sig" = INT ] && echo 130 || echo 143)
+  echo "the user's log" > "$dir/$sig.csv"
+  echo "the user's checkpoint" > "$dir/$sig.ckpt"
   "$sar" train --steps 100000 --sensors geometric --seed 3 --save "$dir/$sig.ckpt" --log "$dir/$sig.csv" \
     --checkpoint-every 50 2> "$dir/$sig.err" &
   pid=$!
-  await "$dir/$sig.ckpt"
+  await "$dir/$sig.ckpt.partial"
   kill -"$sig" "$pid"; wait "$pid"; rc=$?
   test "$rc" -eq "$want" || fail "SIG$sig: exit status $rc, want $want"
-  grep -q "interrupted (SIG$sig) after step [0-9]*, checkpoint saved" "$dir/$sig.err" || fail "SIG$sig: no message"
+  grep -q "interrupted (SIG$sig) after step [0-9]*; nothing was replaced: what the run wrote is in .*$sig.csv.partial, .*$sig.ckpt.partial; continue with --resume .*$sig.ckpt.partial" "$dir/$sig.err" ||
+    fail "SIG$sig: no message: $(tr '\r' '\n' < "$dir/$sig.err" | tail -1)"
+  test "$(cat "$dir/$sig.csv")" = "the user's log" || fail "SIG$sig: the user's log was replaced"
+  test "$(cat "$dir/$sig.ckpt")" = "the user's checkpoint" || fail "SIG$sig: the user's checkpoint was replaced"
+  ls "$dir" | grep -q "^$sig\..*\.tmp\." && fail "SIG$sig: a temporary file was left: $(ls "$dir")"
   step=$(sed -n "s/.*interrupted (SIG$sig) after step \([0-9]*\).*/\1/p" "$dir/$sig.err")
-  test "$(($(wc -l < "$dir/$sig.csv") - 1))" -eq "$step" || fail "SIG$sig: the CSV does not hold $step rows"
-  test "$(tail -1 "$dir/$sig.csv" | cut -d, -f1)" = "$step" || fail "SIG$sig: the CSV's last row is not step $step"
-  loads "$dir/$sig.ckpt" || fail "SIG$sig: the final checkpoint does not load"
-  "$sar" train --steps $((step + 20)) --sensors geometric --seed 3 --save "$dir/$sig.ckpt" --resume "$dir/$sig.ckpt" \
+  test "$(($(wc -l < "$dir/$sig.csv.partial") - 1))" -eq "$step" || fail "SIG$sig: the CSV does not hold $step rows"
+  test "$(tail -1 "$dir/$sig.csv.partial" | cut -d, -f1)" = "$step" || fail "SIG$sig: the CSV's last row is not step $step"
+  loads "$dir/$sig.ckpt.partial" || fail "SIG$sig: the final checkpoint does not load"
+  "$sar" train --steps $((step + 20)) --sensors geometric --seed 3 --save "$dir/$sig.ckpt" --resume "$dir/$sig.ckpt.partial" \
     --log "$dir/$sig.resumed.csv" 2> "$dir/$sig.resume.err" || fail "SIG$sig: --resume failed"
   grep -q "resuming .* at step $((step + 1))" "$dir/$sig.resume.err" || fail "SIG$sig: resume did not start at step $((step + 1))"
   test "$(tail -1 "$dir/$sig.resumed.csv" | cut -d, -f1)" = "$((step + 20))" || fail "SIG$sig: resumed run did not finish"
+  loads "$dir/$sig.ckpt" || fail "SIG$sig: the resumed run's checkpoint does not load"
 done
 echo ok

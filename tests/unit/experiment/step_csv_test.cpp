@@ -2,11 +2,14 @@
 // not have, and the file in place only once it is complete.
 #include "engine/experiment/step_csv.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
+#include "engine/core/unfinished_outputs.h"
 #include "engine/core/yaml_reader.h"
 
 namespace sar::experiment {
@@ -37,11 +40,35 @@ TEST(StepCsv, WritesTheHeaderAndOneFixedFormatRowPerStep) {
     r.frames = 3;
     csv.write(r);
     EXPECT_FALSE(std::filesystem::exists(path)) << "the file appears only once it is complete";
+    csv.close();
   }
   EXPECT_EQ(read_text_file(path),
             std::string(StepCsv::header()) +
                 "\n3,1,L30,0.800000,-0.500000,0.000000,0.000000,-0.500000,0.250000,0.500000,"
                 "0.125000,2,0;7,1.0000,-2.0000,0.5000,0,1,0,3\n");
+}
+
+TEST(StepCsv, ARunThatEndsBeforeCloseLeavesTheOldFileAndKeepsItsRowsAsPartial) {
+  const std::string path = temp("kept.csv");
+  std::filesystem::remove(path + ".partial");
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("the user's data\n", f);
+    std::fclose(f);
+  }
+  try {
+    StepCsv csv(path);
+    StepRecord r;
+    r.step = 1;
+    csv.write(r);
+    throw std::runtime_error("the run failed at step 1");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read_text_file(path), "the user's data\n");
+  const std::string kept = read_text_file(path + ".partial");
+  EXPECT_EQ(kept.substr(0, kept.find('\n')), StepCsv::header());
+  EXPECT_EQ(kept.substr(kept.find('\n') + 1, 2), "1,") << "the row written is kept";
+  clear_unfinished_outputs();
 }
 
 TEST(StepCsv, AValueThePolicyDoesNotHaveIsAnEmptyField) {
