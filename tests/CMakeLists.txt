@@ -220,6 +220,10 @@ set_tests_properties(Cli.TrainChecksItsCheckpointPathFirst Cli.TrainChecksItsLog
                      PROPERTIES TIMEOUT 60)
 add_test(NAME Cli.KilledOrInterruptedTrainingLosesNothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/interrupt)
+# Every output flag of every subcommand: a run that fails part-way or is interrupted replaces
+# none of the user's files, keeps what it wrote as NAME.partial and names it.
+add_test(NAME Cli.AFailedOrInterruptedRunReplacesNoUserFile
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_runs_keep_files.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/keep_files)
 sar_cli_test(CheckpointEveryNeedsSave 2 "^error: --checkpoint-every: needs --save" train --steps 5 --checkpoint-every 2 --sensors geometric)
 sar_cli_test(FramesNeedRenderedSensors 2 "^error: --frames: needs --sensors rendered" train --steps 2 --frames ${SAR_CLI_OUT}/f --sensors geometric)
 sar_cli_test(BenchStepsOutOfRangeIsAnError 2 "^error: --steps: " bench --steps 0)

@@ -139,7 +139,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--policy", o->policy, "Policy")
       ->check(CLI::IsMember(experiment::policy_names()))
       ->capture_default_str();
-  cmd->add_option("--load", o->load, "Checkpoint of a trained agent")->check(CLI::ExistingFile);
+  cmd->add_option("--load", o->load, "Checkpoint of a trained agent");
   cmd->add_option("--max-steps", o->max_steps, "Step limit (default: episode.eval_max_steps)")
       ->check(CLI::Range(1L, 100000000L));
   cmd->add_option("--out", o->out, "Per-step CSV log");

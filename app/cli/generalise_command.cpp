@@ -318,8 +318,7 @@ void add_generalise_command(CLI::App& experiment) {
                   "World set: small, medium, large (assets/worlds/sets/) or a set file; repeat "
                   "for several")
       ->required();
-  cmd->add_option("--config", o->config_path, "Config file (default: the paper's)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", o->config_path, "Config file (default: the paper's)");
   cmd->add_option("--seeds", o->seeds, "Agent seeds per arm")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

@@ -37,7 +37,7 @@ void add_gui_command(CLI::App& app) {
   add_scene_options(*cmd, o->scene);
   add_sim_options(*cmd, o->sim);
   cmd->add_option("--mode", o->mode, "Starting mode: " + gui::mode_ids())->capture_default_str();
-  cmd->add_option("--load", o->load, "Checkpoint to load at the start")->check(CLI::ExistingFile);
+  cmd->add_option("--load", o->load, "Checkpoint to load at the start");
   cmd->add_flag("--headless", o->headless,
                 "No window: run --steps, render the UI with EGL, save --screenshot");
   CLI::Option* steps =
@@ -82,6 +82,9 @@ void add_gui_command(CLI::App& app) {
       throw InputError("--frame-sync: only applies to the window (not --headless)");
     check(*o, steps->count() > 0, play->count() > 0);
     const Scene scene = load_scene(o->scene);
+    check_distinct_outputs({{"--screenshot", o->screenshot}}, {{"--world", o->scene.world_path},
+                                                               {"--config", o->scene.config_path},
+                                                               {"--load", o->load}});
     if (!o->screenshot.empty()) ensure_writable_file(o->screenshot, "--screenshot");
     if (o->headless)
       gui::run_headless(scene, *o);

@@ -345,10 +345,8 @@ void add_noise_command(CLI::App& experiment) {
       "noise",
       "Sweep camera levels and detection faults over rl-1000, random and frontier: how victim "
       "discovery degrades when detection is imperfect");
-  cmd->add_option("--config", o->config_path, "Config file (default: the paper's)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--world", o->worlds, "World to evaluate in (repeat; default: the paper's room)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", o->config_path, "Config file (default: the paper's)");
+  cmd->add_option("--world", o->worlds, "World to evaluate in (repeat; default: the paper's room)");
   cmd->add_option("--seeds", o->seeds, "Seeds per arm, world and condition")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

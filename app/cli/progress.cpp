@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include "engine/core/error.h"
+
 namespace sar::cli {
 namespace {
 
@@ -44,17 +46,22 @@ void Progress::update(long done, const std::string& extra) {
 }
 
 void Progress::warn(const std::string& message) {
-  std::fprintf(stderr, "%swarning: %s\n", tty_ ? "\r\033[K" : "", message.c_str());
+  std::fprintf(stderr, "%swarning: %s\n", tty_ ? "\r\033[K" : "", one_line(message).c_str());
   std::fflush(stderr);
   last_print_ = {};  // redraw the bar at the next update
 }
 
 void Progress::finish(const std::string& extra) {
-  // Plain output already printed its 100 % line; a terminal bar still needs its newline.
-  if (tty_ || last_decile_ != 10) print(done_, extra, true);
+  // Plain output may have printed its 100 % line already; unless that line said what this one
+  // says (the last of a sweep's runs can reach 100 % of the steps before it has ended), the
+  // final line is printed. A terminal bar always needs its newline.
+  if (tty_ || last_decile_ != 10 || done_ != last_done_ || extra != last_extra_)
+    print(done_, extra, true);
 }
 
 void Progress::print(long done, const std::string& extra, bool final) {
+  last_done_ = done;
+  last_extra_ = extra;
   const double r = rate();
   const double eta = r > 0.0 ? static_cast<double>(total_ - done) / r : 0.0;
   const double frac = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;

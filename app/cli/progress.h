@@ -30,6 +30,8 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_print_;
   int last_decile_ = -1;
   long done_ = 0;
+  long last_done_ = -1;     // what the last printed line showed
+  std::string last_extra_;  // ...
 };
 
 }  // namespace sar::cli

@@ -51,6 +51,8 @@ void run_render(const RenderOptions& o) {
   check_pose_free(scene, pose, "--pose");
   if (o.raw && o.view != "depth") throw InputError("--raw: only applies to --view depth");
   const sensors::Motion motion = o.motion.empty() ? sensors::Motion{} : parse_motion(o.motion);
+  check_distinct_outputs({{"--out", o.out}},
+                         {{"--world", o.scene.world_path}, {"--config", o.scene.config_path}});
   ensure_writable_file(o.out, "--out");
 
   const bool kinect_view = o.view != "overview";

@@ -22,6 +22,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -87,7 +89,7 @@ void run_one(const RunOneOptions& o) {
   // do) unless the arm trains elsewhere or the condition changes the config; then the evaluation
   // has sensors of its own, fresh.
   const bool shared = run.arm->train_worlds.empty() &&
-                      canonical_text(run.train_config) == canonical_text(run.eval_config);
+                      canonical_text(run.train_config()) == canonical_text(run.eval_config());
   std::vector<std::unique_ptr<Scene>> scenes;
   std::vector<std::unique_ptr<SensorStack>> stacks;
   auto slot = [&](const experiment::WorldRef& w, const Config& config) {
@@ -96,24 +98,24 @@ void run_one(const RunOneOptions& o) {
     return experiment::WorldSensors{&scenes.back()->world, &stacks.back()->sensors()};
   };
   std::vector<experiment::WorldSensors> train, eval;
-  eval.push_back(slot(*run.world, run.eval_config));
+  eval.push_back(slot(*run.world, run.eval_config()));
   if (run.arm->train_steps > 0) {
     if (shared)
       train.push_back(eval.front());
     else if (run.arm->train_worlds.empty())
-      train.push_back(slot(*run.world, run.train_config));
+      train.push_back(slot(*run.world, run.train_config()));
     else
       for (const experiment::WorldRef& w : run.arm->train_worlds)
-        train.push_back(slot(w, run.train_config));
+        train.push_back(slot(w, run.train_config()));
   }
   const std::vector<experiment::RunResult> results =
-      experiment::run_arm_across(train, eval, run.train_config, run.eval_config, arm, run.seed,
-                                 run.max_steps, [](long done, long total) {
+      experiment::run_arm_across(train, eval, run.train_config(), run.eval_config(), arm, run.seed,
+                                 run.max_steps(), [](long done, long total) {
                                    std::printf("progress %ld %ld\n", done, total);
                                    std::fflush(stdout);
                                  });
   nlohmann::json j =
-      run_result_json(results.front(), stacks.front()->sensors().name(), run.max_steps);
+      run_result_json(results.front(), stacks.front()->sensors().name(), run.max_steps());
   j["run_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("result %s\n",
               j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
@@ -140,7 +142,7 @@ std::optional<Stored> read_stored(const std::string& path, const PlannedRun& run
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // a file no sar wrote whole: the run is done again
   }
-  if (!j.is_object() || j.value("key", std::string()) != run.key) return std::nullopt;
+  if (!j.is_object() || j.value("key", std::string()) != run.key()) return std::nullopt;
   Stored s;
   s.ok = j.value("status", std::string()) == "ok";
   s.error = j.value("error", std::string());
@@ -199,7 +201,7 @@ void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
     if (r.stored->ok) {
       const nlohmann::json& j = r.stored->result;
       const nlohmann::json& c = j.at("classifier");
-      s << j.at("steps").get<long>() << "," << p.max_steps << ","
+      s << j.at("steps").get<long>() << "," << p.max_steps() << ","
         << steps_cell(j, "steps_to_explore") << "," << steps_cell(j, "steps_to_all_pairs") << ","
         << fixed(j.at("coverage").get<double>(), 4) << "," << j.at("pairs_found").get<int>() << ","
         << j.at("valid_pairs").get<int>() << ","
@@ -332,7 +334,7 @@ void write_figures(const ResultFiles& out, const std::vector<Row>& rows,
     std::vector<report::Series> exploration, victims;
     long length = 1;
     for (const Row& r : rows)
-      if (r.run->condition == &c) length = std::max(length, r.run->max_steps);
+      if (r.run->condition == &c) length = std::max(length, r.run->max_steps());
     std::vector<double> x(static_cast<std::size_t>(length));
     for (std::size_t t = 0; t < x.size(); ++t) x[t] = static_cast<double>(t + 1);
     for (const experiment::SpecArm& a : spec.arms) {
@@ -378,30 +380,45 @@ void run_spec(const RunSpecOptions& o, int ranks) {
   const std::vector<PlannedRun> plan = experiment::plan_runs(spec);
   // A missing GL or rate table fails here, once, not in every run.
   {
-    const Config& config = plan.front().eval_config;
+    const Config& config = plan.front().eval_config();
     if (spec.sensors == "rendered") {
       const Scene probe{config, load_world_ref(*plan.front().world, config)};
       SensorStack stack(probe, {spec.sensors, 1});
     }
-    for (const PlannedRun& r : plan) app::detection_rates_for(r.eval_config);
+    const experiment::PlannedGroup* last = nullptr;
+    for (const PlannedRun& r : plan)
+      if (r.group.get() != last) {
+        last = r.group.get();
+        app::detection_rates_for(r.eval_config());
+      }
   }
   for (const char* sub : {"", "/runs", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
   const std::string spec_text = read_text_file(o.spec, "experiment spec");
 
   // By id: runs of one key (two arms or conditions that differ in name only) are one run.
-  std::map<std::string, std::optional<Stored>> stored;
+  std::unordered_map<std::string, std::optional<Stored>> stored;
   std::vector<SweepTask> tasks;
-  std::map<std::string, std::size_t> by_id;
+  std::unordered_map<std::string, std::size_t> by_id;
   std::size_t reused = 0, shared = 0;
   const std::string spec_path = fs::absolute(o.spec).string();
+  // The results already there, listed once (a large plan would otherwise try to open a file
+  // for each of its runs).
+  std::unordered_set<std::string> present;
+  {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(o.out + "/runs", ec))
+      if (e.path().extension() == ".json") present.insert(e.path().stem().string());
+  }
+  by_id.reserve(plan.size());
+  stored.reserve(plan.size());
   for (const PlannedRun& r : plan) {
-    if (by_id.count(r.id())) {
+    const std::string id = r.id();
+    if (!by_id.emplace(id, r.index).second) {
       ++shared;
       continue;
     }
-    by_id[r.id()] = r.index;
-    std::optional<Stored>& s = stored[r.id()];
-    s = read_stored(o.out + "/runs/" + r.id() + ".json", r);
+    std::optional<Stored>& s = stored[id];
+    if (present.count(id)) s = read_stored(o.out + "/runs/" + id + ".json", r);
     if (s && s->ok) {
       ++reused;
       continue;
@@ -438,7 +455,7 @@ void run_spec(const RunSpecOptions& o, int ranks) {
     s.error = outcome.error;
     s.timing = {{"rank", outcome.rank}, {"wall_s", outcome.wall_s}, {"child_s", outcome.child_s}};
     nlohmann::json file = {{"id", t.id},
-                           {"key", r.key},
+                           {"key", r.key()},
                            {"label", t.label},
                            {"status", s.ok ? "ok" : "failed"},
                            {"error", s.error}};

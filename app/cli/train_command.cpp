@@ -104,9 +104,16 @@ void check_finite(const experiment::StepRecord& r, const experiment::Agent& agen
                      : (network && !network->network().parameters().allFinite())
                          ? "a network weight"
                          : nullptr;
-  if (what == nullptr) return;
-  throw RuntimeFailure("step " + std::to_string(r.step) + ": " + what +
-                       " is not a finite number; training stopped before it reached a checkpoint");
+  if (what != nullptr)
+    throw RuntimeFailure(
+        "step " + std::to_string(r.step) + ": " + what +
+        " is not a finite number; training stopped before it reached a checkpoint");
+  // A weight past the checkpoints' bound is a network on its way to infinity.
+  if (network &&
+      network->network().parameters().cwiseAbs().maxCoeff() > learning::kMaxCheckpointMagnitude)
+    throw RuntimeFailure("step " + std::to_string(r.step) +
+                         ": a network weight is beyond 1e12 (the network diverged); training "
+                         "stopped before it reached a checkpoint");
 }
 
 /// Restores the checkpoint o.resume names into agent and runner and continues the run after its
@@ -242,8 +249,7 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--log", o->log, "Per-step CSV log");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Write the checkpoint every K steps")
       ->check(CLI::Range(1L, 100000000L));
-  cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint");
   cmd->add_option("--policy", o->policy, "Learner")
       ->check(CLI::IsMember({"rl", "tabular"}))
       ->capture_default_str();

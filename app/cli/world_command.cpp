@@ -82,12 +82,16 @@ void run_generate(const GenerateOptions& o) {
     throw InputError("--valid: " + std::to_string(p.valid_pairs) + " is more than the " +
                      std::to_string(p.pairs) + " pairs");
   world::validate_generator_params(p, "sar world generate");
+  check_distinct_outputs({{"--out", o.out}}, {{"--set", app::world_set_path(o.set)}});
   ensure_writable_file(o.out, "--out");
   const world::GeneratedWorld g = world::generate(p, o.seed);
+  // Read back as the loader will read the file, before the file replaces anything.
+  const world::World w = world::parse_world(g.yaml, o.out);
   write_file_atomic(o.out, g.yaml);
-  const world::World w = world::load_world(o.out);
-  std::cerr << "wrote " << o.out << " (" << w.name << ", " << g.rooms << " rooms, "
-            << w.pairs.size() << " pairs, " << w.valid_pair_count() << " valid)\n";
+  std::cerr << one_line("wrote " + o.out + " (" + w.name + ", " + std::to_string(g.rooms) +
+                        " rooms, " + std::to_string(w.pairs.size()) + " pairs, " +
+                        std::to_string(w.valid_pair_count()) + " valid)")
+            << "\n";
 }
 
 }  // namespace

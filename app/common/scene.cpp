@@ -14,6 +14,7 @@
 #include "engine/config/config_loader.h"
 #include "engine/core/error.h"
 #include "engine/core/unfinished_outputs.h"
+#include "engine/experiment/run_footprint.h"
 #include "engine/sensors/camera_effects.h"
 #include "engine/world/world_loader.h"
 
@@ -38,6 +39,7 @@ Scene load_scene(const SceneOptions& options) {
   Scene s;
   s.config = load_config(options.config_path);
   s.world = world::load_world(options.world_path, s.config.robot.radius);
+  experiment::check_run_fits(s.world, s.config);  // before any grid is allocated
   return s;
 }
 
@@ -103,11 +105,21 @@ void ensure_writable_file(const std::string& path, const std::string& flag) {
 
 namespace {
 
-/// The file a path names, resolved as far as it exists.
+/// The file a path names: links followed (a link to a file not yet written too), relative
+/// parts resolved as far as the path exists.
 std::filesystem::path resolved(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path p = fs::absolute(path);
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) break;
+    const fs::path target = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
   std::error_code ec;
-  std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
-  return ec ? std::filesystem::absolute(path).lexically_normal() : p;
+  fs::path canonical = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal() : canonical;
 }
 
 }  // namespace

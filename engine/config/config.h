@@ -108,6 +108,15 @@ struct LearningConfig {
 inline int state_inputs(const LearningConfig& config) {
   return (config.tag_inputs == "index" ? 44 : 52) + (config.frontier_cue ? 3 : 0);
 }
+/// Outputs of the Q-network: the 7 motions' Q-values and the victim output.
+inline constexpr int kNetworkOutputs = 8;
+/// The Q-network's layer sizes: the state, learning.hidden, the outputs.
+inline std::vector<int> q_network_layers(const LearningConfig& config) {
+  std::vector<int> layers{state_inputs(config)};
+  layers.insert(layers.end(), config.hidden.begin(), config.hidden.end());
+  layers.push_back(kNetworkOutputs);
+  return layers;
+}
 
 /// Episode protocol (docs/architecture.md §9).
 struct EpisodeConfig {

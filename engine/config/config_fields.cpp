@@ -131,8 +131,8 @@ constexpr ConfigField<M> kMapping[] = {
     {"resolution", &M::resolution, Range::positive()},
     {"grid_cells", &M::grid_cells, Range::at_least(1.0),
      [](const YamlValue& value, const M& m) {
-       if (m.grid_cells % 2 == 0)
-         value.fail("must be odd (the robot sits in the centre cell), got " +
+       if (m.grid_cells != 5)
+         value.fail("must be 5 (the state vector holds 8 exploring and 16 sensing cells), got " +
                     std::to_string(m.grid_cells));
      }},
     {"grid_cell_size", &M::grid_cell_size, Range::positive()},

@@ -8,6 +8,7 @@
 
 #include "engine/config/config_fields.h"
 #include "engine/core/error.h"
+#include "engine/core/resource_limits.h"
 #include "engine/core/yaml_reader.h"
 
 namespace sar {
@@ -32,6 +33,15 @@ void require(bool ok, const YamlValue& root, const std::string& a, const std::st
 }
 
 std::string num(double x) { return format_number(x); }
+
+/// Layer sizes as "[a, b, c]", or "[a, b, c, ... (40 layers)]" for a long list.
+std::string describe_layers_of(const std::vector<int>& sizes) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < sizes.size() && i < 4; ++i)
+    out += (i ? ", " : "") + std::to_string(sizes[i]);
+  if (sizes.size() > 4) out += ", ... (" + std::to_string(sizes.size()) + " layers)";
+  return out + "]";
+}
 
 /// One value of a field's kind; a list applies the range to each item.
 void read_value(const YamlValue& v, Range range, double& out) { out = v.as_number(range); }
@@ -107,6 +117,12 @@ Config parse(const std::string& text, const std::string& source) {
   require(l.tau_min <= l.tau_max, root, "learning.tau_max", "learning.tau_min",
           "learning.tau_min (" + num(l.tau_min) + ") must be <= learning.tau_max (" +
               num(l.tau_max) + ")");
+  const std::int64_t parameters = network_parameters_for(q_network_layers(l));
+  require(parameters > 0 && parameters <= kMaxNetworkParameters, root, "learning.tag_inputs",
+          "learning.hidden",
+          "learning.hidden " + describe_layers_of(l.hidden) + " makes a network of " +
+              (parameters > 0 ? with_commas(parameters) : std::string("over 2^63")) +
+              " parameters; the most sar trains is " + with_commas(kMaxNetworkParameters));
   require(c.sim.max_step <= c.sim.control_period, root, "sim.control_period", "sim.max_step",
           "sim.max_step (" + num(c.sim.max_step) + ") must be <= sim.control_period (" +
               num(c.sim.control_period) + ")");

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -352,14 +353,7 @@ YamlValue parse_yaml(const std::string& text, const std::string& source_name) {
 }
 
 std::string read_text_file(const std::string& path, std::string_view kind) {
-  namespace fs = std::filesystem;
-  std::error_code ec;  // a status that cannot be read counts as a missing file
-  const auto status = fs::status(path, ec);
-  if (!fs::exists(status)) throw input_error(path, 0, "no such file");
-  if (fs::is_directory(status)) throw input_error(path, 0, "is a directory, not a file");
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             std::fclose);
-  if (!file) throw input_error(path, 0, "cannot open for reading");
+  const InputFile file = open_input_file(path, kind);
   // One byte past the cap tells a file that is too long from one that just fits.
   std::string text;
   if (!read_up_to(file.get(), kMaxTextFileBytes + 1, text))
@@ -372,8 +366,14 @@ std::string read_text_file(const std::string& path, std::string_view kind) {
 }
 
 InputError yaml_error(const std::string& source_name, const YAML::Exception& e) {
+  const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+  // yaml-cpp stops nesting it cannot parse without exhausting the stack, calling it "bad file".
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
+    return input_error(source_name, line,
+                       "YAML error: lists or maps nested " + std::to_string(deep->depth()) +
+                           " deep here, deeper than the parser follows");
   const std::string message = e.msg.empty() ? std::string(e.what()) : e.msg;
-  return input_error(source_name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML error: " + message);
+  return input_error(source_name, line, "YAML error: " + message);
 }
 
 }  // namespace sar

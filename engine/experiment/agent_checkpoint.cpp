@@ -37,7 +37,11 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
     throw InputError(
         path + ": written with a different config; resume with the config it was trained with");
   if (agent.policy == "tabular") {
-    learning::unpack_tabular(ckpt, *agent.table);
+    try {
+      learning::unpack_tabular(ckpt, *agent.table);
+    } catch (const Error& e) {
+      throw InputError(path + ": " + e.what());
+    }
   } else {
     learning::check_compatible(ckpt, agent.network->network().layers(), path);
     learning::unpack_mlp(ckpt, agent.network->network());
@@ -48,7 +52,7 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
     }
   }
   if (agent.rng != nullptr && !ckpt.rng_state.empty())
-    learning::restore_rng(ckpt.rng_state, *agent.rng);
+    learning::restore_rng(ckpt.rng_state, *agent.rng, path);
 }
 
 }  // namespace sar::experiment

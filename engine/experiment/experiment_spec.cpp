@@ -4,13 +4,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "engine/config/config_hash.h"
 #include "engine/config/config_loader.h"
 #include "engine/core/error.h"
 #include "engine/core/fnv1a.h"
+#include "engine/core/resource_limits.h"
 #include "engine/core/yaml_reader.h"
+#include "engine/experiment/run_footprint.h"
 #include "engine/world/world_generator.h"
+#include "engine/world/world_loader.h"
 
 namespace sar::experiment {
 namespace {
@@ -61,14 +66,25 @@ std::string hex(std::uint64_t v) {
   return buf;
 }
 
+/// Loads a world file the way its runs will (with the base config's robot), so that a malformed
+/// or oversized world fails when the spec is read, located at the item that names it.
+void check_world_file(const YamlValue& item, const std::string& file, const Config& base) {
+  try {
+    check_run_fits(world::load_world(file, base.robot.radius), base);
+  } catch (const InputError& e) {
+    item.fail(e.what());
+  }
+}
+
 /// A list of worlds: files, {glob: PATTERN}, {generate: SET, seeds: [FIRST, LAST]}.
 std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& source,
-                                  const SpecDefaults& defaults) {
+                                  const SpecDefaults& defaults, const Config& base) {
   std::vector<WorldRef> worlds;
   for (const YamlValue& w : list.items()) {
     if (!w.is_map()) {
       const std::string file = resolve_path(w.as_string(), source);
       if (!fs::is_regular_file(file)) w.fail("no world file " + file);
+      check_world_file(w, file, base);
       worlds.push_back({file, "", 0, content_hash(file)});
       continue;
     }
@@ -84,7 +100,10 @@ std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& sour
           files.push_back(entry.path().lexically_normal().string());
       if (files.empty()) w.at("glob").fail("'" + pattern + "' matches no file");
       std::sort(files.begin(), files.end());
-      for (const std::string& f : files) worlds.push_back({f, "", 0, content_hash(f)});
+      for (const std::string& f : files) {
+        check_world_file(w.at("glob"), f, base);
+        worlds.push_back({f, "", 0, content_hash(f)});
+      }
       continue;
     }
     w.expect_keys({"generate", "seeds"});
@@ -108,13 +127,16 @@ std::vector<WorldRef> read_worlds(const YamlValue& list, const std::string& sour
       worlds.push_back({"", set, s, content});
   }
   if (worlds.empty()) list.fail("lists no world");
-  for (std::size_t i = 0; i < worlds.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (worlds[i].name() == worlds[k].name())
-        list.fail(worlds[i].key() == worlds[k].key()
-                      ? "the world " + worlds[i].name() + " is listed twice"
-                      : "two worlds are called " + worlds[i].name() + " (" + worlds[k].file + ", " +
-                            worlds[i].file + "): the outputs name worlds by file stem");
+  std::unordered_map<std::string, std::size_t> by_name;
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    const auto [at, fresh] = by_name.emplace(worlds[i].name(), i);
+    if (fresh) continue;
+    const WorldRef& other = worlds[at->second];
+    list.fail(worlds[i].key() == other.key()
+                  ? "the world " + worlds[i].name() + " is listed twice"
+                  : "two worlds are called " + worlds[i].name() + " (" + other.file + ", " +
+                        worlds[i].file + "): the outputs name worlds by file stem");
+  }
   return worlds;
 }
 
@@ -158,10 +180,10 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
 
   const YamlValue seeds = root.at("seeds");
   if (seeds.is_sequence()) {
+    std::unordered_set<std::uint64_t> listed;
     for (const YamlValue& s : seeds.items()) {
       const auto v = static_cast<std::uint64_t>(s.as_int(Range::closed(0, 2000000000)));
-      if (std::find(spec.seeds.begin(), spec.seeds.end(), v) != spec.seeds.end())
-        s.fail("seed " + std::to_string(v) + " is listed twice");
+      if (!listed.insert(v).second) s.fail("seed " + std::to_string(v) + " is listed twice");
       spec.seeds.push_back(v);
     }
   } else {
@@ -191,13 +213,13 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
     if (const auto o = a.find("overrides")) arm.overrides = read_overrides(*o, c);
     if (const auto t = a.find("train_worlds")) {
       if (arm.train_steps == 0) t->fail("arm '" + arm.name + "' does not train (train_steps: 0)");
-      arm.train_worlds = read_worlds(*t, source, defaults);
+      arm.train_worlds = read_worlds(*t, source, defaults, base);
     }
     spec.arms.push_back(arm);
   }
   if (spec.arms.empty()) root.at("arms").fail("lists no arm");
 
-  spec.worlds = read_worlds(root.at("worlds"), source, defaults);
+  spec.worlds = read_worlds(root.at("worlds"), source, defaults, base);
 
   if (const auto cs = root.find("conditions")) {
     for (const YamlValue& c : cs->items()) {
@@ -243,11 +265,39 @@ void apply_overrides(Config& c, const std::vector<std::pair<std::string, std::st
     apply_config_override(c, path, parse_yaml("v: " + text, source).at("v"));
 }
 
-/// The run of arm, world, condition and seed, given the arm's training config.
-PlannedRun make_run(const ExperimentSpec& spec, const SpecArm& arm, const Config& train,
-                    std::size_t w, std::size_t c, std::size_t s) {
-  const WorldRef& world = spec.worlds[w];
-  const SpecCondition& condition = spec.conditions[c];
+/// What the runs of arm and condition share, given the arm's training config and its canonical
+/// text.
+std::shared_ptr<const PlannedGroup> plan_group(const ExperimentSpec& spec, const SpecArm& arm,
+                                               const Config& train, const std::string& train_text,
+                                               const SpecCondition& condition) {
+  auto g = std::make_shared<PlannedGroup>();
+  g->train_config = train;
+  g->eval_config = train;
+  apply_overrides(g->eval_config, condition.overrides, spec.source);
+  check_config_relations(g->eval_config, spec.source + ": condition " + condition.name);
+  g->max_steps = spec.max_steps > 0 ? spec.max_steps : g->eval_config.episode.eval_max_steps;
+  g->key_head = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps);
+  if (!arm.train_worlds.empty()) {
+    g->key_head += "\ntrain_worlds=";
+    for (std::size_t i = 0; i < arm.train_worlds.size(); ++i) {
+      if (i > 0) g->key_head += ' ';
+      g->key_head += arm.train_worlds[i].key();
+    }
+  }
+  g->key_tail = "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(g->max_steps) +
+                "\n[train]\n" + train_text + "[eval]\n" + canonical_text(g->eval_config);
+  return g;
+}
+
+/// The middle of a run's key: its world and seed.
+std::string key_middle(const std::string& world_key, std::uint64_t seed) {
+  return "\nworld=" + world_key + "\nseed=" + std::to_string(seed);
+}
+
+/// The run of arm, world, condition and seed in its group.
+PlannedRun make_run(const ExperimentSpec& spec, const SpecArm& arm,
+                    std::shared_ptr<const PlannedGroup> group, std::size_t w,
+                    const std::string& world_key, std::size_t c, std::size_t s) {
   PlannedRun r;
   r.index = ((static_cast<std::size_t>(&arm - spec.arms.data()) * spec.worlds.size() + w) *
                  spec.conditions.size() +
@@ -255,27 +305,12 @@ PlannedRun make_run(const ExperimentSpec& spec, const SpecArm& arm, const Config
                 spec.seeds.size() +
             s;
   r.arm = &arm;
-  r.world = &world;
-  r.condition = &condition;
+  r.world = &spec.worlds[w];
+  r.condition = &spec.conditions[c];
   r.seed = spec.seeds[s];
-  r.train_config = train;
-  r.eval_config = train;
-  apply_overrides(r.eval_config, condition.overrides, spec.source);
-  check_config_relations(r.eval_config, spec.source + ": condition " + condition.name);
-  r.max_steps = spec.max_steps > 0 ? spec.max_steps : r.eval_config.episode.eval_max_steps;
-  std::string key = "policy=" + arm.policy + "\ntrain_steps=" + std::to_string(arm.train_steps);
-  if (!arm.train_worlds.empty()) {
-    key += "\ntrain_worlds=";
-    for (std::size_t i = 0; i < arm.train_worlds.size(); ++i) {
-      if (i > 0) key += ' ';
-      key += arm.train_worlds[i].key();
-    }
-  }
-  key += "\nworld=" + world.key() + "\nseed=" + std::to_string(r.seed) +
-         "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(r.max_steps) +
-         "\n[train]\n" + canonical_text(train) + "[eval]\n" + canonical_text(r.eval_config);
-  r.key = std::move(key);
-  r.hash = fnv1a64(r.key);
+  r.hash =
+      fnv1a64(group->key_tail, fnv1a64(key_middle(world_key, r.seed), fnv1a64(group->key_head)));
+  r.group = std::move(group);
   return r;
 }
 
@@ -294,14 +329,28 @@ std::size_t run_count(const ExperimentSpec& spec) {
 }
 
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec) {
+  if (run_count(spec) > static_cast<std::size_t>(kMaxPlannedRuns))
+    throw InputError(spec.source + ": " + std::to_string(spec.arms.size()) + " arms x " +
+                     std::to_string(spec.worlds.size()) + " worlds x " +
+                     std::to_string(spec.conditions.size()) + " conditions x " +
+                     std::to_string(spec.seeds.size()) + " seeds is " +
+                     with_commas(static_cast<std::int64_t>(run_count(spec))) +
+                     " runs; one spec plans at most " + with_commas(kMaxPlannedRuns));
   const Config base = load_config(spec.config_path);
+  std::vector<std::string> world_keys;
+  for (const WorldRef& w : spec.worlds) world_keys.push_back(w.key());
   std::vector<PlannedRun> runs;
+  runs.reserve(run_count(spec));
   for (const SpecArm& arm : spec.arms) {
     const Config train = arm_training_config(spec, base, arm);
+    const std::string train_text = canonical_text(train);
+    std::vector<std::shared_ptr<const PlannedGroup>> groups;
+    for (const SpecCondition& condition : spec.conditions)
+      groups.push_back(plan_group(spec, arm, train, train_text, condition));
     for (std::size_t w = 0; w < spec.worlds.size(); ++w)
       for (std::size_t c = 0; c < spec.conditions.size(); ++c)
         for (std::size_t s = 0; s < spec.seeds.size(); ++s)
-          runs.push_back(make_run(spec, arm, train, w, c, s));
+          runs.push_back(make_run(spec, arm, groups[c], w, world_keys[w], c, s));
   }
   return runs;
 }
@@ -316,8 +365,14 @@ PlannedRun plan_run(const ExperimentSpec& spec, std::size_t index) {
   index /= spec.conditions.size();
   const std::size_t w = index % spec.worlds.size();
   const SpecArm& arm = spec.arms[index / spec.worlds.size()];
-  return make_run(spec, arm, arm_training_config(spec, load_config(spec.config_path), arm), w, c,
-                  s);
+  const Config train = arm_training_config(spec, load_config(spec.config_path), arm);
+  return make_run(spec, arm,
+                  plan_group(spec, arm, train, canonical_text(train), spec.conditions[c]), w,
+                  spec.worlds[w].key(), c, s);
+}
+
+std::string PlannedRun::key() const {
+  return group->key_head + key_middle(world->key(), seed) + group->key_tail;
 }
 
 }  // namespace sar::experiment

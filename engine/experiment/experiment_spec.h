@@ -1,5 +1,5 @@
 #pragma once
-/// ExperimentSpec: an experiment as a file (issue 17) — arms, worlds, conditions, seeds, sensors
+/// ExperimentSpec: an experiment as a file — arms, worlds, conditions, seeds, sensors
 /// and step limits in YAML, read with located errors like the world and config loaders, and
 /// resolved into the list of runs it stands for, each with a key (the canonical text of
 /// everything that decides its result) and that key's hash, under which its result is stored.
@@ -31,6 +31,7 @@
 /// changes the key of exactly the runs it affects.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,16 @@ struct ExperimentSpec {
   std::vector<std::string> figures = {"exploration", "victims"};
 };
 
+/// What the runs of one arm and condition share: their configs and the parts of their keys that
+/// do not depend on the world and seed (planned once, not once per run).
+struct PlannedGroup {
+  Config train_config;  ///< base + the arm's overrides
+  Config eval_config;   ///< train_config + the condition's overrides
+  long max_steps = 0;
+  std::string key_head;  ///< "policy=...\ntrain_steps=...[\ntrain_worlds=...]"
+  std::string key_tail;  ///< "\nsensors=...\nmax_steps=...\n[train]\n...[eval]\n..."
+};
+
 /// One run the spec stands for, resolved.
 struct PlannedRun {
   std::size_t index = 0;  ///< its place in plan_runs() order
@@ -91,15 +102,18 @@ struct PlannedRun {
   const WorldRef* world = nullptr;
   const SpecCondition* condition = nullptr;
   std::uint64_t seed = 0;
-  Config train_config;  ///< base + the arm's overrides
-  Config eval_config;   ///< train_config + the condition's overrides
-  long max_steps = 0;
-  std::string key;  ///< canonical text of everything that decides the result
-  std::uint64_t hash = 0;
+  std::shared_ptr<const PlannedGroup> group;
+  std::uint64_t hash = 0;  ///< FNV-1a of key()
+  const Config& train_config() const { return group->train_config; }
+  const Config& eval_config() const { return group->eval_config; }
+  long max_steps() const { return group->max_steps; }
+  /// The canonical text of everything that decides the result (made when asked: a plan of many
+  /// runs holds only their hashes).
+  std::string key() const;
   /// The hash as 16 hex digits: the run's file stem.
   std::string id() const;
   /// Steps it takes at most (training and evaluation): what "longest first" orders by.
-  long cost() const { return arm->train_steps + max_steps; }
+  long cost() const { return arm->train_steps + group->max_steps; }
   /// "arm world condition seed", for messages.
   std::string label() const;
 };
@@ -119,6 +133,8 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
 /// Reads and parses a spec file.
 ExperimentSpec load_experiment_spec(const std::string& path, const SpecDefaults& defaults);
 /// Every run, in the order arms x worlds x conditions x seeds. The spec must outlive the result.
+/// Linear in the runs: configs and key parts are made once per arm and condition. Throws
+/// sar::InputError when the spec stands for more than kMaxPlannedRuns runs.
 std::vector<PlannedRun> plan_runs(const ExperimentSpec& spec);
 /// Only the run at `index` of plan_runs() order (a worker's, without planning the others);
 /// throws sar::InputError when the spec has fewer runs.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "engine/core/binary_io.h"
 #include "engine/core/bounded_read.h"
 #include "engine/core/error.h"
+#include "engine/core/resource_limits.h"
 #include "engine/learning/crc32.h"
 
 namespace sar::learning {
@@ -29,32 +31,102 @@ std::uint64_t read_le(const std::string& bytes, std::size_t at, int n) {
   return v;
 }
 
-/// Why a checkpoint's contents cannot belong together, or "" when they can.
+/// Why some number of `values` is not one a checkpoint can hold (not finite, or beyond
+/// ±kMaxCheckpointMagnitude), or "" when all are; NaN is allowed where nan_ok.
+std::string bad_number(const std::vector<double>& values, const char* what, bool nan_ok = false) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    if (nan_ok && std::isnan(v)) continue;
+    if (!std::isfinite(v) || std::abs(v) > kMaxCheckpointMagnitude) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s[%zu] is %g, not a finite number within +-%g", what, i, v,
+                    kMaxCheckpointMagnitude);
+      return buf;
+    }
+  }
+  return "";
+}
+
+/// Whether text is a generator state rng_state() writes.
+bool is_rng_state(const std::string& text) {
+  std::mt19937_64 rng;
+  try {
+    restore_rng(text, rng);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+/// Why a checkpoint's contents cannot belong together or cannot be used, or "" when they can:
+/// every field is input, so shapes, ranges and numbers are all checked here, before any of it
+/// reaches a learner.
 std::string inconsistency(const Checkpoint& c) {
   const ReplayState& r = c.replay;
   const std::size_t n = r.actions.size();
+  // The schedule is the saved run's, for the note a resume under another one prints.
+  if (!(c.tau_max >= 0.0 && c.tau_max <= kMaxCheckpointMagnitude) ||
+      !(c.tau_min >= 0.0 && c.tau_min <= kMaxCheckpointMagnitude))
+    return "tau schedule " + std::to_string(c.tau_max) + " -> " + std::to_string(c.tau_min) +
+           " is not two finite temperatures >= 0";
+  if (c.schedule_steps < 0 || c.schedule_steps > kMaxCheckpointSteps)
+    return "the tau schedule's steps " + std::to_string(c.schedule_steps) + " are not in [0, " +
+           std::to_string(kMaxCheckpointSteps) + "]";
+  if (c.step > static_cast<std::uint64_t>(kMaxCheckpointSteps) ||
+      c.episode > static_cast<std::uint64_t>(kMaxCheckpointSteps))
+    return "step " + std::to_string(c.step) + " or episode " + std::to_string(c.episode) +
+           " beyond " + std::to_string(kMaxCheckpointSteps);
+  if (!c.rng_state.empty() && !is_rng_state(c.rng_state))
+    return "the action generator's rng state is not a std::mt19937_64 state";
+  if (!c.replay.rng_state.empty() && !is_rng_state(c.replay.rng_state))
+    return "the replay buffer's rng state is not a std::mt19937_64 state";
   if (c.layers.empty()) {
     if (!c.parameters.empty() || !c.momentum.empty())
       return "network parameters but no layer sizes";
     if (n > 0 || !r.states.empty()) return "replay transitions but no network";
     return "";
   }
-  const auto width = static_cast<std::size_t>(std::max(c.layers.front(), 0));
-  if (r.states.size() != n * width || r.next_states.size() != n * width || r.rewards.size() != n ||
-      r.victims.size() != n)
-    return "the replay arrays do not hold " + std::to_string(n) + " transitions of " +
-           std::to_string(width) + " inputs";
-  if (n > 0 && r.cursor >= n)
-    return "replay cursor " + std::to_string(r.cursor) + " past its " + std::to_string(n) +
-           " transitions";
   const std::int64_t expected = Mlp::parameter_count_for(c.layers);
-  if (expected < 0) return "layer sizes " + describe_layers(c.layers) + " are not a network";
+  if (expected < 0 || expected > kMaxNetworkParameters)
+    return "layer sizes " + describe_layers(c.layers) + " are not a network sar builds (at most " +
+           std::to_string(kMaxNetworkParameters) + " parameters)";
+  if (c.layers.back() < 2)
+    return "layer sizes " + describe_layers(c.layers) +
+           " leave no motion output beside the victim output";
   if (static_cast<std::uint64_t>(expected) != c.parameters.size())
     return "layer sizes " + describe_layers(c.layers) + " need " + std::to_string(expected) +
            " parameters, found " + std::to_string(c.parameters.size());
   if (c.momentum.size() != c.parameters.size())
     return std::to_string(c.parameters.size()) + " parameters but " +
            std::to_string(c.momentum.size()) + " momentum entries";
+  const auto width = static_cast<std::size_t>(c.layers.front());
+  if (r.states.size() != n * width || r.next_states.size() != n * width || r.rewards.size() != n ||
+      r.victims.size() != n)
+    return "the replay arrays do not hold " + std::to_string(n) + " transitions of " +
+           std::to_string(width) + " inputs";
+  if (n > 0 ? r.cursor >= n : r.cursor != 0)
+    return "replay cursor " + std::to_string(r.cursor) + " past its " + std::to_string(n) +
+           " transitions";
+  const int motions = c.layers.back() - 1;  // the last output is the victim output
+  for (std::size_t i = 0; i < n; ++i)
+    if (r.actions[i] < 0 || r.actions[i] >= motions)
+      return "replay action " + std::to_string(r.actions[i]) + " (transition " + std::to_string(i) +
+             ") is not one of the network's " + std::to_string(motions) + " motions";
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isnan(r.victims[i]) && !(r.victims[i] >= 0.0 && r.victims[i] <= 1.0))
+      return "replay victim target " + std::to_string(r.victims[i]) + " (transition " +
+             std::to_string(i) + ") is neither in [0, 1] nor none";
+  return "";
+}
+
+/// Why a number the checkpoint holds is not one a learner can use (a diverged run's), or "".
+std::string unusable_number(const Checkpoint& c) {
+  const ReplayState& r = c.replay;
+  for (const std::string& why :
+       {bad_number(c.tabular, "table"), bad_number(c.parameters, "parameters"),
+        bad_number(c.momentum, "momentum"), bad_number(r.states, "replay states"),
+        bad_number(r.next_states, "replay next states"), bad_number(r.rewards, "replay rewards")})
+    if (!why.empty()) return why;
   return "";
 }
 
@@ -63,6 +135,8 @@ std::string inconsistency(const Checkpoint& c) {
 std::string encode_checkpoint(const Checkpoint& c) {
   if (const std::string why = inconsistency(c); !why.empty())
     throw LogicError("cannot save an inconsistent checkpoint: " + why);
+  if (const std::string why = unusable_number(c); !why.empty())
+    throw RuntimeFailure("cannot save a checkpoint of a diverged learner: " + why);
   BinaryWriter w;
   w.bytes() += kMagic;
   w.u(kCheckpointVersion, 4);
@@ -144,6 +218,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   if (version >= 3) c.episode_state = r.str("episode state");
   if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
   if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);
+  if (const std::string why = unusable_number(c); !why.empty()) r.fail(why);
   return c;
 }
 
@@ -156,19 +231,11 @@ void save_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  std::error_code ec;  // a status that cannot be read counts as a missing file
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw input_error(path, 0, "no such checkpoint file");
-  if (std::filesystem::is_directory(status))
-    throw input_error(path, 0, "is a directory, not a checkpoint file");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr)
-    throw input_error(path, 0, std::string("cannot read checkpoint: ") + std::strerror(errno));
-  // The header first: a file that does not start as a checkpoint (/dev/zero) is read no further.
+  const InputFile file = open_input_file(path, "checkpoint");
+  // The header first: a file that does not start as a checkpoint is read no further.
   std::string bytes;
-  bool ok = read_up_to(file, kSizeEnd, bytes);
-  if (ok && bytes.starts_with(kMagic)) ok = read_up_to(file, kMaxCheckpointBytes + 1, bytes);
-  std::fclose(file);
+  bool ok = read_up_to(file.get(), kSizeEnd, bytes);
+  if (ok && bytes.starts_with(kMagic)) ok = read_up_to(file.get(), kMaxCheckpointBytes + 1, bytes);
   if (!ok) throw input_error(path, 0, "cannot read checkpoint: read error");
   if (bytes.size() > kMaxCheckpointBytes)
     throw input_error(
@@ -224,11 +291,17 @@ std::string rng_state(const std::mt19937_64& rng) {
   return out.str();
 }
 
-void restore_rng(const std::string& state, std::mt19937_64& rng) {
+void restore_rng(const std::string& state, std::mt19937_64& rng, const std::string& where) {
   std::istringstream in(state);
   std::mt19937_64 restored;
   in >> restored;
-  if (in.fail()) throw InputError("checkpoint: the rng state is not a std::mt19937_64 state");
+  // The standard text is the generator's numbers and nothing after them.
+  bool ok = !in.fail();
+  if (ok && !in.eof()) {
+    in >> std::ws;
+    ok = in.eof();
+  }
+  if (!ok) throw input_error(where, 0, "the rng state is not a std::mt19937_64 state");
   rng = restored;
 }
 

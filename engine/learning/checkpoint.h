@@ -45,6 +45,12 @@ struct Checkpoint {
 inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: the replay buffer; 3: the episode
 /// The oldest format version this build still reads.
 inline constexpr std::uint32_t kOldestCheckpointVersion = 2;
+/// Every number a checkpoint holds (weights, momentum, the table, replay states and rewards) lies
+/// within this: a network whose weights pass it has diverged, and training stops before saving
+/// one (README "What is guaranteed").
+inline constexpr double kMaxCheckpointMagnitude = 1e12;
+/// Steps, episodes and the schedule's length a checkpoint may count (what a long holds safely).
+inline constexpr std::int64_t kMaxCheckpointSteps = std::int64_t{1} << 62;
 /// The most load_checkpoint reads: a real checkpoint is 1-4 MB, so this bound only stops an
 /// endless or absurd file from taking all memory.
 inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
@@ -80,7 +86,9 @@ void unpack_tabular(const Checkpoint& checkpoint, TabularQ& learner);
 
 /// The generator's full state as text (the standard stream format).
 std::string rng_state(const std::mt19937_64& rng);
-/// Restores a generator from rng_state(); throws sar::Error if the text is not such a state.
-void restore_rng(const std::string& state, std::mt19937_64& rng);
+/// Restores a generator from rng_state(); throws sar::InputError "<where>: the rng state is not
+/// ..." if the text is not such a state.
+void restore_rng(const std::string& state, std::mt19937_64& rng,
+                 const std::string& where = "checkpoint");
 
 }  // namespace sar::learning

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/core/resource_limits.h"
 
 namespace sar::learning {
 
@@ -20,17 +21,7 @@ std::string describe_layers(const std::vector<int>& layers) {
 }
 
 std::int64_t Mlp::parameter_count_for(const std::vector<int>& layers) {
-  if (layers.size() < 2) return -1;
-  std::int64_t count = 0;
-  for (std::size_t l = 0; l < layers.size(); ++l) {
-    if (layers[l] <= 0) return -1;
-    if (l == 0) continue;
-    // Each term is below 2^62, but a checkpoint file can list enough of them to overflow.
-    const std::int64_t term = (std::int64_t{layers[l - 1]} + 1) * layers[l];
-    if (term > std::numeric_limits<std::int64_t>::max() - count) return -1;
-    count += term;
-  }
-  return count;
+  return network_parameters_for(layers);
 }
 
 Mlp::Mlp(std::vector<int> layers, std::uint64_t seed) : layers_(std::move(layers)) {

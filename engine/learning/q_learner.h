@@ -27,7 +27,7 @@ struct QUpdate {
 class QLearner {
  public:
   /// Motion actions plus the victim output.
-  static constexpr int kDefaultOutputs = 8;
+  static constexpr int kDefaultOutputs = kNetworkOutputs;
 
   /// Network inputs-hidden...-outputs (hidden from config.hidden; inputs by default
   /// state_inputs(config), the state's length), weights from seed (and the replay sampler from

@@ -58,17 +58,16 @@ void ReplayBuffer::restore(const ReplayState& s) {
   const std::size_t n = s.actions.size();
   const auto width = static_cast<std::size_t>(inputs_);
   if (n > static_cast<std::size_t>(capacity_))
-    throw InputError("checkpoint: " + std::to_string(n) +
+    throw InputError(std::to_string(n) +
                      " replay transitions, more than learning.replay_capacity (" +
                      std::to_string(capacity_) + ")");
   if (s.states.size() != n * width || s.next_states.size() != n * width || s.rewards.size() != n ||
       s.victims.size() != n)
-    throw InputError("checkpoint: the replay buffer's arrays do not hold " + std::to_string(n) +
+    throw InputError("the replay buffer's arrays do not hold " + std::to_string(n) +
                      " transitions of " + std::to_string(inputs_) + " inputs");
-  if (n > 0 && s.cursor >= n)
-    throw InputError("checkpoint: replay cursor past the stored transitions");
+  if (n > 0 && s.cursor >= n) throw InputError("the replay cursor is past the stored transitions");
   std::mt19937_64 rng;
-  if (!s.rng_state.empty()) restore_rng(s.rng_state, rng);
+  if (!s.rng_state.empty()) restore_rng(s.rng_state, rng, "the replay buffer");
   states_ = s.states;
   next_states_ = s.next_states;
   actions_ = s.actions;

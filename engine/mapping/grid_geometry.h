@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "engine/core/error.h"
+#include "engine/core/resource_limits.h"
 
 namespace sar::mapping {
 
@@ -35,6 +36,12 @@ struct GridGeometry {
     if (box.isEmpty() || !box.min().allFinite() || !box.max().allFinite())
       throw LogicError("grid: the box to span is empty or not finite");
     const Eigen::Vector2d cells = box.sizes() / resolution;
+    // Scenes are checked against kMaxMapCells when loaded (check_run_fits); this keeps the
+    // int arithmetic below from overflowing for any caller.
+    if (!(cells.x() * cells.y() <= static_cast<double>(kMaxMapCells)))
+      throw InputError("grid: " + std::to_string(cells.x()) + " x " + std::to_string(cells.y()) +
+                       " cells is more than the " + std::to_string(kMaxMapCells) +
+                       " a map may have");
     GridGeometry g;
     g.origin = box.min();
     g.resolution = resolution;

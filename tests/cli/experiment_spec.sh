@@ -6,8 +6,9 @@
 #     it runs nothing and writes the same outputs.
 #  3. An added seed runs only its runs; an arm's edited override only that arm's.
 #  4. Killed with kill -9 part-way, then run again, it ends with the outputs of an unbroken sweep.
-#  5. A run that fails (a broken world) is recorded with its error and the others go on; the
-#     exit status is 1; fixed, the next run computes only the failed runs.
+#  5. A spec naming a malformed world is refused before any run (exit 2). A run that fails as it
+#     runs is recorded with its error and the others go on; the exit status is 1 and the tables
+#     are .partial; fixed, the next run computes only the failed runs.
 #  6. A run whose process is killed (as a crash ends it) is one failed run; retried, it completes
 #     the outputs of an unbroken sweep.
 set -eu
@@ -135,7 +136,7 @@ resumed=$(planned "$dir/b.log")
 [ "$(( ${resumed% *} + ${resumed#* } ))" = 24 ] || fail "the resumed sweep's plan: $resumed"
 same "$dir/a_first" "$dir/b"
 
-# 5. A run that fails.
+# 5. A spec naming a malformed world is refused before any run starts: one line, exit 2.
 cp "$assets/worlds/two_rooms.yaml" "$dir/broken.yaml"
 echo "walls: not a list" >> "$dir/broken.yaml"
 sed "s|  - {generate: small, seeds: \[2003, 2003\]}|  - $dir/broken.yaml|" "$dir/spec.yaml" > "$dir/broken_spec.yaml"
@@ -143,15 +144,30 @@ set +e
 "$sar" experiment run "$dir/broken_spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c.log"
 status=$?
 set -e
+[ "$status" = 2 ] || { cat "$dir/c.log"; fail "a spec naming a malformed world exited with $status"; }
+[ "$(wc -l < "$dir/c.log")" = 1 ] && grep -q "^error: $dir/broken_spec.yaml:[0-9]*: worlds\[1\]: $dir/broken.yaml:[0-9]*: " "$dir/c.log" ||
+  { cat "$dir/c.log"; fail "the malformed world's message"; }
+[ ! -e "$dir/c" ] || fail "a refused spec started its sweep"
+# A run that fails as it runs (an arm whose network diverges) is recorded with its error and the
+# others go on; the exit status is 1 and the tables are written as .partial; fixed, the next run
+# computes only the failed runs.
+sed 's/{name: rl-60, policy: rl, train_steps: 60}/{name: rl-60, policy: rl, train_steps: 60, overrides: {learning.alpha_nn: 1e308}}/' \
+  "$dir/spec.yaml" > "$dir/diverging.yaml"
+set +e
+"$sar" experiment run "$dir/diverging.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c.log"
+status=$?
+set -e
 [ "$status" = 1 ] || { cat "$dir/c.log"; fail "a sweep with failed runs exited with $status"; }
-grep -q "^error: 12 of 24 runs failed" "$dir/c.log" || { cat "$dir/c.log"; fail "the failure message"; }
-[ "$(grep -c ',broken,.*,failed,' "$dir/c/runs.csv")" = 12 ] || fail "the broken world's runs are not failed"
-[ "$(grep -c ',paper_room,.*,ok,' "$dir/c/runs.csv")" = 12 ] || fail "the other runs did not go on"
-grep ',failed,' "$dir/c/runs.csv" | head -1 | grep -q 'broken.yaml' || fail "no error in runs.csv"
-cp "$assets/worlds/two_rooms.yaml" "$dir/broken.yaml"  # fixed: another world, other keys
-"$sar" experiment run "$dir/broken_spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c2.log" ||
+grep -q "^error: 8 of 24 runs failed .*; nothing was replaced: what the run wrote is in .*runs.csv.partial" "$dir/c.log" ||
+  { cat "$dir/c.log"; fail "the failure message"; }
+[ ! -e "$dir/c/runs.csv" ] || fail "a sweep with failed runs wrote runs.csv"
+[ "$(grep -c '^[0-9a-f]*,rl-60,.*,failed,' "$dir/c/runs.csv.partial")" = 8 ] || fail "the diverging arm's runs are not failed"
+[ "$(grep -c ',ok,' "$dir/c/runs.csv.partial")" = 16 ] || fail "the other runs did not go on"
+grep ',failed,' "$dir/c/runs.csv.partial" | head -1 | grep -q 'diverged' || fail "no error in runs.csv.partial"
+"$sar" experiment run "$dir/spec.yaml" --out "$dir/c" --jobs 2 > /dev/null 2> "$dir/c2.log" ||
   { cat "$dir/c2.log"; fail "the fixed sweep"; }
-[ "$(planned "$dir/c2.log")" = "12 12" ] || { cat "$dir/c2.log"; fail "the fixed sweep's plan"; }
+[ "$(planned "$dir/c2.log")" = "16 8" ] || { cat "$dir/c2.log"; fail "the fixed sweep's plan"; }
+same "$dir/a_first" "$dir/c"
 
 # 6. A run's process killed (as a crash would end it): one failed run, the rest go on.
 "$sar" experiment run "$dir/spec.yaml" --out "$dir/d" --jobs 2 > /dev/null 2> "$dir/d.log" &
@@ -169,8 +185,8 @@ wait "$sweep"
 status=$?
 set -e
 [ "$status" = 1 ] || { cat "$dir/d.log"; fail "a sweep with a killed run exited with $status"; }
-[ "$(grep -c ',failed,.*killed by signal 9' "$dir/d/runs.csv")" = 1 ] ||
-  { grep failed "$dir/d/runs.csv"; fail "the killed run is not the one failed run"; }
+[ "$(grep -c ',failed,.*killed by signal 9' "$dir/d/runs.csv.partial")" = 1 ] ||
+  { grep failed "$dir/d/runs.csv.partial"; fail "the killed run is not the one failed run"; }
 "$sar" experiment run "$dir/spec.yaml" --out "$dir/d" --jobs 2 > /dev/null 2> "$dir/d2.log" ||
   { cat "$dir/d2.log"; fail "the retried sweep"; }
 [ "$(planned "$dir/d2.log")" = "23 1" ] || { cat "$dir/d2.log"; fail "the retry's plan"; }

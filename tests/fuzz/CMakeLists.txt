@@ -38,7 +38,8 @@ function(sar_fuzz_library name)
   sar_warnings(${name})
 endfunction()
 
-sar_fuzz_library(sar_fuzz_yaml engine/core/yaml_reader.cpp engine/core/bounded_read.cpp)
+sar_fuzz_library(sar_fuzz_yaml engine/core/yaml_reader.cpp engine/core/bounded_read.cpp
+                 engine/core/resource_limits.cpp)
 target_link_libraries(sar_fuzz_yaml PUBLIC yaml-cpp)
 sar_fuzz_library(sar_fuzz_config engine/config/config_loader.cpp engine/config/config_hash.cpp
                  engine/config/config_fields.cpp)
@@ -48,7 +49,9 @@ sar_fuzz_library(sar_fuzz_world engine/world/world_loader.cpp engine/world/world
 target_link_libraries(sar_fuzz_world PUBLIC sar_fuzz_yaml apriltag::apriltag apriltag::apriltag-utils)
 sar_fuzz_library(sar_fuzz_checkpoint engine/learning/checkpoint.cpp engine/learning/crc32.cpp
                  engine/learning/mlp.cpp engine/learning/tabular_q.cpp engine/learning/boltzmann.cpp
+                 engine/learning/q_learner.cpp engine/learning/replay_buffer.cpp
                  engine/core/atomic_file.cpp engine/core/bounded_read.cpp
+                 engine/core/resource_limits.cpp engine/core/unfinished_outputs.cpp
                  engine/experiment/episode_snapshot.cpp)
 
 foreach(reader config world checkpoint)

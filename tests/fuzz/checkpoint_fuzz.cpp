@@ -6,8 +6,12 @@
 /// must return a Checkpoint or throw sar::Error; an accepted checkpoint must encode back to the
 /// same bytes (a version-2 file: encode to a version-3 file that decodes to the same), its network
 /// and rng state must restore the way a resume restores them, and its episode must decode or throw
-/// sar::Error, and encode back to the same bytes.
+/// sar::Error, and encode back to the same bytes. An accepted checkpoint must also be usable: its
+/// network and replay buffer restored into a Q-learner of its shape, one learning step (which
+/// replays its stored transitions) must run, and its table must take a tabular update — with no
+/// assertion, crash or sanitizer report.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -19,6 +23,8 @@
 #include "engine/experiment/episode_snapshot.h"
 #include "engine/learning/checkpoint.h"
 #include "engine/learning/crc32.h"
+#include "engine/learning/q_learner.h"
+#include "engine/learning/tabular_q.h"
 
 namespace {
 
@@ -34,6 +40,38 @@ void require(bool ok) {
 
 void put_le(std::string& bytes, std::size_t at, std::uint64_t v, int n) {
   for (int i = 0; i < n; ++i) bytes[at + i] = static_cast<char>((v >> (8 * i)) & 0xFFU);
+}
+
+/// What a resume does with the learner of an accepted checkpoint, then one step of learning.
+void use_learner(const learning::Checkpoint& c) {
+  if (c.layers.size() >= 2) {
+    sar::LearningConfig config;
+    config.hidden.assign(c.layers.begin() + 1, c.layers.end() - 1);
+    // Room for the step's own transition beside the stored ones, and enough replays to draw
+    // each stored one with high probability.
+    const int stored = static_cast<int>(c.replay.actions.size());
+    config.replay = std::min(1000, 4 * stored + 4);
+    config.replay_capacity = stored + 1;
+    try {
+      learning::QLearner learner(config, 7, c.layers.front(), c.layers.back());
+      learning::unpack_mlp(c, learner.network());
+      learner.replay().restore(c.replay);
+      const Eigen::VectorXd s = Eigen::VectorXd::Zero(c.layers.front());
+      const learning::QUpdate u = learner.update(s, 0, 0.5, s, std::nullopt);
+      static_cast<void>(u);
+    } catch (const sar::Error&) {
+      // A shape this learner refuses (no hidden layer, another capacity): refused, not used.
+    }
+  }
+  if (!c.tabular.empty()) {
+    learning::TabularQ table;
+    try {
+      learning::unpack_tabular(c, table);
+      table.update(3, learning::TabularQ::kForward, 1.0, 4);
+    } catch (const sar::Error&) {
+      // A table of another size.
+    }
+  }
 }
 
 void decode_and_use(const std::string& bytes) {
@@ -55,6 +93,7 @@ void decode_and_use(const std::string& bytes) {
   } catch (const sar::Error&) {
     // A well-formed file with contents this build refuses (an rng state that is not one).
   }
+  use_learner(c);
   try {
     require(sar::experiment::encode_episode(
                 sar::experiment::decode_episode(c.episode_state, "fuzz.ckpt")) == c.episode_state);

@@ -77,8 +77,9 @@ TEST(ConfigFields, TheLoaderReadsEveryField) {
   for_each_field([&](const std::string& path, const auto& field, const auto& table) {
     ASSERT_TRUE(section_node(file, table.name)[std::string(field.key)])
         << path << " is missing from " << kEveryField;
-    // tag36h11 is the only family the loader accepts, and it is the default.
-    if (path == "detector.family") return;
+    // tag36h11 is the only family the loader accepts, and 5 the only exploration grid (the
+    // state's layout); both are the defaults.
+    if (path == "detector.family" || path == "mapping.grid_cells") return;
     EXPECT_FALSE(same_value(table, field, loaded, defaults))
         << path << " was given another value, but loaded as its default";
   });
@@ -93,7 +94,7 @@ TEST(ConfigFields, CanonicalTextCoversEveryFieldNotMarkedUnhashed) {
     // A field added later is left out at its default (so old checkpoints' hashes hold).
     const bool listed = text.find("\n" + path + "=") != std::string::npos;
     EXPECT_EQ(listed, field.hashed() && field.hashed_at_default) << path;
-    if (path == "detector.family") return;
+    if (path == "detector.family" || path == "mapping.grid_cells") return;
     Config changed = defaults;
     std::visit([&](auto m) { changed.*table.member.*m = loaded.*table.member.*m; }, field.member);
     EXPECT_EQ(config_hash(changed) != config_hash(defaults), field.hashed()) << path;

@@ -25,7 +25,7 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x752DEBDEC5177B10ULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x250C99004DA3F88AULL);
 }
 
 TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {

@@ -181,9 +181,9 @@ TEST(ConfigLoader, RejectsAMissingFileNamingThePath) {
   }
 }
 
-TEST(ConfigLoader, RefusesAnEndlessFileWithoutReadingItAll) {
+TEST(ConfigLoader, RefusesAnEndlessDeviceWithoutReadingIt) {
   EXPECT_EQ(test::error_message_of([] { load_config("/dev/zero"); }, "/dev/zero"),
-            "/dev/zero: more than 4 MiB: not a config file");
+            "/dev/zero: is not a regular file (a character device): give a config file");
 }
 
 TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
@@ -325,8 +325,9 @@ TEST(ConfigLoader, RejectsOtherOutOfRangeValues) {
             "c.yaml:1: detector.decimate must be >= 1, got 0.5");
   EXPECT_EQ(error_of("scan: {sectors: 0}\n"), "c.yaml:1: scan.sectors must be >= 1, got 0");
   EXPECT_EQ(error_of("robot: {radius: -0.1}\n"), "c.yaml:1: robot.radius must be > 0, got -0.1");
-  EXPECT_EQ(error_of("mapping: {grid_cells: 4}\n"),
-            "c.yaml:1: mapping.grid_cells: must be odd (the robot sits in the centre cell), got 4");
+  EXPECT_EQ(error_of("mapping: {grid_cells: 7}\n"),
+            "c.yaml:1: mapping.grid_cells: must be 5 (the state vector holds 8 exploring and 16 "
+            "sensing cells), got 7");
 }
 
 TEST(ConfigLoader, RejectsPhysicsValuesThatHangOrBreakSimbody) {

@@ -66,7 +66,7 @@ episode:
   learn_during_eval: false
 mapping:
   resolution: 0.1
-  grid_cells: 7
+  grid_cells: 5
   grid_cell_size: 1.5
 sim:
   accuracy: 1.0e-4

@@ -211,12 +211,12 @@ TEST(YamlReader, ReadsTextFilesAndNamesMissingOnes) {
   EXPECT_EQ(read_text_file(path), "a: 1\n");
   EXPECT_EQ(error_of([&] { read_text_file(path + ".missing"); }), path + ".missing: no such file");
   EXPECT_EQ(error_of([&] { read_text_file(dir.string()); }),
-            dir.string() + ": is a directory, not a file");
+            dir.string() + ": is a directory, not a sar input file");
 }
 
-TEST(YamlReader, RefusesAnEndlessFileAfterReadingOneByteMoreThanTheCap) {
+TEST(YamlReader, RefusesAnEndlessDeviceWithoutReadingIt) {
   EXPECT_EQ(error_of([] { read_text_file("/dev/zero", "world"); }),
-            "/dev/zero: more than 4 MiB: not a world file");
+            "/dev/zero: is not a regular file (a character device): give a world file");
 }
 
 TEST(YamlReader, ReadsAFileOfExactlyTheCapAndRefusesOneByteMore) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
+#include "engine/core/fnv1a.h"
 
 namespace sar::experiment {
 namespace {
@@ -59,13 +60,13 @@ TEST(ExperimentSpec, ResolvesIntoArmsTimesWorldsTimesConditionsTimesSeeds) {
   const PlannedRun& first = runs.front();
   EXPECT_EQ(first.arm->name, "rl-200");
   EXPECT_EQ(first.seed, 5U);
-  EXPECT_EQ(first.max_steps, 300);
-  EXPECT_DOUBLE_EQ(first.train_config.learning.gamma, 0.3);
+  EXPECT_EQ(first.max_steps(), 300);
+  EXPECT_DOUBLE_EQ(first.train_config().learning.gamma, 0.3);
   const PlannedRun& high = runs[2];
   EXPECT_EQ(high.condition->name, "high");
-  EXPECT_EQ(high.eval_config.kinect_rgb.level, "high");
-  EXPECT_DOUBLE_EQ(high.eval_config.detection.miss_rate, 0.25);
-  EXPECT_EQ(high.train_config.kinect_rgb.level, "clean") << "conditions apply to evaluation only";
+  EXPECT_EQ(high.eval_config().kinect_rgb.level, "high");
+  EXPECT_DOUBLE_EQ(high.eval_config().detection.miss_rate, 0.25);
+  EXPECT_EQ(high.train_config().kinect_rgb.level, "clean") << "conditions apply to evaluation only";
   std::set<std::uint64_t> hashes;
   for (const PlannedRun& r : runs) hashes.insert(r.hash);
   EXPECT_EQ(hashes.size(), runs.size()) << "every run has its own key";
@@ -154,7 +155,7 @@ worlds: [../worlds/paper_room.yaml, ../worlds/two_rooms.yaml]
   EXPECT_EQ(spec.arms[0].train_worlds[1].name(), "small_1001");
   EXPECT_TRUE(spec.arms[1].train_worlds.empty());
   const std::vector<PlannedRun> runs = plan_runs(spec);
-  EXPECT_NE(runs[0].key.find("train_worlds=generate:small:"), std::string::npos) << runs[0].key;
+  EXPECT_NE(runs[0].key().find("train_worlds=generate:small:"), std::string::npos) << runs[0].key();
   // Another training world changes the trained arm's 4 runs and no other.
   std::string edited = text;
   edited.replace(edited.find("[1000, 1001]"), 12, "[1000, 1002]");
@@ -176,7 +177,7 @@ TEST(ExperimentSpec, OneRunPlannedAloneIsThatRunOfTheWholePlan) {
     const PlannedRun one = plan_run(spec, i);
     EXPECT_EQ(runs[i].index, i);
     EXPECT_EQ(one.index, i);
-    EXPECT_EQ(one.key, runs[i].key);
+    EXPECT_EQ(one.key(), runs[i].key());
     EXPECT_EQ(one.label(), runs[i].label());
   }
   EXPECT_THROW(plan_run(spec, runs.size()), InputError);
@@ -194,7 +195,7 @@ TEST(ExperimentSpec, AWorldsKeyIsItsContentsNotWhereItsFileLies) {
   auto key_of = [&](const std::string& source) {
     const ExperimentSpec spec =
         parse_experiment_spec(text, source, {kConfig, kAssets + "/worlds/sets"});
-    return plan_runs(spec).front().key;
+    return plan_runs(spec).front().key();
   };
   const std::string here = key_of((dir / "spec.yaml").string());
   // The same spec and world elsewhere (a moved checkout, another mount point): the same key.
@@ -241,6 +242,73 @@ worlds: [../worlds/paper_room.yaml]
     EXPECT_NE(std::string(e.what()).find("arm rl: kinect.depth_min (6) must be < kinect.depth_max"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(ExperimentSpec, ARunsHashIsTheHashOfItsKeyWhichTheRunsOfAGroupShare) {
+  const ExperimentSpec spec = parse(kSpec);
+  const std::vector<PlannedRun> runs = plan_runs(spec);
+  for (const PlannedRun& r : runs) {
+    EXPECT_EQ(r.hash, fnv1a64(r.key())) << r.label();
+    EXPECT_NE(r.key().find("\nseed=" + std::to_string(r.seed) + "\n"), std::string::npos);
+  }
+  // The runs of one arm and condition share one group (configs and key parts planned once).
+  EXPECT_EQ(runs[0].group, runs[1].group) << "two seeds";
+  EXPECT_EQ(runs[0].group, runs[4].group) << "another world";
+  EXPECT_NE(runs[0].group, runs[2].group) << "another condition";
+}
+
+TEST(ExperimentSpec, FnvOfAConcatenationContinuesFromTheFirstPart) {
+  EXPECT_EQ(fnv1a64("world=a\nseed=1", fnv1a64("policy=rl")), fnv1a64("policy=rlworld=a\nseed=1"));
+}
+
+TEST(ExperimentSpec, AHundredThousandSeedsPlanAsOneGroupPerArm) {
+  const ExperimentSpec spec = parse(R"(name: many
+sensors: geometric
+seeds: {first: 1, count: 100000}
+arms:
+  - {name: frontier, policy: frontier}
+worlds:
+  - ../worlds/paper_room.yaml
+)");
+  const std::vector<PlannedRun> runs = plan_runs(spec);
+  ASSERT_EQ(runs.size(), 100000U);
+  EXPECT_EQ(runs.front().group, runs.back().group);
+  EXPECT_EQ(runs.back().seed, 100000U);
+}
+
+TEST(ExperimentSpec, MoreRunsThanThePlanLimitAreRefusedBeforePlanning) {
+  std::string arms;
+  for (int i = 0; i < 11; ++i) arms += "  - {name: f" + std::to_string(i) + ", policy: frontier}\n";
+  const ExperimentSpec spec = parse(
+      "name: many\nsensors: geometric\nseeds: {first: 1, count: "
+      "100000}\narms:\n" +
+      arms + "worlds:\n  - ../worlds/paper_room.yaml\n");
+  try {
+    plan_runs(spec);
+    FAIL() << "planned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is 1,100,000 runs; one spec plans at most 1,000,000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ExperimentSpec, AMalformedWorldFileIsRefusedWhereTheSpecNamesIt) {
+  const std::string dir = testing::TempDir() + "/spec_bad_world";
+  std::filesystem::create_directories(dir);
+  const std::string world = dir + "/broken.yaml";
+  std::ofstream(world) << "name: broken\nwalls: [}\n";
+  try {
+    parse(
+        "name: w\nsensors: geometric\nseeds: [1]\narms:\n  - {name: f, policy: frontier}\n"
+        "worlds:\n  - ../worlds/paper_room.yaml\n  - " +
+        world + "\n");
+    FAIL() << "parsed";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("test.yaml:8: worlds[1]: "), std::string::npos) << m;
+    EXPECT_NE(m.find("broken.yaml:2: YAML error"), std::string::npos) << m;
   }
 }
 

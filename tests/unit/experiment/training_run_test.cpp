@@ -82,6 +82,7 @@ std::string train_log(std::uint64_t seed, const std::string& name) {
     StepCsv csv(path);
     runner.reset_episode();
     for (long step = 1; step <= 150; ++step) csv.write(runner.step(step, tau.at(step - 1)));
+    csv.close();
   }
   return read_text_file(path);
 }

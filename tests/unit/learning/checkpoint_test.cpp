@@ -8,13 +8,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "engine/core/resource_limits.h"
 #include "engine/experiment/episode_snapshot.h"
 #include "engine/learning/crc32.h"
+#include "tests/support/checkpoint_bytes.h"
 #include "tests/support/error_message.h"
 #include "tests/support/fuzz_inputs.h"
 
@@ -46,11 +51,11 @@ Checkpoint sample(const std::vector<int>& layers = {3, 4, 2}) {
   c.rng_state = rng_state(rng);
   c.tau_max = 0.8;
   c.tau_min = 0.01;
-  c.schedule_steps = -1;
+  c.schedule_steps = 5000;
   c.policy = "nn";
   ReplayBuffer replay(layers.front(), 2, 5);
   for (int i = 0; i < 3; ++i)
-    replay.add(x * i, i, -0.5 * i, x * (i + 1), i == 1 ? std::optional<double>(1.0) : std::nullopt);
+    replay.add(x * i, 0, -0.5 * i, x * (i + 1), i == 1 ? std::optional<double>(1.0) : std::nullopt);
   c.replay = replay.save();                                 // full, so the cursor (1) matters
   c.episode_state = std::string("episode\0bytes\xff", 14);  // opaque to the checkpoint
   return c;
@@ -158,6 +163,9 @@ TEST(Checkpoint, TabularAndRngStatesRoundTrip) {
   TabularQ learner;
   learner.update(3, TabularQ::kForward, 1.0, 4);
   Checkpoint c;
+  c.tau_max = 0.8;
+  c.tau_min = 0.01;
+  c.schedule_steps = 100;
   pack_tabular(learner, c);
   TabularQ restored;
   unpack_tabular(decode_checkpoint(encode_checkpoint(c), "t.ckpt"), restored);
@@ -169,6 +177,10 @@ TEST(Checkpoint, TabularAndRngStatesRoundTrip) {
   restore_rng(rng_state(rng), other);
   EXPECT_EQ(other(), rng());
   EXPECT_THROW(restore_rng("not a state", other), Error);
+  EXPECT_EQ(
+      test::error_message_of([&] { restore_rng("1 2 3", other, "runs/a.ckpt"); }, "a bad state"),
+      "runs/a.ckpt: the rng state is not a std::mt19937_64 state");
+  EXPECT_THROW(restore_rng(rng_state(rng) + " 7", other), Error) << "trailing numbers";
   EXPECT_THROW(unpack_tabular(Checkpoint{}, restored), Error);
 }
 
@@ -176,7 +188,7 @@ TEST_F(CheckpointFile, AMissingFileIsNamed) {
   const std::string message =
       test::error_message_of([&] { load_checkpoint(path("none.ckpt")); }, "missing");
   EXPECT_NE(message.find(path("none.ckpt")), std::string::npos) << message;
-  EXPECT_NE(message.find("no such checkpoint file"), std::string::npos) << message;
+  EXPECT_NE(message.find(": no such file"), std::string::npos) << message;
 }
 
 TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
@@ -187,9 +199,15 @@ TEST(Checkpoint, AFileWithoutTheMagicIsNotACheckpoint) {
   EXPECT_EQ(load_error(""), "run.ckpt: empty file, not a sar checkpoint");
 }
 
-TEST(Checkpoint, AnEndlessFileIsRefusedByItsHeaderWithoutReadingOn) {
+TEST_F(CheckpointFile, AHugeFileIsRefusedByItsHeaderWithoutReadingOn) {
+  // 4 GiB of zeros, sparse: the header says it is no checkpoint after 20 bytes.
+  const std::string huge = path("disk.img");
+  std::ofstream(huge, std::ios::binary).close();
+  fs::resize_file(huge, std::uintmax_t{4} << 30);
+  EXPECT_EQ(test::error_message_of([&] { load_checkpoint(huge); }, huge),
+            huge + ": not a sar checkpoint (no SARCKPT header)");
   EXPECT_EQ(test::error_message_of([] { load_checkpoint("/dev/zero"); }, "/dev/zero"),
-            "/dev/zero: not a sar checkpoint (no SARCKPT header)");
+            "/dev/zero: is not a regular file (a character device): give a checkpoint file");
 }
 
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
@@ -292,6 +310,78 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
   EXPECT_THROW(unpack_mlp(sample({44, 30, 8}), other), Error);
 }
 
+TEST(Checkpoint, RawEncodingIsTheFileFormat) {
+  EXPECT_EQ(test::raw_checkpoint_bytes(sample()), encode_checkpoint(sample()));
+}
+
+TEST(Checkpoint, ReplayActionsOutsideTheNetworksMotionsAreRefused) {
+  for (const int action : {1000000, -7, 1}) {  // 3-4-2: one motion output and the victim output
+    Checkpoint c = sample();
+    c.replay.actions[1] = action;
+    EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+              "run.ckpt: corrupt checkpoint: replay action " + std::to_string(action) +
+                  " (transition 1) is not one of the network's 1 motions");
+  }
+}
+
+TEST(Checkpoint, NonFiniteOrAbsurdNumbersAreRefusedNamingTheField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    std::function<void(Checkpoint&)> edit;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {[&](Checkpoint& c) { c.parameters[3] = nan; }, "parameters[3] is nan"},
+      {[&](Checkpoint& c) { c.parameters[0] = 1e300; }, "parameters[0] is 1e+300"},
+      {[&](Checkpoint& c) { c.momentum[2] = -inf; }, "momentum[2] is -inf"},
+      {[&](Checkpoint& c) { c.tabular[7] = nan; }, "table[7] is nan"},
+      {[&](Checkpoint& c) { c.replay.states[4] = nan; }, "replay states[4] is nan"},
+      {[&](Checkpoint& c) { c.replay.next_states[0] = inf; }, "replay next states[0] is inf"},
+      {[&](Checkpoint& c) { c.replay.rewards[1] = nan; }, "replay rewards[1] is nan"},
+  };
+  for (const Case& k : cases) {
+    Checkpoint c = sample();
+    k.edit(c);
+    EXPECT_EQ(
+        load_error(test::raw_checkpoint_bytes(c)),
+        "run.ckpt: corrupt checkpoint: " + k.message + ", not a finite number within +-1e+12");
+    EXPECT_THROW(encode_checkpoint(c), RuntimeFailure) << "a diverged learner is not saved";
+  }
+}
+
+TEST(Checkpoint, ScheduleAndVictimTargetsOutOfRangeAreRefused) {
+  Checkpoint c = sample();
+  c.tau_min = -1.0;
+  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c)).find("is not two finite temperatures >= 0"),
+            std::string::npos);
+  c = sample();
+  c.tau_max = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c)).find("is not two finite temperatures >= 0"),
+            std::string::npos);
+  c = sample();
+  c.schedule_steps = -5;
+  EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+            "run.ckpt: corrupt checkpoint: the tau schedule's steps -5 are not in [0, "
+            "4611686018427387904]");
+  c = sample();
+  c.replay.victims[0] = 7.0;
+  EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+            "run.ckpt: corrupt checkpoint: replay victim target 7.000000 (transition 0) is "
+            "neither in [0, 1] nor none");
+  c = sample();
+  c.replay.victims[0] = std::numeric_limits<double>::quiet_NaN();  // no victim target
+  EXPECT_NO_THROW(decode_checkpoint(test::raw_checkpoint_bytes(c), "run.ckpt"));
+}
+
+TEST(Checkpoint, ALayerListBeyondTheNetworkLimitIsRefusedWithoutAllocating) {
+  Checkpoint c = sample();
+  c.layers = {52, 4096, 4096, 4096, 8};  // over kMaxNetworkParameters; no parameters follow
+  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c))
+                .find("are not a network sar builds (at most 33554432"),
+            std::string::npos);
+}
+
 /// A small episode snapshot (a 2 x 2 map, a 2-beam scan, one tag) for the fuzzer to mutate.
 experiment::EpisodeSnapshot tiny_episode() {
   experiment::EpisodeSnapshot e;
@@ -337,13 +427,16 @@ std::vector<std::pair<std::string, Checkpoint>> fuzz_seeds() {
   nn.momentum.assign(12, 0.0);
   nn.replay.states = {0.1, 0.2};
   nn.replay.next_states = {0.3, 0.4};
-  nn.replay.actions = {1};
+  nn.replay.actions = {0};
   nn.replay.rewards = {-0.5};
   nn.replay.victims = {std::numeric_limits<double>::quiet_NaN()};
   nn.episode_state = experiment::encode_episode(tiny_episode());
   Checkpoint tabular;
   tabular.policy = "tabular";
   tabular.step = 7;
+  tabular.tau_max = 0.8;
+  tabular.tau_min = 0.01;
+  tabular.schedule_steps = 100;
   tabular.tabular.assign(TabularQ::kStates * TabularQ::kActions, 0.0);
   tabular.tabular[4] = 1.5;
   return {{"tiny_nn.ckpt", nn}, {"tiny_tabular.ckpt", tabular}};

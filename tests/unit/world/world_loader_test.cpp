@@ -235,8 +235,9 @@ TEST(WorldLoader, RejectsAMissingFileNamingThePath) {
   EXPECT_EQ(load_error_of(path), path + ": no such file");
 }
 
-TEST(WorldLoader, RejectsAnEndlessFileWithoutReadingItAll) {
-  EXPECT_EQ(load_error_of("/dev/zero"), "/dev/zero: more than 4 MiB: not a world file");
+TEST(WorldLoader, RejectsAnEndlessDeviceWithoutReadingIt) {
+  EXPECT_EQ(load_error_of("/dev/zero"),
+            "/dev/zero: is not a regular file (a character device): give a world file");
 }
 
 TEST(WorldLoader, RejectsADirectory) {
