@@ -160,15 +160,15 @@ struct Row {
 };
 
 /// Where a sweep's tables and figures go: DIR/NAME when every run succeeded, else
-/// DIR/NAME.partial (noted), so that the tables of a complete sweep are never replaced by those
-/// of one with failed runs.
+/// DIR/NAME.partial (noted once, as DIR/*.partial), so that the tables of a complete sweep are
+/// never replaced by those of one with failed runs.
 struct ResultFiles {
   std::string dir;
   bool complete = true;
   std::string operator()(const std::string& name) const {
     const std::string path = dir + "/" + name;
     if (complete) return path;
-    note_unfinished(path, partial_path(path));
+    note_unfinished(dir, dir + "/*.partial");
     return partial_path(path);
   }
 };

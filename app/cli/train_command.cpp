@@ -217,9 +217,11 @@ int run_train(const TrainOptions& o) {
                      .c_str());
     return InterruptGuard::exit_status();
   }
+  // The checkpoint first: it is the write most likely to fail (the largest), and until it has
+  // succeeded the log and the frames are still kept apart.
+  if (save) save->finish(checkpoint(scene, agent, runner, run));
   if (csv) csv->close();
   if (frames) frames->commit();
-  if (save) save->finish(checkpoint(scene, agent, runner, run));
   std::fprintf(
       stderr, "%s\n",
       one_line("trained " + std::to_string(o.steps - first + 1) + " steps (" +

@@ -25,8 +25,13 @@ RunFootprint run_footprint(const world::World& world, const Config& config) {
   const double w = world.bounds.sizes().x(), h = world.bounds.sizes().y();
   const double res = config.mapping.resolution;
   f.map_cells = grid_cells_for(w, h, res);
-  f.map_width = static_cast<std::int64_t>(std::max(1.0, std::ceil(w / res - 1e-9)));
-  f.map_height = static_cast<std::int64_t>(std::max(1.0, std::ceil(h / res - 1e-9)));
+  // A side beyond 2^62 cells is shown as -1 (over 2^63 cells in all).
+  auto side = [&](double extent) {
+    const double cells = std::max(1.0, std::ceil(extent / res - 1e-9));
+    return cells < 4.6e18 ? static_cast<std::int64_t>(cells) : std::int64_t{-1};
+  };
+  f.map_width = side(w);
+  f.map_height = side(h);
   f.parameters = network_parameters_for(q_network_layers(config.learning));
   const std::int64_t inputs = state_inputs(config.learning);
   const std::int64_t replay = config.learning.replay > 0 ? config.learning.replay_capacity : 0;
@@ -47,8 +52,9 @@ void check_run_fits(const world::World& world, const Config& config) {
                             (config.source.empty() ? "" : " of " + config.source);
   if (f.map_cells < 0 || f.map_cells > kMaxMapCells) {
     const double side = std::sqrt(static_cast<double>(kMaxMapCells)) * config.mapping.resolution;
-    throw InputError(where + ": the cost-map would be " + with_commas(f.map_width) + " x " +
-                     with_commas(f.map_height) + " = " +
+    auto count = [](std::int64_t n) { return n < 0 ? std::string("over 2^62") : with_commas(n); };
+    throw InputError(where + ": the cost-map would be " + count(f.map_width) + " x " +
+                     count(f.map_height) + " = " +
                      (f.map_cells < 0 ? std::string("over 2^63") : with_commas(f.map_cells)) +
                      " cells; sar maps at most " + with_commas(kMaxMapCells) + " (about " +
                      metres(side) + " x " + metres(side) +

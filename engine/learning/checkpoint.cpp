@@ -137,6 +137,10 @@ std::string encode_checkpoint(const Checkpoint& c) {
     throw LogicError("cannot save an inconsistent checkpoint: " + why);
   if (const std::string why = unusable_number(c); !why.empty())
     throw RuntimeFailure("cannot save a checkpoint of a diverged learner: " + why);
+  return encode_checkpoint_unchecked(c);
+}
+
+std::string encode_checkpoint_unchecked(const Checkpoint& c) {
   BinaryWriter w;
   w.bytes() += kMagic;
   w.u(kCheckpointVersion, 4);

@@ -58,6 +58,9 @@ inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{1} << 30;
 /// The file's bytes (what save_checkpoint writes); throws sar::Error if the checkpoint is
 /// inconsistent (layer sizes vs parameter count, momentum length).
 std::string encode_checkpoint(const Checkpoint& checkpoint);
+/// The same bytes without the checks: a file that passes the framing and the checksum whatever
+/// it holds (a replay action of 1000000, a NaN weight), for tests and fuzzing only.
+std::string encode_checkpoint_unchecked(const Checkpoint& checkpoint);
 /// Parses bytes read from path (named in messages); throws sar::Error as load_checkpoint does.
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path);
 

@@ -158,7 +158,7 @@ set +e
 status=$?
 set -e
 [ "$status" = 1 ] || { cat "$dir/c.log"; fail "a sweep with failed runs exited with $status"; }
-grep -q "^error: 8 of 24 runs failed .*; nothing was replaced: what the run wrote is in .*runs.csv.partial" "$dir/c.log" ||
+grep -q "^error: 8 of 24 runs failed .*; nothing was replaced: what the run wrote is in $dir/c/\*.partial$" "$dir/c.log" ||
   { cat "$dir/c.log"; fail "the failure message"; }
 [ ! -e "$dir/c/runs.csv" ] || fail "a sweep with failed runs wrote runs.csv"
 [ "$(grep -c '^[0-9a-f]*,rl-60,.*,failed,' "$dir/c/runs.csv.partial")" = 8 ] || fail "the diverging arm's runs are not failed"

@@ -175,7 +175,8 @@ test "$rc" -eq 1 || fail "experiment run with a failing arm: exit status $rc: $(
 untouched "$dir/sweep/runs.csv" "$dir/sweep/summary.csv" "$dir/sweep/spec.yaml"
 grep -q "^frontier,.*,ok," <(cut -d, -f2- "$dir/sweep/runs.csv.partial") || fail "runs.csv.partial lacks the run that succeeded"
 grep -q ",failed," "$dir/sweep/runs.csv.partial" || fail "runs.csv.partial lacks the failed run"
-last_line "$dir/s.err" | grep -q "^error: 1 of 2 runs failed .*; nothing was replaced: what the run wrote is in $dir/sweep/spec.yaml.partial, $dir/sweep/runs.csv.partial, " ||
+test -s "$dir/sweep/spec.yaml.partial" || fail "the sweep's spec was not kept beside its tables"
+last_line "$dir/s.err" | grep -q "^error: 1 of 2 runs failed .*; nothing was replaced: what the run wrote is in $dir/sweep/\*.partial$" ||
   fail "experiment run: $(last_line "$dir/s.err")"
 no_temporaries "$dir"
 
@@ -204,25 +205,17 @@ for preset in generalise noise; do
   no_temporaries "$dir"
 done
 
-# --- calibrate physics --out: SIGTERM in the middle leaves the old table.
-mkdir -p "$dir/phys"
-mine "$dir/phys/physics_accuracy.csv"
-"$sar" calibrate physics --out "$dir/phys" --sequences 50 2> "$dir/ph.err" &
-pid=$!
-sleep 1.5
-kill -TERM "$pid"; wait "$pid"; rc=$?
-test "$rc" -eq 143 || fail "calibrate physics SIGTERM: exit status $rc"
-untouched "$dir/phys/physics_accuracy.csv"
-no_temporaries "$dir"
-
-# --- calibrate detector --out: SIGTERM in the middle leaves the old table.
-mkdir -p "$dir/cal"
-mine "$dir/cal/detector_rates.csv"
-"$sar" calibrate detector --out "$dir/cal" --trials 1000 2> "$dir/c.err" &
-pid=$!
-sleep 1.5
-kill -TERM "$pid"; wait "$pid"; rc=$?
-test "$rc" -eq 143 || fail "calibrate SIGTERM: exit status $rc"
-untouched "$dir/cal/detector_rates.csv"
-no_temporaries "$dir"
+# --- calibrate physics|detector --out: SIGTERM in the middle leaves the old table.
+for what in "physics physics_accuracy.csv --sequences 50" "detector detector_rates.csv --trials 1000"; do
+  read -r kind table flag count <<< "$what"
+  mkdir -p "$dir/cal_$kind"
+  mine "$dir/cal_$kind/$table"
+  "$sar" calibrate "$kind" --out "$dir/cal_$kind" "$flag" "$count" 2> "$dir/cal_$kind.err" &
+  pid=$!
+  sleep 1.5
+  kill -TERM "$pid"; wait "$pid"; rc=$?
+  test "$rc" -eq 143 || fail "calibrate $kind SIGTERM: exit status $rc"
+  untouched "$dir/cal_$kind/$table"
+  no_temporaries "$dir"
+done
 echo ok

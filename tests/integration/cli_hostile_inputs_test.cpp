@@ -20,7 +20,6 @@
 #include <gtest/gtest.h>
 
 #include "engine/learning/checkpoint.h"
-#include "tests/support/checkpoint_bytes.h"
 
 namespace sar::test {
 namespace {
@@ -116,7 +115,7 @@ TEST_F(CliHostileInputs, ACheckpointWithAValidChecksumButUnusableContentsIsRefus
   for (const Case& k : cases) {
     learning::Checkpoint c = good;
     k.edit(c);
-    const std::string file = write(k.name + ".ckpt", raw_checkpoint_bytes(c));
+    const std::string file = write(k.name + ".ckpt", learning::encode_checkpoint_unchecked(c));
     expect_refused(sar("eval --policy rl --max-steps 3 --sensors geometric --config " + config +
                        " --load " + file),
                    file + ": ", "eval " + k.name);

@@ -2,6 +2,8 @@
 // numbers as the messages print them.
 #include "engine/core/resource_limits.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 namespace sar {
@@ -32,6 +34,7 @@ TEST(ResourceLimits, NumbersAndSizesReadAsInTheMessages) {
   EXPECT_EQ(with_commas(1000), "1,000");
   EXPECT_EQ(with_commas(33554432), "33,554,432");
   EXPECT_EQ(with_commas(-1234567), "-1,234,567");
+  EXPECT_EQ(with_commas(std::numeric_limits<std::int64_t>::min()), "-9,223,372,036,854,775,808");
   EXPECT_EQ(describe_bytes(812.0 * 1024 * 1024), "812 MiB");
   EXPECT_EQ(describe_bytes(3.4 * 1024 * 1024 * 1024), "3.4 GiB");
   EXPECT_GT(physical_memory_bytes(), 0U);

@@ -19,7 +19,6 @@
 #include "engine/core/resource_limits.h"
 #include "engine/experiment/episode_snapshot.h"
 #include "engine/learning/crc32.h"
-#include "tests/support/checkpoint_bytes.h"
 #include "tests/support/error_message.h"
 #include "tests/support/fuzz_inputs.h"
 
@@ -310,15 +309,11 @@ TEST(Checkpoint, IncompatibleLayerSizesNameBothShapes) {
   EXPECT_THROW(unpack_mlp(sample({44, 30, 8}), other), Error);
 }
 
-TEST(Checkpoint, RawEncodingIsTheFileFormat) {
-  EXPECT_EQ(test::raw_checkpoint_bytes(sample()), encode_checkpoint(sample()));
-}
-
 TEST(Checkpoint, ReplayActionsOutsideTheNetworksMotionsAreRefused) {
   for (const int action : {1000000, -7, 1}) {  // 3-4-2: one motion output and the victim output
     Checkpoint c = sample();
     c.replay.actions[1] = action;
-    EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+    EXPECT_EQ(load_error(encode_checkpoint_unchecked(c)),
               "run.ckpt: corrupt checkpoint: replay action " + std::to_string(action) +
                   " (transition 1) is not one of the network's 1 motions");
   }
@@ -344,7 +339,7 @@ TEST(Checkpoint, NonFiniteOrAbsurdNumbersAreRefusedNamingTheField) {
     Checkpoint c = sample();
     k.edit(c);
     EXPECT_EQ(
-        load_error(test::raw_checkpoint_bytes(c)),
+        load_error(encode_checkpoint_unchecked(c)),
         "run.ckpt: corrupt checkpoint: " + k.message + ", not a finite number within +-1e+12");
     EXPECT_THROW(encode_checkpoint(c), RuntimeFailure) << "a diverged learner is not saved";
   }
@@ -353,31 +348,31 @@ TEST(Checkpoint, NonFiniteOrAbsurdNumbersAreRefusedNamingTheField) {
 TEST(Checkpoint, ScheduleAndVictimTargetsOutOfRangeAreRefused) {
   Checkpoint c = sample();
   c.tau_min = -1.0;
-  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c)).find("is not two finite temperatures >= 0"),
+  EXPECT_NE(load_error(encode_checkpoint_unchecked(c)).find("is not two finite temperatures >= 0"),
             std::string::npos);
   c = sample();
   c.tau_max = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c)).find("is not two finite temperatures >= 0"),
+  EXPECT_NE(load_error(encode_checkpoint_unchecked(c)).find("is not two finite temperatures >= 0"),
             std::string::npos);
   c = sample();
   c.schedule_steps = -5;
-  EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+  EXPECT_EQ(load_error(encode_checkpoint_unchecked(c)),
             "run.ckpt: corrupt checkpoint: the tau schedule's steps -5 are not in [0, "
             "4611686018427387904]");
   c = sample();
   c.replay.victims[0] = 7.0;
-  EXPECT_EQ(load_error(test::raw_checkpoint_bytes(c)),
+  EXPECT_EQ(load_error(encode_checkpoint_unchecked(c)),
             "run.ckpt: corrupt checkpoint: replay victim target 7.000000 (transition 0) is "
             "neither in [0, 1] nor none");
   c = sample();
   c.replay.victims[0] = std::numeric_limits<double>::quiet_NaN();  // no victim target
-  EXPECT_NO_THROW(decode_checkpoint(test::raw_checkpoint_bytes(c), "run.ckpt"));
+  EXPECT_NO_THROW(decode_checkpoint(encode_checkpoint_unchecked(c), "run.ckpt"));
 }
 
 TEST(Checkpoint, ALayerListBeyondTheNetworkLimitIsRefusedWithoutAllocating) {
   Checkpoint c = sample();
   c.layers = {52, 4096, 4096, 4096, 8};  // over kMaxNetworkParameters; no parameters follow
-  EXPECT_NE(load_error(test::raw_checkpoint_bytes(c))
+  EXPECT_NE(load_error(encode_checkpoint_unchecked(c))
                 .find("are not a network sar builds (at most 33554432"),
             std::string::npos);
 }
