@@ -6,28 +6,38 @@
 /// 1. Frontiers: Free cells 4-adjacent to Unknown, in 8-connected clusters of at least
 ///    frontier.min_cluster_size cells, each with a traversable goal cell (mapping/frontier.h).
 /// 2. Target rule: keep the current target while a frontier cell lies within
-///    frontier.target_radius of its goal. Otherwise pick, by one Dijkstra sweep from the robot on
-///    the inflated map (mapping/path_planner.h), the cluster with the least
+///    frontier.target_radius of the frontier cell it serves. Otherwise pick, by one Dijkstra sweep
+///    from the robot on the inflated map (mapping/path_planner.h), the cluster with the least
 ///        path cost to its goal − frontier.size_weight × size × resolution
 ///    among the reachable, non-blacklisted clusters whose goal lies farther than
 ///    kMinGoalDistance from the robot (a frontier at the robot's feet lies in the Kinect's
 ///    blind range and is seen on a later approach); only when no other is left is such a near
-///    one taken. With size_weight 0 (paper.yaml) the rule is "nearest by path cost".
+///    one taken. With size_weight 0 (paper.yaml) the rule is "nearest by path cost". Only when
+///    no cluster's own goal can be reached is a cluster whose goal the robot cannot reach (a
+///    strip of free cells seen through a door, too thin to drive on) pursued, by the same rule,
+///    through the reachable, traversable cell nearest it, within kApproachRadius: from there the
+///    robot sees what lies beyond.
 /// 3. A* to the target's goal every step (the map changes as the robot moves). The target is
 ///    blacklisted — its goal, with frontier.blacklist_radius, is never chosen again this episode —
 ///    when no path is left, when frontier.no_progress_steps steps in a row do not shorten the
-///    path, when frontier.bump_limit bumps happen on the way, or when the robot stands on it and
-///    it is still a frontier.
+///    path (counted on across a target let go and chosen again on the same step), when
+///    frontier.bump_limit bumps happen on the way, or when the robot stands on it and it is
+///    still a frontier.
 /// 4. Following: the waypoint is the farthest path cell within frontier.lookahead of path length
 ///    that the robot sees in a straight, clear line. A heading error above
 ///    frontier.heading_tolerance turns by the nearest of ±π/12, ±π/6, ±π/3; otherwise Forward
 ///    (0.5 m) when that stretch keeps clear of obstacles, else the turn nearest the waypoint
 ///    after which it does.
-/// 5. done() turns true on the step that finds no target left; that step turns in place (a last
-///    look, L60) and the episode loop stops. Except at the start: when it has followed no path
-///    yet this episode and every frontier lies at its feet (a start facing a wall inside the
-///    Kinect's 0.45 m blind zone sees nothing but the robot's own footprint), it turns L60 and
-///    is not done, up to a full turn (kLooks steps).
+/// 5. When frontiers are left but none can be pursued (each reached, unreachable or
+///    blacklisted), and the map has grown by at least kRetryArea since they were last given up
+///    on, the blacklist is cleared and every frontier tried again; if still none can be pursued,
+///    the robot looks around: a full turn in place (kLooks L60 turns), a new target taken as soon
+///    as one appears. done() turns true only on a step that finds no target when no frontier is
+///    left at all, or when the last look and retry found none to pursue and the map has not grown
+///    since (each retry needs the map to grow, so this ends). That step turns in place (a last
+///    look, L60) and the episode loop stops. The first time frontiers are given up on in an
+///    episode, it retries and looks whatever the map's growth: a start facing a wall inside the
+///    Kinect's 0.45 m blind zone (nothing known but the footprint) looks around first.
 ///
 /// A bumper press also makes the cells just beyond the pressed arc obstacles for the planner.
 /// The policy never writes the costmap: unknown space stays unknown.
@@ -62,6 +72,7 @@ class FrontierPolicy : public Policy {
   /// The frontier being explored.
   struct Target {
     Eigen::Vector2i goal{-1, -1};  ///< goal cell
+    Eigen::Vector2i aim{-1, -1};   ///< the frontier cell it serves (goal, or the nearest one)
     double last_cost = 0.0;        ///< path cost at the previous step
     int stalled = 0;               ///< steps in a row without progress
     int bumps = 0;                 ///< bumps while pursuing it
@@ -78,6 +89,20 @@ class FrontierPolicy : public Policy {
 
  private:
   bool blacklisted(const Eigen::Vector2i& goal) const;
+  /// The path to the current target, or to the next one that can be pursued (blacklisting those
+  /// that cannot); none when no frontier can be pursued now.
+  std::optional<mapping::Path> pursue(const mapping::Costmap& map, const Eigen::Vector2i& robot,
+                                      const Pose2& pose);
+  /// The reachable, traversable cell nearest cluster f (within kApproachRadius of one of its
+  /// cells; the cheaper of equally near ones), for a cluster whose own goal the robot cannot
+  /// reach: going there, it sees more of what lies beyond. Reads the last sweep.
+  struct Approach {
+    Eigen::Vector2i goal;  ///< where to drive
+    Eigen::Vector2i aim;   ///< the frontier cell it is for
+  };
+  std::optional<Approach> approach(const mapping::Costmap& map, const mapping::Frontier& f) const;
+  /// kRetryArea in cells of map.
+  static int retry_growth_cells(const mapping::Costmap& map);
   void drop_target(bool blacklist);
   bool select_target(const mapping::Costmap& map, const Eigen::Vector2i& robot, const Pose2& pose);
   void mark_bumps(const Pose2& pose, const sim::Bumps& bumps);
@@ -89,13 +114,18 @@ class FrontierPolicy : public Policy {
   mapping::FrontierFinder finder_;
   std::optional<mapping::PathPlanner> planner_;
   std::optional<Target> target_;
+  std::optional<Target> released_;  ///< the target let go this step as explored, if any
   std::vector<Eigen::Vector2i> path_;
   std::vector<Eigen::Vector2i> blacklist_;
   bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
   bool done_ = false;
-  bool followed_ = false;           ///< a path was followed this episode
-  int looks_ = 0;                   ///< turns in place with no target before any path was followed
+  int look_turns_left_ = 0;         ///< turns left of a look around, with nothing to pursue
+  int known_at_retry_ = -1;         ///< the map's known cells at the last retry (-1: none yet)
   static constexpr int kLooks = 6;  ///< L60 turns: a full circle
+  /// m^2 of newly known map that makes the frontiers given up on worth trying again.
+  static constexpr double kRetryArea = 0.25;
+  /// m: how far from a cluster the robot may stop when it cannot reach the cluster itself.
+  static constexpr double kApproachRadius = 1.0;
 };
 
 }  // namespace sar::agents

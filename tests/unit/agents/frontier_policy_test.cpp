@@ -164,17 +164,69 @@ TEST(FrontierPolicy, TurnsTowardAFrontierBehindItAndDrivesAtOneAhead) {
   EXPECT_FALSE(policy.done());
 }
 
-TEST(FrontierPolicy, IsDoneWhenTheOnlyFrontierLiesBehindAWall) {
+TEST(FrontierPolicy, IsDoneAfterALookAroundWhenTheOnlyFrontierLiesBehindAWall) {
   mapping::Costmap map = half_known_map(3.0);
   for (int y = 0; y < map.height(); ++y)
     map.set(40, y, mapping::Costmap::kLethal);  // a wall at x = 2 m
   FrontierPolicy policy{Config{}};
+  // Frontiers are left but none can be reached: a full turn in place (6 x L60) in case it shows
+  // a way, then, the map unchanged, done on the next step (a last look, L60).
+  for (int look = 1; look <= 6; ++look) {
+    EXPECT_EQ(choose_on(policy, map, {1.0, 2.0, look * kPi / 3}).action, sim::Action::L60);
+    EXPECT_FALSE(policy.done()) << "gave up before its look around, at turn " << look;
+  }
   const Choice c = choose_on(policy, map, {1.0, 2.0, 0.0});
   EXPECT_TRUE(policy.done());
   EXPECT_EQ(c.action, sim::Action::L60) << "a last look";
   EXPECT_TRUE(policy.path().empty());
   policy.reset_episode();
   EXPECT_FALSE(policy.done());
+}
+
+TEST(FrontierPolicy, AMapThatGrewSinceItGaveUpMakesItTryAgainBeforeItIsDone) {
+  // The robot stands on the only frontier (x = 3 m), which stays one: it is given up on at once.
+  // A pocket walled off from the free space (no frontier) is unknown at first.
+  mapping::Costmap map = half_known_map(3.0);
+  for (int y = 0; y <= 20; ++y)
+    for (int x = 0; x <= 20; ++x)
+      map.set(x, y, (x == 20 || y == 20) ? mapping::Costmap::kLethal : mapping::Costmap::kUnknown);
+  FrontierPolicy policy{Config{}};
+  const Pose2 at_frontier{2.975, 2.0, 0.0};
+  for (int look = 1; look <= 6; ++look) choose_on(policy, map, at_frontier);
+  EXPECT_FALSE(policy.done());
+  // The look showed the pocket (1 m^2): what was given up on is tried again, then looked for
+  // again, before the policy gives up.
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) map.set(x, y, mapping::Costmap::kFree);
+  choose_on(policy, map, at_frontier);
+  EXPECT_FALSE(policy.done()) << "the map grew by 1 m^2, yet it did not try again";
+  for (int look = 1; look <= 5; ++look) choose_on(policy, map, at_frontier);
+  EXPECT_FALSE(policy.done());
+  choose_on(policy, map, at_frontier);
+  EXPECT_TRUE(policy.done()) << "the map stopped growing: done after the second look";
+}
+
+TEST(FrontierPolicy, AFrontierItCannotReachIsApproachedFromTheNearestReachableCell) {
+  // A room (x < 2 m) with a wall at x = 2 m and a 1 m door (y from 1.5 to 2.5 m). Beyond it, the
+  // only free cells are a one-cell ray seen through the door, passing 0.1 m from the jamb (too
+  // thin and too near to drive on): the whole frontier, and no goal of it can be reached.
+  mapping::Costmap map(Eigen::AlignedBox2d(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(4.0, 4.0)),
+                       0.05);
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < 40; ++x) map.set(x, y, mapping::Costmap::kFree);
+  for (int y = 0; y < map.height(); ++y)
+    if (y < 30 || y >= 50) map.set(40, y, mapping::Costmap::kLethal);
+  for (int x = 40; x < 76; ++x) map.set(x, 31, mapping::Costmap::kFree);  // the ray, y = 1.575 m
+  FrontierPolicy policy{Config{}};
+  const Choice c = choose_on(policy, map, {1.0, 2.0, 0.0});
+  EXPECT_FALSE(policy.done()) << "gave up on a frontier it can see through a door";
+  ASSERT_TRUE(policy.target());
+  const Eigen::Vector2d goal =
+      map.cell_to_world(policy.target()->goal.x(), policy.target()->goal.y());
+  EXPECT_LT(goal.x(), 2.0) << "the goal is on this side of the door";
+  EXPECT_GT(goal.x(), 0.9) << "within the approach radius of the ray";
+  EXPECT_FALSE(policy.path().empty());
+  EXPECT_NE(c.action, sim::Action::L60);
 }
 
 TEST(FrontierPolicy, AStartFacingAWallInsideTheBlindZoneLooksAroundInsteadOfGivingUp) {

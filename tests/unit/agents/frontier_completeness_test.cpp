@@ -1,0 +1,83 @@
+// The frontier baseline never quits early: in generated small and medium worlds (among them every
+// small world of seeds 1-200 where an explorer that only pursued reachable frontier goals stopped
+// early, at 1-87 % coverage) and in a side room behind a 1.0 m door seen only as a thin strip, it
+// explores to episode.coverage_complete within the evaluation budget. A run that ends with the
+// policy done short of that is an error naming the world, the step and what was left.
+// (The measurement over 200 worlds per set: docs/results/frontier_completeness.md.)
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/agents/frontier_policy.h"
+#include "engine/config/config.h"
+#include "engine/experiment/episode_runner.h"
+#include "engine/experiment/evaluation_episode.h"
+#include "engine/sensors/geometric_sensors.h"
+#include "engine/world/world_generator.h"
+#include "engine/world/world_loader.h"
+
+namespace sar::agents {
+namespace {
+
+const std::string kAssets = std::string(SAR_SOURCE_DIR) + "/assets";
+
+/// One evaluation episode of the frontier agent in w, as `sar eval` runs it (geometric, seed 1),
+/// checked: it must reach coverage_complete, and must not be done before.
+void expect_explored(const world::World& w, long max_steps) {
+  Config config;
+  config.episode.eval_max_steps = static_cast<int>(max_steps);
+  FrontierPolicy policy(config);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
+  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
+  experiment::EvaluationEpisode evaluation(runner, max_steps);
+  evaluation.start();
+  while (!evaluation.done()) evaluation.step(config.learning.tau_min);
+  const experiment::EvaluationMeasures& m = evaluation.measures();
+  if (m.policy_done && m.steps_to_explore < 0)
+    ADD_FAILURE() << w.name << ": the frontier agent stopped at step " << m.steps
+                  << " with coverage " << runner.coverage() << " (complete is "
+                  << config.episode.coverage_complete << "), "
+                  << policy.frontiers().frontiers().size() << " frontier clusters left, "
+                  << policy.blacklist().size() << " blacklisted";
+  else
+    EXPECT_GT(m.steps_to_explore, 0) << w.name << ": not explored in " << max_steps
+                                     << " steps (coverage " << runner.coverage() << ")";
+}
+
+world::World generated(const std::string& set, std::uint64_t seed) {
+  return world::generate_world(
+      world::load_generator_params(kAssets + "/worlds/sets/" + set + ".yaml"), seed);
+}
+
+TEST(FrontierCompleteness, TheSideRoomBehindAOneMetreDoorIsExplored) {
+  // Seen from the start, the hall is a strip of free cells through the doorway: a frontier
+  // whose goal the robot cannot reach; it must drive to the door instead of stopping.
+  expect_explored(world::load_world(kAssets + "/worlds/side_room.yaml"), 1000);
+}
+
+TEST(FrontierCompleteness, EverySmallWorldOfASampleIsExplored) {
+  // Seeds 1-20, and every other seed of 1-200 where the rule that only pursued reachable goals
+  // stopped early (4, 17 and 20 are among 1-20).
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = 1; s <= 20; ++s) seeds.push_back(s);
+  for (std::uint64_t s : {32, 46, 58, 65, 71, 112, 126, 138, 146, 173}) seeds.push_back(s);
+  for (std::uint64_t s : seeds) expect_explored(generated("small", s), 1000);
+}
+
+TEST(FrontierCompleteness, MediumWorldsWithDoorsSeenAsStripsAreExplored) {
+  // Where an explorer that looked around and retried, but never approached a frontier it could
+  // not reach, stopped at 37-87 % coverage with a room behind a door unexplored.
+  for (std::uint64_t s : {9, 15, 34, 119, 150}) expect_explored(generated("medium", s), 2000);
+}
+
+TEST(FrontierCompleteness, AGoalThatIsNoFrontierCellStillCountsItsProgress) {
+  // medium 154 and 171: a cluster none of whose cells is traversable gets a goal beside it,
+  // which is let go as explored at every step and chosen again; while progress restarted with
+  // each choice, the robot turned L15, R15, L15, ... in place until the step limit.
+  for (std::uint64_t s : {154, 171}) expect_explored(generated("medium", s), 2000);
+}
+
+}  // namespace
+}  // namespace sar::agents
