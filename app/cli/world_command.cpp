@@ -1,4 +1,5 @@
 // sar world generate: one world from the generator (engine/world/world_generator.h) to YAML.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -88,9 +89,17 @@ void run_generate(const GenerateOptions& o) {
   // Read back as the loader will read the file, before the file replaces anything.
   const world::World w = world::parse_world(g.yaml, o.out);
   write_file_atomic(o.out, g.yaml);
+  const std::string tags =
+      w.has_victim_tags()
+          ? std::to_string(w.valid_pair_count()) + " victim tags, " +
+                std::to_string(std::count_if(
+                    w.tags.begin(), w.tags.end(),
+                    [](const world::Tag& t) { return t.kind == world::TagKind::Feature; })) +
+                " features"
+          : std::to_string(w.pairs.size()) + " pairs, " + std::to_string(w.valid_pair_count()) +
+                " valid";
   std::cerr << one_line("wrote " + o.out + " (" + w.name + ", " + std::to_string(g.rooms) +
-                        " rooms, " + std::to_string(w.pairs.size()) + " pairs, " +
-                        std::to_string(w.valid_pair_count()) + " valid)")
+                        " rooms, " + tags + ")")
             << "\n";
 }
 
@@ -103,7 +112,8 @@ void add_world_command(CLI::App& app) {
   CLI::App* gen = cmd->add_subcommand(
       "generate", "Generate a world of rooms, doors, boxes and tag pairs from a seed");
   gen->add_option("--set", o->set,
-                  "World set: small, medium, large (assets/worlds/sets/) or a set file")
+                  "World set: small, medium, large, search_small, search_medium, search_large, "
+                  "search_control_medium (assets/worlds/sets/) or a set file")
       ->capture_default_str();
   gen->add_option("--seed", o->seed, "Seed (same parameters and seed: the same file)")->required();
   gen->add_option("--size", o->size, "Override the inner size WxH, metres (e.g. 12x8)");

@@ -75,6 +75,18 @@ int World::valid_pair_count() const {
       std::count_if(pairs.begin(), pairs.end(), [](const TagPair& p) { return p.valid; }));
 }
 
+bool World::has_victim_tags() const {
+  return std::any_of(tags.begin(), tags.end(),
+                     [](const Tag& t) { return t.kind == TagKind::Victim; });
+}
+
+int World::victims_near(const Tag& t, double radius) const {
+  return static_cast<int>(std::count_if(tags.begin(), tags.end(), [&](const Tag& v) {
+    return v.kind == TagKind::Victim && &v != &t &&
+           (v.center.head<2>() - t.center.head<2>()).norm() <= radius;
+  }));
+}
+
 bool World::blocked(const Eigen::Vector2d& p, double margin) const {
   return std::any_of(obstacles.begin(), obstacles.end(),
                      [&](const Obstacle& o) { return o.contains(p, margin); });
@@ -95,5 +107,29 @@ const char* face_name(Face f) {
 }
 
 const char* role_name(TagRole r) { return r == TagRole::Feature ? "feature" : "target"; }
+
+TagKind tag_kind(int id) {
+  if (feature_class_of(id) >= 0) return TagKind::Feature;
+  if (id >= kFirstVictimId && id <= kLastVictimId) return TagKind::Victim;
+  return TagKind::PairTag;
+}
+
+int feature_class_of(int id) {
+  for (int c = 0; c < kFeatureClassCount; ++c)
+    if (id >= kFeatureClasses[c].first_id && id <= kFeatureClasses[c].last_id) return c;
+  return -1;
+}
+
+const char* kind_name(TagKind k) {
+  switch (k) {
+    case TagKind::PairTag:
+      return "pair tag";
+    case TagKind::Feature:
+      return "feature";
+    case TagKind::Victim:
+      return "victim";
+  }
+  return "?";
+}
 
 }  // namespace sar::world

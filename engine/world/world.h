@@ -46,8 +46,44 @@ struct Obstacle {
   FaceFrame face(Face f) const;
 };
 
-/// Which half of a (feature, target) pair a tag is.
+/// Which half of a (feature, target) pair a tag is. A victim tag is the target of its own pair.
 enum class TagRole { Feature, Target };
+
+/// What a tag stands for, fixed by its id in every world (docs/architecture.md §5, "Search
+/// worlds"), so that what is learned in one world means the same in the next:
+/// - ids 100-259: a **feature** of one of kFeatureClasses (blood, clothing, paint, rubble);
+/// - ids 300-399: a **victim**, found when its tag is detected;
+/// - every other id: a **pair tag**, half of a (feature, target) pair listed under `pairs:` (the
+///   paper's worlds).
+enum class TagKind { PairTag, Feature, Victim };
+
+/// A class of feature tags: the ids it owns and whether a victim lies near its features in the
+/// search sets (the generator's rule, assets/worlds/sets/search_*.yaml).
+struct FeatureClass {
+  const char* name;
+  int first_id;
+  int last_id;
+  bool predictive;  ///< in the search sets, a victim lies near it with the set's probability
+};
+
+/// The four feature classes, by class number. Two predict a victim nearby, two are decoys.
+inline constexpr FeatureClass kFeatureClasses[] = {
+    {"blood", 100, 139, true},
+    {"clothing", 140, 179, true},
+    {"paint", 180, 219, false},
+    {"rubble", 220, 259, false},
+};
+inline constexpr int kFeatureClassCount = 4;
+static_assert(sizeof kFeatureClasses / sizeof kFeatureClasses[0] == kFeatureClassCount);
+inline constexpr int kFirstVictimId = 300;
+inline constexpr int kLastVictimId = 399;
+
+/// The kind of tag id.
+TagKind tag_kind(int id);
+/// The feature class of tag id (index into kFeatureClasses), -1 when it is no feature.
+int feature_class_of(int id);
+/// "pair tag", "feature" or "victim".
+const char* kind_name(TagKind k);
 
 /// A printed tag36h11 AprilTag stuck upright on one face of an obstacle.
 struct Tag {
@@ -64,6 +100,8 @@ struct Tag {
   Eigen::Vector2d right{0, 1};      ///< image +x direction as seen from the front
   int pair = -1;                    ///< index into World::pairs, -1 when unpaired
   TagRole role = TagRole::Feature;
+  TagKind kind = TagKind::PairTag;  ///< tag_kind(id)
+  int feature_class = -1;           ///< feature_class_of(id)
 
   /// Side of the black square, the `tagsize` apriltag's pose estimation wants (8 of 10 cells).
   double black_size() const { return size * 0.8; }
@@ -72,7 +110,9 @@ struct Tag {
   std::array<Eigen::Vector3d, 4> corners() const;
 };
 
-/// A (feature tag, target tag) pair; a valid pair stands for a victim.
+/// A (feature tag, target tag) pair; a valid pair stands for a victim. A victim tag is a valid
+/// pair of one tag (feature_id == target_id): it is found when that tag is detected, by the same
+/// rule ("both tags of the pair in one frame") that finds a pair.
 struct TagPair {
   int feature_id = 0;
   int target_id = 1;
@@ -93,6 +133,10 @@ struct World {
   const Tag* find_tag(int id) const;
   /// Number of valid pairs (victims).
   int valid_pair_count() const;
+  /// True when the world's victims are victim tags (a search world) rather than tag pairs.
+  bool has_victim_tags() const;
+  /// Victim tags whose centre lies within radius (on the floor plane) of tag t's centre.
+  int victims_near(const Tag& t, double radius) const;
   /// True when the floor point is inside any obstacle grown by margin.
   bool blocked(const Eigen::Vector2d& p, double margin = 0.0) const;
 };

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -27,6 +29,9 @@ constexpr double kViewFar = 2.8;         // strictly inside the promise of [0.8,
 constexpr double kViewHalfAngle = 40.0;  // independent check on another raster agrees
 constexpr double kViewClear = 0.05;      // a view point is clear of obstacles by radius + this
 constexpr int kTagTries = 400;           // face/offset draws per pair
+constexpr double kSearchTagGap = 0.3;    // least gap between two tags of a search world on a face
+constexpr double kNearMin = 0.5;         // a victim near a feature is at least this far from it
+constexpr double kVictimViewNear = 0.8;  // view points of a victim tag: [0.8, victim_view_far] m
 constexpr int kBoxTries = 40;
 
 /// The generator's own uniform helpers: std::uniform_*_distribution differs between libraries.
@@ -298,15 +303,15 @@ Reach reachability(const World& w) {
 }
 
 /// The tag as the loader derives it (centre 1 mm proud of the face).
-Tag make_tag(const World& w, int obstacle, Face face, double offset, const GeneratorParams& p) {
+Tag make_tag(const World& w, int obstacle, Face face, double offset, double size, double z) {
   const Obstacle& o = w.obstacles[static_cast<std::size_t>(obstacle)];
   const FaceFrame f = o.face(face);
   Tag t;
   t.surface = o.name;
   t.face = face;
   t.offset = offset;
-  t.size = p.tag_size;
-  t.z = p.tag_z;
+  t.size = size;
+  t.z = z;
   const Eigen::Vector2d c = f.center + offset * f.right + 0.001 * f.normal;
   t.center = {c.x(), c.y(), t.z};
   t.normal = f.normal;
@@ -324,10 +329,12 @@ bool buried(const World& w, const Tag& t) {
   return false;
 }
 
-/// Some reachable point 1-2.8 m in front of the tag, within 40° of its normal, sees its centre.
-bool visible(const Reach& reach, const RayCaster& caster, const World& w, const Tag& t) {
+/// Some reachable point near-far m in front of the tag (1-2.8 m unless told), within 40° of its
+/// normal, sees its centre.
+bool visible(const Reach& reach, const RayCaster& caster, const World& w, const Tag& t,
+             double near = kViewNear, double far = kViewFar) {
   const Eigen::Vector2d c = t.center.head<2>();
-  for (double d = kViewNear; d <= kViewFar + 1e-9; d += 0.1) {
+  for (double d = near; d <= far + 1e-9; d += 0.1) {
     for (double deg = 0.0; deg <= kViewHalfAngle + 1e-9; deg += 5.0) {
       for (const double sign : {1.0, -1.0}) {
         const double a = sign * deg * kPi / 180.0;
@@ -342,25 +349,34 @@ bool visible(const Reach& reach, const RayCaster& caster, const World& w, const 
   return false;
 }
 
-/// Places every pair on a wall or box face; false when one could not be placed.
-bool place_tags(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& reach) {
-  World& w = plan.world;
-  const RayCaster caster(w);
-  const double half_pair = 0.5 * kTagGap + 0.5 * p.tag_size;
-  struct Slot {
-    int obstacle;
-    Face face;
-    double half_width;
-  };
+/// A face a tag can go on.
+struct Slot {
+  int obstacle;
+  Face face;
+  double half_width;
+};
+
+/// The faces with room for a tag of half width `half` (and a step beside it) that look into the
+/// world's inner rectangle.
+std::vector<Slot> tag_slots(const World& w, const GeneratorParams& p, double half) {
   std::vector<Slot> slots;
   const Eigen::AlignedBox2d inner(w.bounds.min().array() + p.wall_thickness,
                                   w.bounds.max().array() - p.wall_thickness);
   for (std::size_t i = 0; i < w.obstacles.size(); ++i)
     for (const Face f : {Face::PosX, Face::NegX, Face::PosY, Face::NegY}) {
       const FaceFrame ff = w.obstacles[i].face(f);
-      if (ff.half_width >= half_pair + kStep && inner.contains(ff.center + 0.3 * ff.normal))
+      if (ff.half_width >= half + kStep && inner.contains(ff.center + 0.3 * ff.normal))
         slots.push_back({static_cast<int>(i), f, ff.half_width});
     }
+  return slots;
+}
+
+/// Places every pair on a wall or box face; false when one could not be placed.
+bool place_tags(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& reach) {
+  World& w = plan.world;
+  const RayCaster caster(w);
+  const double half_pair = 0.5 * kTagGap + 0.5 * p.tag_size;
+  const std::vector<Slot> slots = tag_slots(w, p, half_pair);
   if (slots.empty()) return false;
   for (int pair = 0; pair < p.pairs; ++pair) {
     bool done = false;
@@ -369,8 +385,8 @@ bool place_tags(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& rea
           slots[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long>(slots.size()) - 1))];
       const double reach_out = std::floor((s.half_width - half_pair) / kStep + 1e-9) * kStep;
       const double mid = mm(rng.stepped(-reach_out, reach_out));
-      const Tag a = make_tag(w, s.obstacle, s.face, mm(mid - 0.5 * kTagGap), p);
-      const Tag b = make_tag(w, s.obstacle, s.face, mm(mid + 0.5 * kTagGap), p);
+      const Tag a = make_tag(w, s.obstacle, s.face, mm(mid - 0.5 * kTagGap), p.tag_size, p.tag_z);
+      const Tag b = make_tag(w, s.obstacle, s.face, mm(mid + 0.5 * kTagGap), p.tag_size, p.tag_z);
       const bool crowded = std::any_of(w.tags.begin(), w.tags.end(), [&](const Tag& o) {
         return o.surface == a.surface && o.face == a.face &&
                std::abs(o.offset - mid) < kPairSpacing + 0.5 * kTagGap;
@@ -400,6 +416,114 @@ bool place_tags(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& rea
   return true;
 }
 
+/// Floor distance from p to the segment the face spans.
+double distance_to_face(const FaceFrame& f, const Eigen::Vector2d& p) {
+  const double along = std::clamp((p - f.center).dot(f.right), -f.half_width, f.half_width);
+  return (f.center + along * f.right - p).norm();
+}
+
+/// One tag of a search world: on a face, clear of the tags there, not buried, seen from reachable
+/// free space within [view_near, view_far], and with `wanted` true of its centre. `anchor`, when
+/// given with `within`, keeps the draw to faces that pass within `within` of it.
+std::optional<Tag> place_search_tag(const GeneratorParams& p, Rng& rng, const World& w,
+                                    const Reach& reach, const RayCaster& caster, double size,
+                                    double z, double view_near, double view_far,
+                                    const std::function<bool(const Eigen::Vector2d&)>& wanted,
+                                    const Eigen::Vector2d* anchor, double within) {
+  const double half = 0.5 * size;
+  std::vector<Slot> slots = tag_slots(w, p, half);
+  if (anchor)
+    std::erase_if(slots, [&](const Slot& s) {
+      return distance_to_face(w.obstacles[static_cast<std::size_t>(s.obstacle)].face(s.face),
+                              *anchor) > within;
+    });
+  if (slots.empty()) return std::nullopt;
+  for (int attempt = 0; attempt < kTagTries; ++attempt) {
+    const Slot& s =
+        slots[static_cast<std::size_t>(rng.uniform_int(0, static_cast<long>(slots.size()) - 1))];
+    const double reach_out = std::floor((s.half_width - half) / kStep + 1e-9) * kStep;
+    const Tag t = make_tag(w, s.obstacle, s.face, mm(rng.stepped(-reach_out, reach_out)), size, z);
+    const bool crowded = std::any_of(w.tags.begin(), w.tags.end(), [&](const Tag& o) {
+      return o.surface == t.surface && o.face == t.face &&
+             std::abs(o.offset - t.offset) < 0.5 * (o.size + t.size) + kSearchTagGap;
+    });
+    if (crowded || !wanted(t.center.head<2>()) || buried(w, t) ||
+        !visible(reach, caster, w, t, view_near, view_far))
+      continue;
+    return t;
+  }
+  return std::nullopt;
+}
+
+/// Places a search world's features and victims (SearchParams); false when one found no place.
+bool place_search(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& reach) {
+  World& w = plan.world;
+  const SearchParams& sp = p.search;
+  const RayCaster caster(w);
+  auto far_from = [&](const std::vector<Eigen::Vector2d>& points) {
+    return [&points, r = sp.radius](const Eigen::Vector2d& c) {
+      return std::all_of(points.begin(), points.end(),
+                         [&](const Eigen::Vector2d& q) { return (c - q).norm() > r; });
+    };
+  };
+  auto add = [&](Tag t, int id) {
+    t.id = id;
+    t.kind = tag_kind(id);
+    t.feature_class = feature_class_of(id);
+    w.tags.push_back(t);
+    return t.center.head<2>();
+  };
+  // 1. The predictive classes' features, anywhere they can be seen.
+  std::vector<Eigen::Vector2d> features, predictive, victims;
+  for (int c = 0; c < kFeatureClassCount; ++c) {
+    if (!kFeatureClasses[c].predictive) continue;
+    for (int k = 0; k < sp.features[static_cast<std::size_t>(c)]; ++k) {
+      const auto t = place_search_tag(p, rng, w, reach, caster, p.tag_size, p.tag_z, kViewNear,
+                                      kViewFar, far_from(features), nullptr, 0.0);
+      if (!t) return false;
+      predictive.push_back(add(*t, kFeatureClasses[c].first_id + k));
+      features.push_back(predictive.back());
+    }
+  }
+  // 2. Victims: near a predictive feature of their own with the set's probability, else farther
+  // than the radius from every feature.
+  std::vector<std::size_t> free_features(predictive.size());
+  for (std::size_t i = 0; i < free_features.size(); ++i) free_features[i] = i;
+  for (int v = 0; v < sp.victims; ++v) {
+    const bool near = rng.uniform(0.0, 1.0) < sp.probability && !free_features.empty();
+    std::optional<Tag> t;
+    if (near) {
+      const long k = rng.uniform_int(0, static_cast<long>(free_features.size()) - 1);
+      const Eigen::Vector2d anchor = predictive[free_features[static_cast<std::size_t>(k)]];
+      free_features.erase(free_features.begin() + k);
+      t = place_search_tag(
+          p, rng, w, reach, caster, sp.victim_tag_size, sp.victim_tag_z, kVictimViewNear,
+          sp.victim_view_far,
+          [&](const Eigen::Vector2d& c) {
+            const double d = (c - anchor).norm();
+            return d >= kNearMin && d <= sp.radius;
+          },
+          &anchor, sp.radius);
+    } else {
+      t = place_search_tag(p, rng, w, reach, caster, sp.victim_tag_size, sp.victim_tag_z,
+                           kVictimViewNear, sp.victim_view_far, far_from(features), nullptr, 0.0);
+    }
+    if (!t) return false;
+    victims.push_back(add(*t, kFirstVictimId + v));
+  }
+  // 3. Decoys, farther than the radius from every victim.
+  for (int c = 0; c < kFeatureClassCount; ++c) {
+    if (kFeatureClasses[c].predictive) continue;
+    for (int k = 0; k < sp.features[static_cast<std::size_t>(c)]; ++k) {
+      const auto t = place_search_tag(p, rng, w, reach, caster, p.tag_size, p.tag_z, kViewNear,
+                                      kViewFar, far_from(victims), nullptr, 0.0);
+      if (!t) return false;
+      features.push_back(add(*t, kFeatureClasses[c].first_id + k));
+    }
+  }
+  return true;
+}
+
 std::string range_text(int lo, int hi) {
   return lo == hi ? std::to_string(lo) : std::to_string(lo) + "-" + std::to_string(hi);
 }
@@ -420,20 +544,38 @@ std::string to_yaml(const GeneratorParams& p, std::uint64_t seed, const Plan& pl
        range_text(p.rooms_min, p.rooms_max) + " (min " + format_number(p.min_room_size) +
        " m), boxes per room " + range_text(p.boxes_min, p.boxes_max) + " (" +
        format_number(p.box_size_min) + "-" + format_number(p.box_size_max) + " m, clearance " +
-       format_number(p.box_clearance) + " m),\n#   pairs " + std::to_string(p.pairs) + " (valid " +
-       std::to_string(p.valid_pairs) + "), doors " + format_number(p.door_min) + "-" +
-       format_number(p.door_max) + " m, walls " + format_number(p.wall_thickness) + " x " +
-       format_number(p.wall_height) + " m, tags " + format_number(p.tag_size) + " m at z " +
-       format_number(p.tag_z) + " m.\n";
+       format_number(p.box_clearance) + " m),\n#   " +
+       (p.search.victims > 0 ? std::string()
+                             : "pairs " + std::to_string(p.pairs) + " (valid " +
+                                   std::to_string(p.valid_pairs) + "), ") +
+       "doors " + format_number(p.door_min) + "-" + format_number(p.door_max) + " m, walls " +
+       format_number(p.wall_thickness) + " x " + format_number(p.wall_height) + " m, tags " +
+       format_number(p.tag_size) + " m at z " + format_number(p.tag_z) + " m.\n";
+  if (p.search.victims > 0) {
+    const SearchParams& sp = p.search;
+    y += "# Search: " + std::to_string(sp.victims) + " victim tags (" +
+         format_number(sp.victim_tag_size) + " m at z " + format_number(sp.victim_tag_z) +
+         " m), features";
+    for (int c = 0; c < kFeatureClassCount; ++c)
+      y += std::string(c ? "," : "") + " " + kFeatureClasses[c].name + " " +
+           std::to_string(sp.features[static_cast<std::size_t>(c)]);
+    y += "; a victim within " + format_number(sp.radius) + " m of a predictive feature with p " +
+         format_number(sp.probability) + ".\n";
+  }
   y += "# Plan: " + std::to_string(plan.rooms.size()) + " rooms joined by " +
        std::to_string(plan.doors.size()) + " doors (a tree), " +
        std::to_string(w.obstacles.size() - 4 - 2 * plan.doors.size()) + " boxes.\n";
-  y += "# Regenerate with: sar world generate" +
-       (p.source.empty() ? std::string() : " --set " + p.source) + " --seed " +
-       std::to_string(seed) + " --size " + size_text(p.width, p.height) + " --rooms " +
-       range_text(p.rooms_min, p.rooms_max) + " --boxes " + range_text(p.boxes_min, p.boxes_max) +
-       " --pairs " + std::to_string(p.pairs) + " --valid " + std::to_string(p.valid_pairs) +
-       " --name " + p.name + " --out W.yaml\n";
+  if (p.search.victims > 0)
+    y += "# Regenerate with: sar world generate --set " +
+         (p.source.empty() ? std::string("SET") : p.source) + " --seed " + std::to_string(seed) +
+         " --out W.yaml\n";
+  else
+    y += "# Regenerate with: sar world generate" +
+         (p.source.empty() ? std::string() : " --set " + p.source) + " --seed " +
+         std::to_string(seed) + " --size " + size_text(p.width, p.height) + " --rooms " +
+         range_text(p.rooms_min, p.rooms_max) + " --boxes " + range_text(p.boxes_min, p.boxes_max) +
+         " --pairs " + std::to_string(p.pairs) + " --valid " + std::to_string(p.valid_pairs) +
+         " --name " + p.name + " --out W.yaml\n";
   y += "# Format: see assets/worlds/paper_room.yaml.\n";
   y += "name: " + world_name(p, seed) + "\n";
   auto obstacle_line = [&](const Obstacle& o) {
@@ -456,10 +598,18 @@ std::string to_yaml(const GeneratorParams& p, std::uint64_t seed, const Plan& pl
       y += obstacle_line(o);
     }
   y += "tag_size: " + num(p.tag_size) + "\ntag_z: " + num(p.tag_z) + "\ntags:\n";
-  for (const Tag& t : w.tags)
+  for (const Tag& t : w.tags) {
     y += "  - {id: " + std::to_string(t.id) + ", on: " + t.surface +
-         ", face: " + face_name(t.face) + ", offset: " + num(t.offset) + "}\n";
-  y += "pairs:\n";
+         ", face: " + face_name(t.face) + ", offset: " + num(t.offset);
+    if (t.size != p.tag_size || t.z != p.tag_z) y += ", size: " + num(t.size) + ", z: " + num(t.z);
+    y += "}";
+    if (t.kind == TagKind::Feature)
+      y += std::string("  # ") + kFeatureClasses[t.feature_class].name;
+    else if (t.kind == TagKind::Victim)
+      y += "  # victim";
+    y += "\n";
+  }
+  if (!w.pairs.empty()) y += "pairs:\n";
   for (const TagPair& pr : w.pairs)
     y += "  - {feature: " + std::to_string(pr.feature_id) +
          ", target: " + std::to_string(pr.target_id) + ", valid: " + (pr.valid ? "true" : "false") +
@@ -526,7 +676,41 @@ void validate_generator_params(const GeneratorParams& p, const std::string& wher
   if (p.boxes_min > 0 && p.box_size_min + 2 * p.box_clearance > p.min_room_size)
     fail("boxes: a " + n(p.box_size_min) + " m box with " + n(p.box_clearance) +
          " m clearance does not fit in a " + n(p.min_room_size) + " m room");
-  if (p.pairs < 1 || p.pairs > 10) fail("pairs " + std::to_string(p.pairs) + " must be in [1, 10]");
+  const SearchParams& sp = p.search;
+  if (sp.victims > 0) {
+    if (p.pairs != 0 || p.valid_pairs != 0)
+      fail("a search world's victims are victim tags: pairs and valid_pairs must be 0");
+    if (sp.victims > kLastVictimId - kFirstVictimId + 1 || sp.victims > 10)
+      fail("search victims " + std::to_string(sp.victims) + " must be in [1, 10]");
+    int predictive = 0;
+    for (int c = 0; c < kFeatureClassCount; ++c) {
+      const int count = sp.features[static_cast<std::size_t>(c)];
+      const int ids = kFeatureClasses[c].last_id - kFeatureClasses[c].first_id + 1;
+      if (count < 0 || count > ids)
+        fail(std::string("search features: ") + kFeatureClasses[c].name + " " +
+             std::to_string(count) + " must be in [0, " + std::to_string(ids) + "]");
+      if (kFeatureClasses[c].predictive) predictive += count;
+    }
+    if (!(sp.probability >= 0.0 && sp.probability <= 1.0))
+      fail("search probability " + n(sp.probability) + " must be in [0, 1]");
+    if (sp.probability > 0.0 && predictive < sp.victims)
+      fail("search: " + std::to_string(predictive) + " predictive features for " +
+           std::to_string(sp.victims) +
+           " victims (each victim near a feature has one of its own: give at least as many)");
+    if (!(sp.radius >= 1.0 && sp.radius <= 10.0))
+      fail("search radius " + n(sp.radius) + " must be in [1, 10] m");
+    if (!(sp.victim_tag_size >= 0.05 && sp.victim_tag_size <= p.tag_size))
+      fail("search victim_tag_size " + n(sp.victim_tag_size) + " must be in [0.05, tag_size]");
+    if (!(sp.victim_tag_z - 0.5 * sp.victim_tag_size >= 0.0 &&
+          sp.victim_tag_z + 0.5 * sp.victim_tag_size <= p.wall_height))
+      fail("search victim_tag_z " + n(sp.victim_tag_z) +
+           " puts the victim tag below the floor or above the walls");
+    if (!(sp.victim_view_far >= kVictimViewNear + 0.1 && sp.victim_view_far <= kViewFar))
+      fail("search victim_view_far " + n(sp.victim_view_far) + " must be in [" +
+           n(kVictimViewNear + 0.1) + ", " + n(kViewFar) + "] m");
+  } else if (p.pairs < 1 || p.pairs > 10) {
+    fail("pairs " + std::to_string(p.pairs) + " must be in [1, 10]");
+  }
   if (p.valid_pairs < 0 || p.valid_pairs > p.pairs)
     fail("valid pairs " + std::to_string(p.valid_pairs) +
          " must be in [0, pairs = " + std::to_string(p.pairs) + "]");
@@ -562,8 +746,10 @@ GeneratedWorld generate(const GeneratorParams& p, std::uint64_t seed) {
       why = "free space not one component";
       continue;
     }
-    if (!place_tags(p, rng, plan, reach)) {
-      why = "a tag pair found no visible place";
+    if (p.search.victims > 0 ? !place_search(p, rng, plan, reach)
+                             : !place_tags(p, rng, plan, reach)) {
+      why = p.search.victims > 0 ? "a victim or feature tag found no place the rules allow"
+                                 : "a tag pair found no visible place";
       continue;
     }
     GeneratedWorld g;
@@ -636,7 +822,7 @@ WorldSet load_world_set(const std::string& path) {
     const YamlValue root = parse_yaml(text, path);
     root.expect_keys({"name", "size", "rooms", "min_room_size", "boxes_per_room", "box_size",
                       "box_clearance", "pairs", "valid_pairs", "door_width", "wall_thickness",
-                      "wall_height", "tag_size", "tag_z", "train_seeds", "test_seeds"});
+                      "wall_height", "tag_size", "tag_z", "search", "train_seeds", "test_seeds"});
     WorldSet set;
     GeneratorParams& p = set.params;
     p.source = path;
@@ -650,7 +836,7 @@ WorldSet load_world_set(const std::string& path) {
     read_int_range(root, "boxes_per_room", p.boxes_min, p.boxes_max);
     read_real_range(root, "box_size", p.box_size_min, p.box_size_max);
     root.read("box_clearance", p.box_clearance, Range::positive());
-    p.pairs = root.at("pairs").as_int(Range::closed(1, 10));
+    p.pairs = root.at("pairs").as_int(Range::closed(0, 10));
     const YamlValue valid = root.at("valid_pairs");
     p.valid_pairs = valid.as_int(Range::at_least(0));
     if (p.valid_pairs > p.pairs)
@@ -661,6 +847,23 @@ WorldSet load_world_set(const std::string& path) {
     root.read("wall_height", p.wall_height, Range::positive());
     root.read("tag_size", p.tag_size, Range::positive());
     root.read("tag_z", p.tag_z, Range::positive());
+    if (const auto search = root.find("search")) {
+      search->expect_keys({"victims", "features", "radius", "probability", "victim_tag_size",
+                           "victim_tag_z", "victim_view_far"});
+      SearchParams& sp = p.search;
+      sp.victims = search->at("victims").as_int(Range::closed(1, 10));
+      const YamlValue features = search->at("features");
+      if (!features.is_sequence() || features.items().size() != kFeatureClassCount)
+        features.fail("expected [blood, clothing, paint, rubble]: a count per feature class");
+      for (int c = 0; c < kFeatureClassCount; ++c)
+        sp.features[static_cast<std::size_t>(c)] =
+            features.items()[static_cast<std::size_t>(c)].as_int(Range::at_least(0));
+      search->read("radius", sp.radius, Range::positive());
+      search->read("probability", sp.probability, Range::closed(0.0, 1.0));
+      search->read("victim_tag_size", sp.victim_tag_size, Range::positive());
+      search->read("victim_tag_z", sp.victim_tag_z, Range::positive());
+      search->read("victim_view_far", sp.victim_view_far, Range::positive());
+    }
     set.train_seeds = read_seeds(root, "train_seeds");
     set.test_seeds = read_seeds(root, "test_seeds");
     for (const YamlValue& item : root.items_of("test_seeds"))

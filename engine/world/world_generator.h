@@ -9,6 +9,7 @@
 /// within 3 m. A candidate whose robot-inflated free space is not one component containing the
 /// start is dropped and the next sub-seed tried. Same parameters and seed give the same bytes.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,25 @@ namespace sar::world {
 
 /// Bumped whenever the same parameters and seed would give a different world.
 inline constexpr int kGeneratorVersion = 1;
+
+/// A search world's tags (docs/architecture.md §5, "Search worlds"): victim tags and feature tags
+/// instead of pairs. Features of the predictive classes (kFeatureClasses) are placed first; each
+/// victim then lies within `radius` of a predictive feature of its own with probability
+/// `probability` (one victim per feature at most), otherwise anywhere its tag can be seen from,
+/// farther than `radius` from every feature; the decoy classes' features are placed last, farther
+/// than `radius` from every victim. Victim tags are small and low (seen only up close), feature
+/// tags are the set's tag_size at tag_z.
+struct SearchParams {
+  int victims = 0;                          ///< victim tags; 0: a pair world (the paper's)
+  std::array<int, 4> features{0, 0, 0, 0};  ///< feature tags per class (kFeatureClasses order)
+  double radius = 2.0;                      ///< m, "near": tag centre to tag centre on the floor
+  double probability = 0.9;                 ///< of a victim lying near a predictive feature
+  double victim_tag_size = 0.2;             ///< m, the printed square with its white ring
+  double victim_tag_z = 0.15;               ///< m, its centre above the floor
+  /// m: the farthest view point the generator accepts for a victim tag (its decode range with a
+  /// margin: the calibrated detector's measured range is in docs/architecture.md §5).
+  double victim_view_far = 1.3;
+};
 
 /// What the generator makes; every length in metres.
 struct GeneratorParams {
@@ -42,6 +62,7 @@ struct GeneratorParams {
   double wall_height = 1.0;
   double tag_size = 0.5;
   double tag_z = 0.35;
+  SearchParams search;  ///< victims and features instead of pairs when search.victims > 0
 };
 
 /// A set of generated worlds: parameters and the seeds to train and to test on.

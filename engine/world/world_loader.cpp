@@ -81,6 +81,8 @@ Tag read_tag(const YamlValue& item, const World& world, const std::map<std::stri
   if (t.id < 0 || t.id >= tag36h11_count())
     id.fail(std::to_string(t.id) + " is not a tag36h11 id (0.." +
             std::to_string(tag36h11_count() - 1) + ")");
+  t.kind = tag_kind(t.id);
+  t.feature_class = feature_class_of(t.id);
   const YamlValue on = item.at("on");
   t.surface = on.as_string();
   const auto found = by_name.find(t.surface);
@@ -158,7 +160,11 @@ void read_pairs(const YamlValue& root, World& world) {
     p.valid = item.at("valid").as_bool();
     for (const auto& [role, id] :
          {std::pair{"feature", p.feature_id}, std::pair{"target", p.target_id}}) {
-      if (!world.find_tag(id)) item.at(role).fail("tag " + std::to_string(id) + " does not exist");
+      const Tag* t = world.find_tag(id);
+      if (!t) item.at(role).fail("tag " + std::to_string(id) + " does not exist");
+      if (t->kind != TagKind::PairTag)
+        item.at(role).fail("tag " + std::to_string(id) + " is a " + kind_name(t->kind) +
+                           " tag (ids 100-259 and 300-399), which is never half of a pair");
     }
     if (p.feature_id == p.target_id)
       item.fail("feature and target are the same tag (" + std::to_string(p.feature_id) + ")");
@@ -175,6 +181,20 @@ void read_pairs(const YamlValue& root, World& world) {
       t.role = t.id == p.feature_id ? TagRole::Feature : TagRole::Target;
     }
     world.pairs.push_back(p);
+  }
+  // Each victim tag is a valid pair of one tag, after the listed pairs, in file order. A world's
+  // victims are either valid pairs or victim tags: counted together, neither rule would hold.
+  const int listed_valid = world.valid_pair_count();
+  for (Tag& t : world.tags) {
+    if (t.kind != TagKind::Victim) continue;
+    if (listed_valid > 0)
+      root.at("pairs").fail("lists " + std::to_string(listed_valid) +
+                            " valid pairs, but the world has victim tags (ids 300-399, tag " +
+                            std::to_string(t.id) +
+                            "): its victims are either valid pairs or victim tags");
+    t.pair = static_cast<int>(world.pairs.size());
+    t.role = TagRole::Target;
+    world.pairs.push_back({t.id, t.id, true});
   }
 }
 

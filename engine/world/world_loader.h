@@ -5,9 +5,11 @@
 /// "box 'centre_box'", "tag 7", "pair 3" (0-based index into World::pairs), "start", "bounds".
 /// Beyond types and ranges it checks that each tag's printed square fits on its face, is not
 /// buried in a neighbouring obstacle (its corners, 1 cm out of the face, lie in no other
-/// obstacle), does not overlap another tag on the same face; that pairs name existing tags,
-/// each tag at most once; and that the start pose is inside the bounds and clear of every
-/// obstacle by the robot radius.
+/// obstacle), does not overlap another tag on the same face; that pairs name existing pair tags,
+/// each at most once; and that the start pose is inside the bounds and clear of every obstacle
+/// by the robot radius. Each tag's kind comes from its id (world.h, tag_kind); each victim tag
+/// becomes a valid pair of one tag after the listed pairs, and a world with victim tags may list
+/// no valid pair.
 
 #include <string>
 

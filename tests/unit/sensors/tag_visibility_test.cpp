@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -262,6 +263,47 @@ TEST(TagDecision, SmallTagsAreDecodedFromThirteenPixels) {
   rule.min_side_px = d.min_side_px + 0.5;
   EXPECT_FALSE(expect_decoded(d, rule));
   EXPECT_DOUBLE_EQ(decision_params_for(DetectorConfig{}).min_side_px, 0.765 * 17.0);
+}
+
+/// A search world's two tag sizes side by side on a 30 m wall: victim tag 300 (0.1 m, low) and
+/// feature tag 100 (0.5 m).
+const world::World& search_wall() {
+  static const world::World w = world::parse_world(R"(name: search_wall
+walls:
+  - {name: north, center: [0.0, 5.1], size: [30.4, 0.2], height: 1.0}
+  - {name: south, center: [0.0, -5.1], size: [30.4, 0.2], height: 1.0}
+  - {name: east, center: [15.1, 0.0], size: [0.2, 10.4], height: 1.0}
+  - {name: west, center: [-15.1, 0.0], size: [0.2, 10.4], height: 1.0}
+tag_size: 0.5
+tag_z: 0.35
+tags:
+  - {id: 300, on: north, face: -y, offset: -4.0, size: 0.1, z: 0.12}
+  - {id: 100, on: north, face: -y, offset: 4.0}
+start: {x: 0.0, y: 0.0, yaw: 1.5708}
+)",
+                                                   "search_wall.yaml");
+  return w;
+}
+
+TEST(TagDecision, VictimTagsAreDecodedOnlyUpCloseAndFeatureTagsFromAfar) {
+  // The rendered detector (sar calibrate detector --tag-size 0.1, clean) decodes a 0.1 m tag in
+  // at least 90 % of renders to 3 m head-on, 2 m at 45 deg and 1.5 m at 60 deg, and never from
+  // 4 m; a 0.5 m tag to the detector's 5 m at every angle up to 60 deg. The rule's 13 px floor
+  // puts the 0.1 m tag's limits at 3.6, 2.6 and 1.8 m.
+  const world::World& w = search_wall();
+  const world::Tag& victim = *w.find_tag(300);
+  const world::Tag& feature = *w.find_tag(100);
+  const auto decoded = [&](const world::Tag& t, double d, double deg) {
+    return expect_decoded(inspect_tag(w, kinect(), looking_at(t, d, deg * kDeg), t),
+                          TagDecisionParams{});
+  };
+  for (const auto& [d, deg] :
+       {std::pair{0.8, 0.0}, {1.5, 0.0}, {3.0, 0.0}, {2.0, 45.0}, {1.5, 60.0}})
+    EXPECT_TRUE(decoded(victim, d, deg)) << d << " m, " << deg << " deg";
+  for (const auto& [d, deg] : {std::pair{4.0, 0.0}, {3.0, 45.0}, {2.2, 60.0}})
+    EXPECT_FALSE(decoded(victim, d, deg)) << d << " m, " << deg << " deg";
+  for (const auto& [d, deg] : {std::pair{3.0, 0.0}, {4.8, 0.0}, {4.5, 45.0}, {4.5, 60.0}})
+    EXPECT_TRUE(decoded(feature, d, deg)) << d << " m, " << deg << " deg";
 }
 
 TEST(TagDecision, ATagWhoseWhiteRingIsCutByTheImageBorderIsDecodedWhileItsBlackSquareIsIn) {

@@ -119,6 +119,21 @@ bool seen_from_free_space(const World& w, const FreeSpace& fs, const Tag& t) {
   return false;
 }
 
+/// A reachable point near-far m in front of the tag, within 45° of its normal, that sees its
+/// centre.
+bool seen_within(const World& w, const FreeSpace& fs, const Tag& t, double near, double far) {
+  const Eigen::Vector2d c = t.center.head<2>();
+  for (double d = near; d <= far + 1e-9; d += 0.05)
+    for (double deg = -45.0; deg <= 45.0 + 1e-9; deg += 2.5) {
+      const double a = deg * std::acos(-1.0) / 180.0;
+      const Eigen::Vector2d p = c + d * (std::cos(a) * t.normal + std::sin(a) * t.right);
+      if (!fs.reachable(p)) continue;
+      const Eigen::Vector2d to = c - p;
+      if (!cast_ray(w, p, to.normalized(), to.norm() - 1e-6)) return true;
+    }
+  return false;
+}
+
 /// The narrowest gap in front of a wall's end faces (its doors and other openings).
 struct Opening {
   double width = std::numeric_limits<double>::infinity();  ///< +inf when there is none
@@ -247,6 +262,131 @@ TEST(WorldGenerator, ImpossibleParametersAreInputErrors) {
   EXPECT_NE(error_of(p).find("each side must be in [3, 200] m"), std::string::npos);
 }
 
+/// Floor distance between two tags' centres.
+double apart(const Tag& a, const Tag& b) {
+  return (a.center.head<2>() - b.center.head<2>()).norm();
+}
+
+TEST(WorldGenerator, SearchSetsPutVictimsNearPredictiveFeaturesAtTheirRateAndNeverNearDecoys) {
+  // Recomputed here from the tags' positions: every victim either lies within the radius of a
+  // predictive feature (with the set's probability) or farther than it from every feature; no
+  // victim lies within it of a decoy; the counts and id ranges are the set's; victim tags are
+  // seen from reachable free space within 1.5 m, features within 3 m; the plan stays one
+  // reachable component. Some victims near a feature are out of its line of sight.
+  struct SearchSweep {
+    std::string set;
+    int count;
+  };
+  for (const SearchSweep& sw :
+       {SearchSweep{"search_small", 60}, SearchSweep{"search_medium", 30},
+        SearchSweep{"search_control_medium", 30}, SearchSweep{"search_large", 6}}) {
+    const WorldSet set = load_world_set(set_path(sw.set));
+    const SearchParams& sp = set.params.search;
+    ASSERT_GT(sp.victims, 0) << sw.set;
+    int victims = 0, near = 0, near_hidden = 0;
+    for (std::uint64_t seed = 3000; seed < 3000 + static_cast<std::uint64_t>(sw.count); ++seed) {
+      SCOPED_TRACE(sw.set + " seed " + std::to_string(seed));
+      const World w = parse_world(generate_world_yaml(set.params, seed), "g.yaml", kRadius);
+      const FreeSpace fs(w);
+      EXPECT_EQ(fs.reached_cells, fs.free_cells) << "free space is not one component";
+      std::array<int, kFeatureClassCount> per_class{};
+      std::vector<const Tag*> victim_tags, predictive, decoys;
+      for (const Tag& t : w.tags) {
+        if (t.kind == TagKind::Victim) {
+          victim_tags.push_back(&t);
+          EXPECT_DOUBLE_EQ(t.size, sp.victim_tag_size);
+          EXPECT_TRUE(seen_within(w, fs, t, 0.8, 1.5)) << "victim " << t.id << " seen from nowhere";
+        } else {
+          ASSERT_EQ(t.kind, TagKind::Feature) << "tag " << t.id;
+          ++per_class[static_cast<std::size_t>(t.feature_class)];
+          (kFeatureClasses[t.feature_class].predictive ? predictive : decoys).push_back(&t);
+          EXPECT_DOUBLE_EQ(t.size, set.params.tag_size);
+          EXPECT_TRUE(seen_within(w, fs, t, 0.8, 3.0))
+              << "feature " << t.id << " seen from nowhere";
+        }
+      }
+      for (int c = 0; c < kFeatureClassCount; ++c)
+        EXPECT_EQ(per_class[static_cast<std::size_t>(c)], sp.features[static_cast<std::size_t>(c)]);
+      ASSERT_EQ(static_cast<int>(victim_tags.size()), sp.victims);
+      EXPECT_EQ(w.valid_pair_count(), sp.victims);
+      for (const Tag* v : victim_tags) {
+        ++victims;
+        for (const Tag* d : decoys)
+          EXPECT_GT(apart(*v, *d), sp.radius) << "victim " << v->id << " near decoy " << d->id;
+        const Tag* by = nullptr;
+        for (const Tag* f : predictive)
+          if (apart(*v, *f) <= sp.radius) by = f;
+        if (by) {
+          ++near;
+          const Eigen::Vector2d from = by->center.head<2>() + 0.05 * by->normal;
+          const Eigen::Vector2d to = v->center.head<2>() + 0.05 * v->normal;
+          if (cast_ray(w, from, (to - from).normalized(), (to - from).norm())) ++near_hidden;
+        } else {
+          for (const Tag& f : w.tags) {
+            if (f.kind == TagKind::Feature) {
+              EXPECT_GT(apart(*v, f), sp.radius) << "victim " << v->id << " near " << f.id;
+            }
+          }
+        }
+      }
+      if (::testing::Test::HasFailure()) return;
+    }
+    const double rate = static_cast<double>(near) / victims;
+    std::cout << sw.set << ": " << victims << " victims, " << near << " near a predictive feature ("
+              << rate << "), " << near_hidden << " of them out of its line of sight\n";
+    if (sp.probability == 0.0) {
+      EXPECT_EQ(near, 0) << sw.set;
+    } else if (victims >= 100) {
+      // Binomial: 0.9 of 150-180 draws has a standard deviation of 0.025.
+      EXPECT_NEAR(rate, sp.probability, 0.08) << sw.set;
+      EXPECT_GT(near_hidden, 0) << sw.set << ": every victim is in its feature's line of sight";
+    }
+  }
+}
+
+TEST(WorldGenerator, SearchWorldsAreDeterministicAndKeepTheirTagsApart) {
+  const GeneratorParams p = load_generator_params(set_path("search_medium"));
+  for (std::uint64_t seed = 3100; seed < 3104; ++seed) {
+    const std::string a = generate_world_yaml(p, seed);
+    EXPECT_EQ(a, generate_world_yaml(p, seed)) << seed;
+    EXPECT_NE(a, generate_world_yaml(p, seed + 1)) << seed;
+    const World w = parse_world(a, "g.yaml", kRadius);
+    // Predictive features lie farther than the radius from each other, so that each victim near
+    // one is its own.
+    for (const Tag& f : w.tags)
+      for (const Tag& g : w.tags) {
+        if (&f != &g && f.kind == TagKind::Feature && g.kind == TagKind::Feature &&
+            kFeatureClasses[f.feature_class].predictive &&
+            kFeatureClasses[g.feature_class].predictive) {
+          EXPECT_GT(apart(f, g), p.search.radius) << f.id << " and " << g.id;
+        }
+      }
+  }
+}
+
+TEST(WorldGenerator, ImpossibleSearchParametersAreInputErrors) {
+  GeneratorParams p = load_generator_params(set_path("search_small"));
+  const auto error = [](const GeneratorParams& q) {
+    return test::error_message_of([&] { validate_generator_params(q, "set"); }, "");
+  };
+  GeneratorParams q = p;
+  q.search.features = {1, 1, 2, 2};
+  EXPECT_NE(error(q).find("2 predictive features for 3 victims"), std::string::npos) << error(q);
+  q = p;
+  q.pairs = 2;
+  EXPECT_NE(error(q).find("pairs and valid_pairs must be 0"), std::string::npos) << error(q);
+  q = p;
+  q.search.features = {41, 2, 2, 2};
+  EXPECT_NE(error(q).find("blood 41 must be in [0, 40]"), std::string::npos) << error(q);
+  q = p;
+  q.search.victim_tag_z = 0.02;
+  EXPECT_NE(error(q).find("below the floor"), std::string::npos) << error(q);
+  q = p;
+  q.search.probability = 0.0;
+  q.search.features = {0, 0, 2, 2};  // no predictive feature is needed when none is used
+  EXPECT_NO_THROW(validate_generator_params(q, "set"));
+}
+
 TEST(WorldSet, TheThreeShippedSetsLoad) {
   for (const auto& [name, w, rooms_min, rooms_max] :
        {std::tuple{"small", 10.0, 1, 3}, std::tuple{"medium", 20.0, 4, 8},
@@ -298,7 +438,9 @@ TEST(WorldSet, BadInputIsALocatedError) {
   EXPECT_NE(set_error(with("train_seeds: [1, 2]", "train_seeds: [1, 1]")).find("listed twice"),
             std::string::npos);
   EXPECT_EQ(set_error(with("rooms: [1, 3]", "rooms: [3, 1]")).rfind(":3: rooms: max 1", 0), 0u);
-  EXPECT_EQ(set_error(with("pairs: 4", "pairs: 11")), ":4: pairs must be in [1, 10], got 11");
+  EXPECT_EQ(set_error(with("pairs: 4", "pairs: 11")), ":4: pairs must be in [0, 10], got 11");
+  EXPECT_EQ(set_error(with("pairs: 4\nvalid_pairs: 2", "pairs: 0\nvalid_pairs: 0")),
+            ":1: pairs 0 must be in [1, 10]");
   EXPECT_NE(set_error(kGood + "door_width: [0.8, 1.2]\n").find("below 1 m"), std::string::npos);
   EXPECT_EQ(set_error(with("size: [10, 10]\n", "")).rfind(":1: ", 0), 0u);
   EXPECT_NE(set_error(with("size: [10, 10]\n", "")).find("size"), std::string::npos);

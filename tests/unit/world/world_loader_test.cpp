@@ -344,6 +344,55 @@ TEST(WorldLoader, RejectsATagIdOutsideTag36h11) {
       error_of(text), at(text, "{id: 587,") + "tag 587: id: 587 is not a tag36h11 id (0..586)"));
 }
 
+/// The paper room without its pairs, with tags 0 and 1 turned into a feature (blood) and a small
+/// victim tag, and tag 2 into a decoy.
+std::string search_text() {
+  std::string text = paper_text();
+  text.erase(text.find("pairs:"), text.find("# South-west corner") - text.find("pairs:"));
+  text = replace_line(text, "{id: 0,", "  - {id: 100, on: north, face: -y, offset: -2.3}");
+  text = replace_line(text, "{id: 1,",
+                      "  - {id: 300, on: north, face: -y, offset: -1.7, size: 0.1, z: 0.12}");
+  return replace_line(text, "{id: 2,", "  - {id: 180, on: north, face: -y, offset: 1.7}");
+}
+
+TEST(WorldLoader, GivesEachTagItsKindAndEachVictimTagAValidPairOfItsOwn) {
+  const World w = parse_world(search_text(), kName);
+  const Tag* feature = w.find_tag(100);
+  const Tag* victim = w.find_tag(300);
+  const Tag* decoy = w.find_tag(180);
+  ASSERT_TRUE(feature && victim && decoy);
+  EXPECT_EQ(feature->kind, TagKind::Feature);
+  EXPECT_EQ(feature->feature_class, 0);
+  EXPECT_EQ(feature->pair, -1);
+  EXPECT_EQ(decoy->feature_class, 2);
+  EXPECT_EQ(victim->kind, TagKind::Victim);
+  EXPECT_DOUBLE_EQ(victim->size, 0.1);
+  EXPECT_DOUBLE_EQ(victim->center.z(), 0.12);
+  ASSERT_EQ(w.pairs.size(), 1u);  // the victim's, one tag found by being seen
+  EXPECT_EQ(victim->pair, 0);
+  EXPECT_EQ(victim->role, TagRole::Target);
+  EXPECT_EQ(w.pairs[0].feature_id, 300);
+  EXPECT_EQ(w.pairs[0].target_id, 300);
+  EXPECT_TRUE(w.pairs[0].valid);
+  EXPECT_EQ(w.valid_pair_count(), 1);
+  EXPECT_TRUE(w.has_victim_tags());
+  // The paper's tags keep their kind.
+  EXPECT_EQ(w.find_tag(3)->kind, TagKind::PairTag);
+}
+
+TEST(WorldLoader, RejectsAFeatureOrVictimTagInAPair) {
+  const std::string text = search_text() + "pairs:\n  - {feature: 100, target: 3, valid: false}\n";
+  EXPECT_EQ(error_of(text), at(text, "{feature: 100,") +
+                                "pair 0: feature: tag 100 is a feature tag (ids 100-259 and "
+                                "300-399), which is never half of a pair");
+}
+
+TEST(WorldLoader, RejectsValidPairsBesideVictimTags) {
+  const std::string text = search_text() + "pairs:\n  - {feature: 3, target: 4, valid: true}\n";
+  EXPECT_TRUE(starts_with(error_of(text), at(text, "pairs:") + "pairs: lists 1 valid pairs, but "
+                                                               "the world has victim tags"));
+}
+
 TEST(WorldLoader, RejectsATagSlidOffTheEndOfItsFace) {
   const std::string text =
       replace_line(paper_text(), "{id: 17,", "  - {id: 17, on: centre_box, face: +x, offset: 0.9}");

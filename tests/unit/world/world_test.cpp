@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -130,6 +131,47 @@ TEST(World, FindsTagsByIdAndCountsValidPairs) {
   EXPECT_EQ(w.find_tag(8)->id, 8);
   EXPECT_EQ(w.find_tag(5), nullptr);
   EXPECT_EQ(w.valid_pair_count(), 2);
+}
+
+TEST(TagKind, IsFixedByTheIdRangeInEveryWorld) {
+  for (const int id : {0, 19, 99, 260, 299, 400, 586}) EXPECT_EQ(tag_kind(id), TagKind::PairTag);
+  for (const int id : {300, 342, 399}) EXPECT_EQ(tag_kind(id), TagKind::Victim);
+  const std::pair<int, int> classes[] = {{100, 0}, {139, 0}, {140, 1}, {179, 1},
+                                         {180, 2}, {219, 2}, {220, 3}, {259, 3}};
+  for (const auto& [id, c] : classes) {
+    EXPECT_EQ(tag_kind(id), TagKind::Feature) << id;
+    EXPECT_EQ(feature_class_of(id), c) << id;
+  }
+  EXPECT_EQ(feature_class_of(99), -1);
+  EXPECT_EQ(feature_class_of(300), -1);
+  // Two classes predict a victim, two are decoys.
+  int predictive = 0;
+  for (const FeatureClass& c : kFeatureClasses) predictive += c.predictive ? 1 : 0;
+  EXPECT_EQ(predictive, 2);
+  EXPECT_STREQ(kFeatureClasses[0].name, "blood");
+}
+
+TEST(World, CountsTheVictimTagsNearATagOnTheFloorPlane) {
+  World w;
+  Tag f, v1, v2, p;
+  f.id = 100;
+  f.kind = TagKind::Feature;
+  f.center = {0.0, 0.0, 0.35};
+  v1.id = 300;
+  v1.kind = TagKind::Victim;
+  v1.center = {1.5, 0.0, 0.12};  // the height does not count
+  v2.id = 301;
+  v2.kind = TagKind::Victim;
+  v2.center = {2.0, 1.0, 0.12};
+  p.id = 3;  // a pair tag is no victim however near
+  p.center = {0.1, 0.0, 0.35};
+  w.tags = {f, v1, v2, p};
+  EXPECT_TRUE(w.has_victim_tags());
+  EXPECT_EQ(w.victims_near(w.tags[0], 2.0), 1);
+  EXPECT_EQ(w.victims_near(w.tags[0], 2.3), 2);
+  EXPECT_EQ(w.victims_near(w.tags[1], 0.5), 0);  // not itself
+  w.tags.erase(w.tags.begin() + 1, w.tags.begin() + 3);
+  EXPECT_FALSE(w.has_victim_tags());
 }
 
 TEST(World, BlockedWhenInsideAnyGrownObstacle) {
