@@ -118,3 +118,4 @@ frontier:                     # frontier exploration baseline (Yamauchi 1997, do
   no_progress_steps: 8        # steps in a row without the path to the target getting shorter: blacklist it
   bump_limit: 2               # bumps while pursuing one target: blacklist it
   blacklist_radius: 0.3       # m: a frontier whose goal lies this near a blacklisted goal is never chosen again
+  search_range: 1.5           # m: frontier-search's searched area is what the scans saw within this (a victim tag's decode range)

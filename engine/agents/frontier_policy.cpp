@@ -42,12 +42,13 @@ Eigen::Vector2d direction(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
 
 }  // namespace
 
-FrontierPolicy::FrontierPolicy(const Config& config)
+FrontierPolicy::FrontierPolicy(const Config& config, bool search)
     : config_(config),
       params_(config.frontier),
       finder_(mapping::FrontierParams{config.frontier.min_cluster_size,
                                       config.robot.radius + config.frontier.inflation_margin +
-                                          config.frontier.clearance_distance}) {}
+                                          config.frontier.clearance_distance}),
+      search_(search) {}
 
 void FrontierPolicy::reset_episode() {
   if (planner_) planner_->reset();
@@ -237,6 +238,12 @@ Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/
   if (!input.costmap)
     throw LogicError("frontier policy: the episode gave it no costmap (PolicyInput::costmap)");
   const Costmap& map = *input.costmap;
+  if (search_ && !input.searched)
+    throw LogicError("frontier-search policy: the episode gave it no searched area");
+  // Where the frontiers are: the map's, or the searched area's (same geometry).
+  const Costmap& seen = search_ ? *input.searched : map;
+  if (!(seen.geometry() == map.geometry()))
+    throw LogicError("frontier-search policy: the searched area is not on the map's grid");
   if (!planner_ || !(planner_->geometry() == map.geometry())) {
     const FrontierConfig& f = params_;
     planner_.emplace(map.geometry(),
@@ -258,7 +265,7 @@ Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/
   planner.remember_obstacles(map);
   const auto robot = map.world_to_cell(pose.position());
   if (!robot) throw LogicError("frontier policy: the robot is off the map");
-  finder_.find(map, [&](int x, int y) { return planner.traversable(map, x, y); });
+  finder_.find(seen, [&](int x, int y) { return planner.traversable(map, x, y); });
 
   released_.reset();
   if (target_) {
@@ -270,11 +277,11 @@ Choice FrontierPolicy::choose(const PolicyInput& input, std::mt19937_64& /*rng*/
   }
   std::optional<Path> path = pursue(map, *robot, pose);
   if (!path && !finder_.frontiers().empty() && look_turns_left_ == 0 &&
-      (known_at_retry_ < 0 || map.known_cells() >= known_at_retry_ + retry_growth_cells(map))) {
+      (known_at_retry_ < 0 || seen.known_cells() >= known_at_retry_ + retry_growth_cells(map))) {
     // Frontiers are left but none can be pursued, and the map has grown since they were last
     // given up on: what failed then (a goal reached that is still a frontier, no progress, a
     // bump) may not fail now. Every one is tried again; if none can be, the robot looks around.
-    known_at_retry_ = map.known_cells();
+    known_at_retry_ = seen.known_cells();
     blacklist_.clear();
     path = pursue(map, *robot, pose);
     if (!path) look_turns_left_ = kLooks;

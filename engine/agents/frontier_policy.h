@@ -41,6 +41,12 @@
 ///
 /// A bumper press also makes the cells just beyond the pressed arc obstacles for the planner.
 /// The policy never writes the costmap: unknown space stays unknown.
+///
+/// frontier-search (the exhaustive search baseline) is the same explorer on the searched area
+/// (PolicyInput::searched: what the scans saw within frontier.search_range, a victim tag's decode
+/// range): its frontiers are the Free cells of that area 4-adjacent to cells not seen from so
+/// near, so it ends only when every reachable place has been seen from within the range. It
+/// plans and steers on the episode's map, as frontier does.
 
 #include <optional>
 #include <vector>
@@ -60,11 +66,12 @@ class FrontierPolicy : public Policy {
   /// A goal nearer than this (m) to the robot is taken only when no other target is left.
   static constexpr double kMinGoalDistance = 0.6;
 
-  /// Reads config.frontier, the robot radius and the forward distance.
-  explicit FrontierPolicy(const Config& config);
+  /// Reads config.frontier, the robot radius and the forward distance; `search`: frontier-search.
+  explicit FrontierPolicy(const Config& config, bool search = false);
 
-  const char* name() const override { return "frontier"; }
-  /// Needs input.costmap; throws sar::Error without it.
+  const char* name() const override { return search_ ? "frontier-search" : "frontier"; }
+  double search_range() const override { return search_ ? params_.search_range : 0.0; }
+  /// Needs input.costmap (and input.searched for frontier-search); throws sar::Error without.
   Choice choose(const PolicyInput& input, std::mt19937_64& rng) override;
   void reset_episode() override;
   bool done() const override { return done_; }
@@ -117,6 +124,7 @@ class FrontierPolicy : public Policy {
   std::optional<Target> released_;  ///< the target let go this step as explored, if any
   std::vector<Eigen::Vector2i> path_;
   std::vector<Eigen::Vector2i> blacklist_;
+  bool search_ = false;          ///< frontier-search: the frontiers of the searched area
   bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
   bool done_ = false;
   int look_turns_left_ = 0;         ///< turns left of a look around, with nothing to pursue

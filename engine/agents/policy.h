@@ -21,6 +21,8 @@ struct PolicyInput {
   const sensors::Observation& obs;            ///< the observation they were encoded from
   double tau;                                 ///< Boltzmann temperature for this step
   const mapping::Costmap* costmap = nullptr;  ///< the episode's map after obs (map-based policies)
+  /// The area searched so far (obs included), for a policy whose search_range() is > 0.
+  const mapping::Costmap* searched = nullptr;
 };
 
 /// A policy's choice, with what it computed to make it (the logs and the GUI show these).
@@ -89,6 +91,9 @@ class Policy {
   /// left); the evaluation then ends. Decided in choose(), so the step on which it turns true
   /// has already been taken.
   virtual bool done() const { return false; }
+  /// m: > 0 asks the episode for the searched area, what the scans saw within this range
+  /// (PolicyInput::searched).
+  virtual double search_range() const { return 0.0; }
 };
 
 }  // namespace sar::agents

@@ -213,6 +213,9 @@ struct FrontierConfig {
   int bump_limit = 2;  ///< bumps while pursuing one target: blacklist it
   double blacklist_radius =
       0.3;  ///< m: frontiers whose goal lies this near a blacklisted goal are skipped
+  /// m: the frontier-search policy's searched area is what the scans saw within this range (a
+  /// victim tag's decode range); its frontiers are those of that area. Plain frontier ignores it.
+  double search_range = 1.5;
 };
 
 /// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).

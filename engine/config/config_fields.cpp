@@ -186,6 +186,7 @@ constexpr ConfigField<F> kFrontier[] = {
     {"no_progress_steps", &F::no_progress_steps, Range::at_least(1.0)},
     {"bump_limit", &F::bump_limit, Range::at_least(1.0)},
     {"blacklist_radius", &F::blacklist_radius, Range::at_least(0.0)},
+    {"search_range", &F::search_range, Range{0.0, 5.0, true, false}, AddedLater{"search worlds"}},
 };
 
 // A member added to a section struct must be added to its table too (config_fields_test also

@@ -10,14 +10,15 @@
 namespace sar::experiment {
 
 const std::vector<std::string>& policy_names() {
-  static const std::vector<std::string> names = {"rl", "random", "tabular", "frontier"};
+  static const std::vector<std::string> names = {"rl", "random", "tabular", "frontier",
+                                                 "frontier-search"};
   return names;
 }
 
 std::string learner_of(const std::string& policy) {
   if (policy == "rl" || policy == "random") return "rl";
   if (policy == "tabular") return "tabular";
-  if (policy == "frontier") return "";
+  if (policy == "frontier" || policy == "frontier-search") return "";
   std::string known;
   for (const std::string& n : policy_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("unknown policy '" + policy + "' (known: " + known + ")");
@@ -38,7 +39,8 @@ std::unique_ptr<agents::Policy> make_policy(const std::string& name, Learners& l
     throw LogicError("make_policy: '" + name + "' needs a network (Learners::add_for)");
   if (learner == "tabular" && !learners.table)
     throw LogicError("make_policy: 'tabular' needs a table (Learners::add_for)");
-  if (name == "frontier") return std::make_unique<agents::FrontierPolicy>(config);
+  if (name == "frontier" || name == "frontier-search")
+    return std::make_unique<agents::FrontierPolicy>(config, name == "frontier-search");
   if (name == "tabular")
     return std::make_unique<agents::TabularPolicy>(*learners.table, config, learn);
   // The paper's random walk is the RL agent acting at τ = 1 (§IV.III).

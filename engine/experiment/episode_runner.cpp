@@ -30,6 +30,7 @@ EpisodeRunner::EpisodeRunner(const world::World& world, const Config& config,
       rng_(seed),
       victims_(world) {
   if (encoder_.wants_cue()) cue_.emplace(costmap_.geometry(), encoder_.cue_params());
+  if (policy_.search_range() > 0.0) searched_.emplace(world, config.mapping);
 }
 
 void EpisodeRunner::encode(const sensors::Observation& obs, const mapping::ExplorationStep& grid,
@@ -44,11 +45,18 @@ void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
   const StageScope stage(Stage::Costmap);
   const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
   costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
+  if (searched_) {
+    // The same beams, seen only as far as the search range: a return beyond it clears to it.
+    search_scan_ = frame.scan;
+    search_scan_.range_max = std::min(frame.scan.range_max, policy_.search_range());
+    searched_->update(cam.translation().head<2>(), frame.pose.yaw, search_scan_);
+  }
 }
 
 void EpisodeRunner::finish_map() {
   const StageScope stage(Stage::Costmap);
   costmap_.clear_footprint(robot_.pose().position(), config_.robot.radius);
+  if (searched_) searched_->clear_footprint(robot_.pose().position(), config_.robot.radius);
   coverage_ = ground_truth_.coverage(costmap_);
   if (observer_)
     for (const sensors::SensorFrame& frame : sensing_.frames()) observer_(frame);
@@ -58,6 +66,7 @@ void EpisodeRunner::reset_episode() {
   ++episode_;
   episode_steps_ = 0;
   costmap_.reset();
+  if (searched_) searched_->reset();
   tracker_.reset();
   victims_.reset();
   robot_.reset(world_.start);
@@ -70,7 +79,7 @@ void EpisodeRunner::reset_episode() {
 }
 
 agents::Choice EpisodeRunner::assess(double tau) {
-  return policy_.assess({state_, obs_, tau, &costmap_});
+  return policy_.assess({state_, obs_, tau, &costmap_, searched()});
 }
 
 EpisodeSnapshot EpisodeRunner::snapshot() const {
@@ -125,6 +134,7 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
     fail(error.what());
   }
   policy_.reset_episode();
+  if (searched_) searched_->reset();
   episode_ = static_cast<int>(e.episode);
   victims_.restore(e.discovered);
   obs_ = obs;
@@ -153,7 +163,7 @@ StepRecord EpisodeRunner::step(long step, double tau) {
   agents::Choice choice;
   {
     const StageScope stage(Stage::Learn);
-    choice = policy_.choose({state_, obs_, tau, &costmap_}, rng_);
+    choice = policy_.choose({state_, obs_, tau, &costmap_, searched()}, rng_);
   }
   // 2. Simbody executes the action; the Kinect takes a frame every sensor period and at its end;
   // 3. each frame updates the cost-map as soon as it is collected (while the renderer draws the

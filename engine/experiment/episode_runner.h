@@ -97,6 +97,10 @@ class EpisodeRunner {
   /// This episode's pairs: found, sighted, confirmed; the first observation counts as step 0.
   const VictimTally& victims() const { return victims_; }
   const mapping::Costmap& costmap() const { return costmap_; }
+  /// The searched area: what the scans saw within the policy's search_range() (nullptr when the
+  /// policy asks for none). Free cells were seen within range, Lethal ones are obstacle faces
+  /// seen within it, Unknown ones were not seen from that near.
+  const mapping::Costmap* searched() const { return searched_ ? &*searched_ : nullptr; }
   const mapping::GroundTruth& ground_truth() const { return ground_truth_; }
   const sensors::Observation& observation() const { return obs_; }
   const Eigen::VectorXd& state() const { return state_; }
@@ -110,7 +114,8 @@ class EpisodeRunner {
   std::mt19937_64& rng() { return rng_; }
 
   /// The episode in progress, between steps (see EpisodeSnapshot). The policy's own episode
-  /// memory is not in it: the learners (rl, tabular) have none.
+  /// memory is not in it: the learners (rl, tabular) have none. Nor is the searched area: a
+  /// restored episode's starts empty (only frontier-search reads it, and it does not learn).
   EpisodeSnapshot snapshot() const;
   /// Continues a snapshot() instead of starting with reset_episode(); one sensed by another
   /// backend is accepted (the caller may say so: the run then differs). Throws sar::InputError
@@ -150,6 +155,8 @@ class EpisodeRunner {
   StepSensing sensing_;
   agents::Policy& policy_;
   mapping::Costmap costmap_;
+  std::optional<mapping::Costmap> searched_;  // policy_.search_range() > 0 only
+  sensors::LaserScan search_scan_;            // a frame's scan limited to the search range
   mapping::GroundTruth ground_truth_;
   mapping::ExplorationTracker tracker_;
   StateEncoder encoder_;

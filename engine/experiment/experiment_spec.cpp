@@ -13,6 +13,7 @@
 #include "engine/core/fnv1a.h"
 #include "engine/core/resource_limits.h"
 #include "engine/core/yaml_reader.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/run_footprint.h"
 #include "engine/world/world_generator.h"
 #include "engine/world/world_loader.h"
@@ -201,9 +202,12 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
     for (const SpecArm& other : spec.arms)
       if (other.name == arm.name) a.at("name").fail("two arms are called '" + arm.name + "'");
     arm.policy = a.at("policy").as_string();
-    if (arm.policy != "rl" && arm.policy != "random" && arm.policy != "frontier" &&
-        arm.policy != "tabular")
-      a.at("policy").fail("'" + arm.policy + "' is not one of rl, random, frontier, tabular");
+    const std::vector<std::string>& policies = policy_names();
+    if (std::find(policies.begin(), policies.end(), arm.policy) == policies.end()) {
+      std::string known;
+      for (const std::string& n : policies) known += (known.empty() ? "" : ", ") + n;
+      a.at("policy").fail("'" + arm.policy + "' is not one of " + known);
+    }
     if (const auto t = a.find("train_steps")) {
       arm.train_steps = t->as_int(Range::closed(0, 100000000));
       if (arm.train_steps > 0 && arm.policy != "rl" && arm.policy != "tabular")

@@ -3,7 +3,8 @@
 // early, at 1-87 % coverage) and in a side room behind a 1.0 m door seen only as a thin strip, it
 // explores to episode.coverage_complete within the evaluation budget. A run that ends with the
 // policy done short of that is an error naming the world, the step and what was left.
-// (The measurement over 200 worlds per set: docs/results/frontier_completeness.md.)
+// (The measurement over 200 worlds per set: docs/results/frontier_completeness.md.) And
+// frontier-search, the exhaustive searcher, finds the small victim tags exploration passes by.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "engine/agents/frontier_policy.h"
 #include "engine/config/config.h"
+#include "engine/core/error.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/experiment/evaluation_episode.h"
 #include "engine/sensors/geometric_sensors.h"
@@ -77,6 +79,59 @@ TEST(FrontierCompleteness, AGoalThatIsNoFrontierCellStillCountsItsProgress) {
   // which is let go as explored at every step and chosen again; while progress restarted with
   // each choice, the robot turned L15, R15, L15, ... in place until the step limit.
   for (std::uint64_t s : {154, 171}) expect_explored(generated("medium", s), 2000);
+}
+
+TEST(FrontierSearch, FindsEveryVictimTagThatExplorationAt5MetresPassesBy) {
+  // Small victim tags are decoded only within about 3 m, and low: the explorer, done when every
+  // place was seen from within 5 m, passes some by; the searcher, done only when every place
+  // was seen from within frontier.search_range, finds them all.
+  Config config;
+  config.episode.eval_max_steps = 3000;
+  int explorer_found = 0, searcher_found = 0, victims = 0;
+  for (std::uint64_t seed : {3000, 3001, 3002, 3003}) {
+    const world::World w = generated("search_small", seed);
+    victims += w.valid_pair_count();
+    for (const bool search : {false, true}) {
+      FrontierPolicy policy(config, search);
+      sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config,
+                                        1);
+      experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
+      experiment::EvaluationEpisode evaluation(runner, 3000);
+      evaluation.start();
+      ASSERT_EQ(runner.searched() != nullptr, search);
+      while (!evaluation.done()) evaluation.step(config.learning.tau_min);
+      (search ? searcher_found : explorer_found) += runner.pairs_found();
+      if (search) {
+        EXPECT_EQ(runner.pairs_found(), w.valid_pair_count())
+            << w.name << ": frontier-search missed";
+        // What was seen from near was seen: the searched area lies inside the map's known part.
+        const mapping::Costmap& seen = *runner.searched();
+        for (int y = 0; y < seen.height(); ++y)
+          for (int x = 0; x < seen.width(); ++x) {
+            if (seen.at(x, y) != mapping::Costmap::kUnknown) {
+              ASSERT_NE(runner.costmap().at(x, y), mapping::Costmap::kUnknown) << x << ", " << y;
+            }
+          }
+      }
+    }
+  }
+  EXPECT_EQ(searcher_found, victims);
+  EXPECT_LT(explorer_found, victims) << "the worlds do not tell the two apart";
+}
+
+TEST(FrontierSearch, NeedsTheSearchedArea) {
+  const Config config;
+  FrontierPolicy policy(config, true);
+  EXPECT_STREQ(policy.name(), "frontier-search");
+  EXPECT_DOUBLE_EQ(policy.search_range(), config.frontier.search_range);
+  EXPECT_DOUBLE_EQ(FrontierPolicy(config).search_range(), 0.0);
+  const world::World w = world::load_world(kAssets + "/worlds/side_room.yaml");
+  const mapping::Costmap map(w, config.mapping);
+  const Eigen::VectorXd state = Eigen::VectorXd::Zero(52);
+  sensors::Observation obs;
+  obs.pose = w.start;
+  std::mt19937_64 rng(1);
+  EXPECT_THROW(policy.choose({state, obs, 1.0, &map}, rng), LogicError);
 }
 
 }  // namespace

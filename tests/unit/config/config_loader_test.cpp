@@ -99,6 +99,7 @@ void expect_same(const Config& a, const Config& b) {
   EXPECT_EQ(a.frontier.no_progress_steps, b.frontier.no_progress_steps);
   EXPECT_EQ(a.frontier.bump_limit, b.frontier.bump_limit);
   EXPECT_EQ(a.frontier.blacklist_radius, b.frontier.blacklist_radius);
+  EXPECT_EQ(a.frontier.search_range, b.frontier.search_range);
 }
 
 TEST(ConfigLoader, PaperYamlIsExactlyTheBuiltInDefaults) {
@@ -137,7 +138,7 @@ TEST(ConfigLoader, PaperYamlSpellsOutEveryField) {
       {"frontier",
        {"min_cluster_size", "size_weight", "inflation_margin", "clearance_distance",
         "clearance_cost", "lookahead", "heading_tolerance", "target_radius", "no_progress_steps",
-        "bump_limit", "blacklist_radius"}},
+        "bump_limit", "blacklist_radius", "search_range"}},
   };
   const YAML::Node root = YAML::LoadFile(kPaperConfig);
   std::map<std::string, std::set<std::string>> found;
@@ -364,7 +365,7 @@ TEST(ConfigLoader, RejectsBadFrontierValues) {
             "size_weight, inflation_margin, "
             "clearance_distance, clearance_cost, lookahead, heading_tolerance, target_radius, "
             "no_progress_steps, "
-            "bump_limit, blacklist_radius)");
+            "bump_limit, blacklist_radius, search_range)");
 }
 
 TEST(ConfigLoader, RejectsWrongTypes) {

@@ -101,3 +101,4 @@ frontier:
   no_progress_steps: 10
   bump_limit: 3
   blacklist_radius: 0.4
+  search_range: 1.2

@@ -21,12 +21,13 @@ TEST(AgentFactory, EveryNameBuildsItsPolicyWithTheLearnerItActsWith) {
     EXPECT_EQ(a.learners.table != nullptr, a.learner() == "tabular") << name;
     EXPECT_EQ(a.state(nullptr).policy, a.learner()) << "a checkpoint holds the learner";
   }
-  EXPECT_EQ(policy_names(), (std::vector<std::string>{"rl", "random", "tabular", "frontier"}));
+  EXPECT_EQ(policy_names(),
+            (std::vector<std::string>{"rl", "random", "tabular", "frontier", "frontier-search"}));
 }
 
 TEST(AgentFactory, AnUnknownNameIsAnInputErrorNamingTheKnownOnes) {
   EXPECT_EQ(sar::test::error_message_of([] { learner_of("greedy"); }, "greedy"),
-            "unknown policy 'greedy' (known: rl, random, tabular, frontier)");
+            "unknown policy 'greedy' (known: rl, random, tabular, frontier, frontier-search)");
   EXPECT_THROW(make_agent("greedy", test::paper_room(), Config{}, 1, true), InputError);
 }
 
@@ -35,7 +36,8 @@ TEST(AgentFactory, LearningIsSwitchedForTheLearnersAndNeverOnForFrontier) {
   for (const std::string& name : policy_names()) {
     for (bool learn : {false, true}) {
       Agent a = make_agent(name, test::paper_room(), config, 1, learn);
-      EXPECT_EQ(a.policy->learns(), learn && name != "frontier") << name << " learn " << learn;
+      EXPECT_EQ(a.policy->learns(), learn && name.rfind("frontier", 0) != 0)
+          << name << " learn " << learn;
     }
   }
 }
