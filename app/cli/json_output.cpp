@@ -95,6 +95,15 @@ void add_victims_json(json& out, const experiment::VictimTally& victims, bool cl
                      {"judged", classifier ? json(p.judged) : json(nullptr)},
                      {"confirmed_at", classifier ? step(p.confirmed_at) : json(nullptr)}});
   out["pairs"] = std::move(pairs);
+  if (victims.world().victim_radius > 0.0) {
+    json leads = json::array();
+    for (const experiment::VictimLead& l : victims.leads())
+      leads.push_back({{"victim", l.victim},
+                       {"feature", l.feature},
+                       {"feature_seen", step(l.feature_seen)},
+                       {"victim_seen", step(l.victim_seen)}});
+    out["leads"] = std::move(leads);
+  }
 }
 
 json to_json(const sim::ActionResult& r) {

@@ -155,6 +155,7 @@ EpisodeRunner::Sighting EpisodeRunner::tally_pairs(long step, const sensors::Obs
     s.output = policy_.victim_output(state);
   }
   s.new_pairs = victims_.observe(step, obs.pairs, obs.genuine_pairs, s.judged, s.output);
+  victims_.observe_tags(step, obs.tags);
   return s;
 }
 

@@ -46,6 +46,7 @@ void VictimTally::reset() {
     records_[p].valid = world_->pairs[p].valid;
   }
   found_.clear();
+  tag_seen_.assign(world_->tags.size(), -1);
   confirmed_ = 0;
   counts_ = ClassifierCounts{};
   reports_ = 0;
@@ -89,6 +90,41 @@ int VictimTally::observe(long step, const std::vector<int>& pairs, const std::ve
     }
   }
   return found;
+}
+
+void VictimTally::observe_tags(long step, const std::vector<sensors::TagDetection>& tags) {
+  for (const sensors::TagDetection& d : tags) {
+    if (!d.genuine) continue;
+    const world::Tag* t = world_->find_tag(d.id);
+    if (!t) continue;
+    long& seen = tag_seen_[static_cast<std::size_t>(t - world_->tags.data())];
+    if (seen < 0) seen = step;
+  }
+}
+
+std::vector<VictimLead> VictimTally::leads() const {
+  std::vector<VictimLead> out;
+  const world::World& w = *world_;
+  if (w.victim_radius <= 0.0) return out;
+  for (std::size_t v = 0; v < w.tags.size(); ++v) {
+    if (w.tags[v].kind != world::TagKind::Victim) continue;
+    VictimLead lead;
+    lead.victim = w.tags[v].id;
+    lead.victim_seen = tag_seen_[v];
+    for (std::size_t f = 0; f < w.tags.size(); ++f) {
+      const world::Tag& t = w.tags[f];
+      if (t.kind != world::TagKind::Feature || !world::kFeatureClasses[t.feature_class].predictive)
+        continue;
+      if ((t.center.head<2>() - w.tags[v].center.head<2>()).norm() > w.victim_radius) continue;
+      const long seen = tag_seen_[f];
+      if (lead.feature < 0 || (seen >= 0 && (lead.feature_seen < 0 || seen < lead.feature_seen))) {
+        lead.feature = t.id;
+        lead.feature_seen = seen;
+      }
+    }
+    if (lead.feature >= 0) out.push_back(lead);
+  }
+  return out;
 }
 
 void VictimTally::restore(const std::vector<int>& found) {

@@ -26,6 +26,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/sensors/tag_detector.h"
 #include "engine/world/world.h"
 
 namespace sar::experiment {
@@ -63,6 +64,15 @@ struct ClassifierCounts {
   ClassifierCounts& operator+=(const ClassifierCounts& o);
 };
 
+/// In a search world, a victim tag near a predictive feature (World::victim_radius): the lead a
+/// searcher could exploit is the steps from the feature's first sighting to the victim's.
+struct VictimLead {
+  int victim = -1;         ///< the victim tag's id
+  int feature = -1;        ///< of the predictive features near it, the one first seen (else any)
+  long feature_seen = -1;  ///< step of that feature's first genuine sighting; -1 never
+  long victim_seen = -1;   ///< step of the victim's; -1 never
+};
+
 /// The victims of the episode in progress (copyable). The world must outlive it.
 class VictimTally {
  public:
@@ -80,9 +90,17 @@ class VictimTally {
   /// The same, with `genuine` (ascending) the pairs of `pairs` that were genuinely in view.
   int observe(long step, const std::vector<int>& pairs, const std::vector<int>& genuine, int judged,
               std::optional<double> victim_output);
+  /// The tags detected in step `step`: each world tag's first genuine sighting is kept.
+  void observe_tags(long step, const std::vector<sensors::TagDetection>& tags);
   /// Continues an episode whose valid pairs `found` (in order of discovery) were found before a
-  /// snapshot; their first sighting is unknown (-1). Pairs must be valid pairs of the world.
+  /// snapshot; their first sighting is unknown (-1), as is every tag's. Pairs must be valid pairs
+  /// of the world.
   void restore(const std::vector<int>& found);
+  /// Step of each world tag's first genuine sighting (-1 never), by index into World::tags.
+  const std::vector<long>& tags_first_seen() const { return tag_seen_; }
+  /// Every victim tag near a predictive feature, in the world's tag order (none without a
+  /// victim_radius).
+  std::vector<VictimLead> leads() const;
 
   /// Valid pairs found, in order of discovery.
   const std::vector<int>& found() const { return found_; }
@@ -106,6 +124,7 @@ class VictimTally {
   int valid_pairs_;
   std::vector<PairRecord> records_;
   std::vector<int> found_;
+  std::vector<long> tag_seen_;
   int confirmed_ = 0;
   ClassifierCounts counts_;
   long reports_ = 0;

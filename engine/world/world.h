@@ -127,7 +127,10 @@ struct World {
   std::vector<Tag> tags;            ///< in file order
   std::vector<TagPair> pairs;       ///< in file order; a pair's index is its number
   Pose2 start;                      ///< where every episode begins
-  Eigen::AlignedBox2d bounds;       ///< floor rectangle spanning every obstacle
+  /// m: a search world's "near" (its set's radius): a victim tag within it of a predictive
+  /// feature lies near it. 0 in the paper's worlds (`victim_radius:` absent).
+  double victim_radius = 0.0;
+  Eigen::AlignedBox2d bounds;  ///< floor rectangle spanning every obstacle
 
   /// The tag with this id, or nullptr.
   const Tag* find_tag(int id) const;

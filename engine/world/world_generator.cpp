@@ -614,6 +614,7 @@ std::string to_yaml(const GeneratorParams& p, std::uint64_t seed, const Plan& pl
     y += "  - {feature: " + std::to_string(pr.feature_id) +
          ", target: " + std::to_string(pr.target_id) + ", valid: " + (pr.valid ? "true" : "false") +
          "}\n";
+  if (p.search.victims > 0) y += "victim_radius: " + num(p.search.radius) + "\n";
   y += "start: {x: " + num(w.start.x) + ", y: " + num(w.start.y) + ", yaw: " + num(w.start.yaw, 6) +
        "}\n";
   y += "bounds: {min: [" + num(w.bounds.min().x()) + ", " + num(w.bounds.min().y()) + "], max: [" +

@@ -230,8 +230,8 @@ void read_bounds_and_start(const YamlValue& root, World& world, double robot_rad
 
 World parse(const std::string& text, const std::string& source, double robot_radius) {
   const YamlValue root = parse_yaml(text, source);
-  root.expect_keys(
-      {"name", "walls", "boxes", "tag_size", "tag_z", "tags", "pairs", "start", "bounds"});
+  root.expect_keys({"name", "walls", "boxes", "tag_size", "tag_z", "tags", "pairs", "start",
+                    "bounds", "victim_radius"});
   World world;
   world.source = source;
   world.name = root.at("name").as_string();
@@ -272,6 +272,7 @@ World parse(const std::string& text, const std::string& source, double robot_rad
     check_no_overlap(items, world, world.tags.size() - 1);
   }
   read_pairs(root, world);
+  root.read("victim_radius", world.victim_radius, Range::positive());
   read_bounds_and_start(root, world, robot_radius);
   return world;
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/world/world_loader.h"
+
 #include "tests/unit/experiment/episode_fixture.h"
 
 namespace sar::experiment {
@@ -84,6 +86,55 @@ TEST(VictimTally, ResetAndRestoreStartTheEpisodeOver) {
   EXPECT_EQ(t.pairs()[4].first_seen, -1) << "found before the snapshot: when is unknown";
   EXPECT_EQ(t.observe(3, {4}, -1, std::nullopt), 0) << "a restored pair is not found twice";
   EXPECT_THROW(t.restore({1}), LogicError);
+}
+
+/// Victim tag 300 at 1.5 m from blood feature 100 and 2.5 m from clothing feature 140; decoy 180
+/// beside it; victim 301 far from every feature; victim_radius 2 m.
+const world::World& search_room() {
+  static const world::World w = world::parse_world(R"(name: search_room
+walls:
+  - {name: north, center: [0.0, 5.1], size: [10.4, 0.2], height: 1.0}
+  - {name: south, center: [0.0, -5.1], size: [10.4, 0.2], height: 1.0}
+  - {name: east, center: [5.1, 0.0], size: [0.2, 10.4], height: 1.0}
+  - {name: west, center: [-5.1, 0.0], size: [0.2, 10.4], height: 1.0}
+tags:
+  - {id: 100, on: north, face: -y, offset: -1.5}
+  - {id: 140, on: north, face: -y, offset: 2.5}
+  - {id: 180, on: north, face: -y, offset: 0.8}
+  - {id: 300, on: north, face: -y, offset: 0.0, size: 0.1, z: 0.12}
+  - {id: 301, on: south, face: +y, offset: 0.0, size: 0.1, z: 0.12}
+victim_radius: 2.0
+start: {x: 0.0, y: 0.0, yaw: 0.0}
+)",
+                                                   "search_room.yaml");
+  return w;
+}
+
+sensors::TagDetection seen(int id, bool genuine = true) {
+  sensors::TagDetection d;
+  d.id = id;
+  d.genuine = genuine;
+  return d;
+}
+
+TEST(VictimTally, AVictimTagIsFoundWhenSeenAndItsLeadCountsFromItsFeaturesFirstSighting) {
+  const world::World& w = search_room();
+  EXPECT_DOUBLE_EQ(w.victim_radius, 2.0);
+  VictimTally t(w);
+  t.observe_tags(3, {seen(180), seen(100, false)});  // a made-up sighting is no sighting
+  t.observe_tags(5, {seen(100)});
+  t.observe_tags(7, {seen(100), seen(300)});
+  EXPECT_EQ(t.observe(7, {w.find_tag(300)->pair}, -1, std::nullopt), 1);
+  EXPECT_TRUE(t.all_found() == false);
+  const std::vector<VictimLead> leads = t.leads();
+  ASSERT_EQ(leads.size(), 1u) << "victim 301 lies near no feature; a decoy is no lead";
+  EXPECT_EQ(leads[0].victim, 300);
+  EXPECT_EQ(leads[0].feature, 100);  // clothing 140 lies 2.5 m away: not near
+  EXPECT_EQ(leads[0].feature_seen, 5);
+  EXPECT_EQ(leads[0].victim_seen, 7);
+  EXPECT_EQ(t.tags_first_seen()[2], 3);  // the decoy
+  t.reset();
+  EXPECT_EQ(t.leads()[0].feature_seen, -1);
 }
 
 }  // namespace

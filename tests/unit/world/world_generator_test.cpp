@@ -289,6 +289,7 @@ TEST(WorldGenerator, SearchSetsPutVictimsNearPredictiveFeaturesAtTheirRateAndNev
       const World w = parse_world(generate_world_yaml(set.params, seed), "g.yaml", kRadius);
       const FreeSpace fs(w);
       EXPECT_EQ(fs.reached_cells, fs.free_cells) << "free space is not one component";
+      EXPECT_DOUBLE_EQ(w.victim_radius, sp.radius);
       std::array<int, kFeatureClassCount> per_class{};
       std::vector<const Tag*> victim_tags, predictive, decoys;
       for (const Tag& t : w.tags) {
