@@ -44,6 +44,7 @@ fuzz() {
 }
 
 fuzz config assets/config/paper.yaml
-fuzz world assets/worlds/paper_room.yaml assets/worlds/two_rooms.yaml
+fuzz world assets/worlds/paper_room.yaml assets/worlds/two_rooms.yaml \
+  assets/worlds/generated/search_medium_example.yaml
 fuzz checkpoint tests/fuzz/corpus/checkpoint/*.ckpt
 echo "== check_sanitizers: passed"

@@ -21,7 +21,8 @@ TEST_P(GeneratedWorldGolden, OverviewMatchesGolden) {
                              "overview_gen_" + GetParam()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Sets, GeneratedWorldGolden, ::testing::Values("small", "medium", "large"),
+INSTANTIATE_TEST_SUITE_P(Sets, GeneratedWorldGolden,
+                         ::testing::Values("small", "medium", "large", "search_medium"),
                          [](const auto& param_info) { return param_info.param; });
 
 }  // namespace

@@ -110,9 +110,10 @@ seeds: [1]
 arms: [{name: random, policy: random}]
 worlds: [{glob: "../worlds/generated/*_example.yaml"}]
 )");
-  ASSERT_EQ(spec.worlds.size(), 3U);
+  ASSERT_EQ(spec.worlds.size(), 4U);
   EXPECT_EQ(spec.worlds[0].name(), "large_example");
-  EXPECT_EQ(spec.worlds[2].name(), "small_example");
+  EXPECT_EQ(spec.worlds[2].name(), "search_medium_example");
+  EXPECT_EQ(spec.worlds[3].name(), "small_example");
 }
 
 TEST(ExperimentSpec, MalformedSpecsAreLocatedErrors) {
