@@ -21,8 +21,10 @@ StepRecord EvaluationEpisode::step(double tau, long number) {
   const StepRecord r = runner_.step(number, tau);
   const long step = ++m_.steps;
   // A dropped step (physics reset) saw nothing: its record describes the new episode's start.
-  if (!r.physics_reset)
+  if (!r.physics_reset) {
     m_.victims.observe(step, r.pairs_in_view, r.genuine_pairs, r.judged_pair, r.sighting_output);
+    m_.victims.observe_tags(step, runner_.observation().tags);
+  }
   m_.coverage_curve.push_back(r.coverage);
   m_.pairs_curve.push_back(m_.victims.pairs_found());
   m_.trail.push_back(r.pose);

@@ -101,6 +101,15 @@ TEST(FrontierSearch, FindsEveryVictimTagThatExplorationAt5MetresPassesBy) {
       ASSERT_EQ(runner.searched() != nullptr, search);
       while (!evaluation.done()) evaluation.step(config.learning.tau_min);
       (search ? searcher_found : explorer_found) += runner.pairs_found();
+      // The evaluation's tally saw every tag the runner's did: a victim found has been seen,
+      // and so, in these worlds, has its feature.
+      for (const experiment::VictimLead& l : evaluation.measures().victims.leads()) {
+        const bool found =
+            runner.victims().pairs()[static_cast<std::size_t>(w.find_tag(l.victim)->pair)].found;
+        EXPECT_EQ(l.victim_seen >= 0, found) << w.name << " victim " << l.victim;
+        EXPECT_EQ(evaluation.measures().victims.tags_first_seen(),
+                  runner.victims().tags_first_seen());
+      }
       if (search) {
         EXPECT_EQ(runner.pairs_found(), w.valid_pair_count())
             << w.name << ": frontier-search missed";
