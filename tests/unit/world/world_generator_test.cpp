@@ -105,20 +105,6 @@ struct FreeSpace {
   }
 };
 
-/// A reachable point 0.8-3 m in front of the tag, within 45° of its normal, that sees its centre.
-bool seen_from_free_space(const World& w, const FreeSpace& fs, const Tag& t) {
-  const Eigen::Vector2d c = t.center.head<2>();
-  for (double d = 0.8; d <= 3.0 + 1e-9; d += 0.05)
-    for (double deg = -45.0; deg <= 45.0 + 1e-9; deg += 2.5) {
-      const double a = deg * std::acos(-1.0) / 180.0;
-      const Eigen::Vector2d p = c + d * (std::cos(a) * t.normal + std::sin(a) * t.right);
-      if (!fs.reachable(p)) continue;
-      const Eigen::Vector2d to = c - p;
-      if (!cast_ray(w, p, to.normalized(), to.norm() - 1e-6)) return true;
-    }
-  return false;
-}
-
 /// A reachable point near-far m in front of the tag, within 45° of its normal, that sees its
 /// centre.
 bool seen_within(const World& w, const FreeSpace& fs, const Tag& t, double near, double far) {
@@ -132,6 +118,11 @@ bool seen_within(const World& w, const FreeSpace& fs, const Tag& t, double near,
       if (!cast_ray(w, p, to.normalized(), to.norm() - 1e-6)) return true;
     }
   return false;
+}
+
+/// A reachable point 0.8-3 m in front of the tag, within 45° of its normal, that sees its centre.
+bool seen_from_free_space(const World& w, const FreeSpace& fs, const Tag& t) {
+  return seen_within(w, fs, t, 0.8, 3.0);
 }
 
 /// The narrowest gap in front of a wall's end faces (its doors and other openings).
