@@ -1,4 +1,4 @@
-// sar calibrate physics (issue 18, step 2): Simbody's integrators (sim.integrator) at each
+// sar calibrate physics: Simbody's integrators (sim.integrator) at each
 // sim.accuracy and sim.max_step against a reference of the config's integrator at 1e-6, over random
 // 100-action sequences that run into walls: the pose after the last action, the bump events of
 // every action, and the physics time. It says which settings keep the pose within 1 cm and 1 degree

@@ -1,4 +1,4 @@
-// sar experiment run SPEC --out DIR: an experiment as a file (issue 17; docs/architecture.md §10,
+// sar experiment run SPEC --out DIR: an experiment as a file (docs/architecture.md §10,
 // README "Experiments as files").
 //
 // The parent plans the spec's runs, keeps those whose result DIR/runs/<id>.json already holds

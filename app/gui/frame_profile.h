@@ -1,5 +1,5 @@
 #pragma once
-/// FrameProfile: where a GUI frame's time goes (issue 18, step 3). The host and the panels time
+/// FrameProfile: where a GUI frame's time goes (per panel). The host and the panels time
 /// their stages with FrameProfile::Scope; the profile keeps the last frame's milliseconds per
 /// stage and the mean over the last second, for the status bar's tooltip and the quit line.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// RowTracker: which rows of a cell grid changed since the last upload, so that a panel rebuilds
-/// and uploads only those rows of its texture (issue 18: the cost-map changes near the robot,
+/// and uploads only those rows of its texture (the cost-map changes near the robot,
 /// a few rows a step, while the whole 200 x 200 map was converted and uploaded twice a frame).
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-# The generalisation experiment (issue 15; `sar experiment generalise --set small`) as a spec:
+# The generalisation experiment (`sar experiment generalise --set small`) as a spec:
 # does a learned agent explore worlds it was not trained in?
 #   sar experiment run assets/experiments/generalise.yaml --out results/generalise
 # rl-paper trains in the paper's room only, rl-mix in the small set's eight training worlds

@@ -1,4 +1,4 @@
-# The robustness sweep (issue 16; `sar experiment noise`) as a spec: every arm trains under the
+# The robustness sweep (`sar experiment noise`) as a spec: every arm trains under the
 # clean camera and perfect detection (the base config), then is evaluated under each condition:
 # the camera levels, and one detection fault at a time.
 #   sar experiment run assets/experiments/noise.yaml --out results/noise

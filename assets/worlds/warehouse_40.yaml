@@ -1,4 +1,4 @@
-# A 40 x 40 m warehouse for the scale tests (issue 15): the cost-map spans 800 x 800 cells at
+# A 40 x 40 m warehouse for the scale tests: the cost-map spans 800 x 800 cells at
 # 0.05 m. Outer walls 0.2 m thick with their outer faces at x = ±20 m and y = ±20 m (inner faces
 # at ±19.8 m). Two cross walls with 1.5 m doorways split it into a north band, a middle aisle of
 # shelves and a south band; short walls at x = -7 (north) and x = 7 (south) split each band into

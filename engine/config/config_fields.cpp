@@ -42,12 +42,13 @@ constexpr ConfigField<KR> kKinectRgb[] = {
        if (k.level != "clean" && k.level != "low" && k.level != "medium" && k.level != "high")
          value.fail("'" + k.level + "' is not one of clean, low, medium, high");
      },
-     AddedLater{"issue 16"}},
-    {"shading", &KR::shading, Range::closed(-1.0, 1.0), AddedLater{"issue 16"}},
-    {"read_noise", &KR::read_noise, kOverride, AddedLater{"issue 16"}},
-    {"shot_noise", &KR::shot_noise, kOverride, AddedLater{"issue 16"}},
-    {"exposure_time", &KR::exposure_time, Range::closed(-1.0, 1.0), AddedLater{"issue 16"}},
-    {"exposure_jitter", &KR::exposure_jitter, Range::closed(-1.0, 3.0), AddedLater{"issue 16"}},
+     AddedLater{"detection faults"}},
+    {"shading", &KR::shading, Range::closed(-1.0, 1.0), AddedLater{"detection faults"}},
+    {"read_noise", &KR::read_noise, kOverride, AddedLater{"detection faults"}},
+    {"shot_noise", &KR::shot_noise, kOverride, AddedLater{"detection faults"}},
+    {"exposure_time", &KR::exposure_time, Range::closed(-1.0, 1.0), AddedLater{"detection faults"}},
+    {"exposure_jitter", &KR::exposure_jitter, Range::closed(-1.0, 3.0),
+     AddedLater{"detection faults"}},
 };
 
 using Sc = ScanConfig;
@@ -72,25 +73,28 @@ constexpr ConfigField<D> kDetector[] = {
      Unhashed{"the detector finds the same tags with any number of threads, so a checkpoint "
               "resumes under another thread count unchanged"}},
     {"refine_edges", &D::refine_edges},
-    {"regions", &D::regions, Range::any(), AddedLater{"issue 18"}},
+    {"regions", &D::regions, Range::any(), AddedLater{"speed, round two"}},
 };
 
 using DF = DetectionConfig;
 constexpr Range kProbability = Range::closed(0.0, 1.0);
 constexpr ConfigField<DF> kDetection[] = {
-    {"miss_rate", &DF::miss_rate, kProbability, AddedLater{"issue 16"}},
-    {"false_positive_rate", &DF::false_positive_rate, kProbability, AddedLater{"issue 16"}},
+    {"miss_rate", &DF::miss_rate, kProbability, AddedLater{"detection faults"}},
+    {"false_positive_rate", &DF::false_positive_rate, kProbability, AddedLater{"detection faults"}},
     {"false_positive_ids", &DF::false_positive_ids, Range::any(),
      [](const YamlValue& value, const DF& d) {
        if (d.false_positive_ids != "world" && d.false_positive_ids != "any")
          value.fail("'" + d.false_positive_ids + "' is not one of world, any");
      },
-     AddedLater{"issue 16"}},
-    {"misclassification_rate", &DF::misclassification_rate, kProbability, AddedLater{"issue 16"}},
-    {"dropout_rate", &DF::dropout_rate, kProbability, AddedLater{"issue 16"}},
-    {"dropout_frames", &DF::dropout_frames, Range::closed(1.0, 1000.0), AddedLater{"issue 16"}},
-    {"confirm_frames", &DF::confirm_frames, Range::closed(1.0, 100.0), AddedLater{"issue 16"}},
-    {"rate_table", &DF::rate_table, Range::any(), AddedLater{"issue 16"}},
+     AddedLater{"detection faults"}},
+    {"misclassification_rate", &DF::misclassification_rate, kProbability,
+     AddedLater{"detection faults"}},
+    {"dropout_rate", &DF::dropout_rate, kProbability, AddedLater{"detection faults"}},
+    {"dropout_frames", &DF::dropout_frames, Range::closed(1.0, 1000.0),
+     AddedLater{"detection faults"}},
+    {"confirm_frames", &DF::confirm_frames, Range::closed(1.0, 100.0),
+     AddedLater{"detection faults"}},
+    {"rate_table", &DF::rate_table, Range::any(), AddedLater{"detection faults"}},
 };
 
 using L = LearningConfig;
@@ -115,14 +119,14 @@ constexpr ConfigField<L> kLearning[] = {
        if (l.tag_inputs != "onehot" && l.tag_inputs != "index" && l.tag_inputs != "none")
          value.fail("'" + l.tag_inputs + "' is not one of onehot, index, none");
      }},
-    {"frontier_cue", &L::frontier_cue, Range::any(), AddedLater{"issue 15"}},
+    {"frontier_cue", &L::frontier_cue, Range::any(), AddedLater{"generalisation"}},
 };
 
 using E = EpisodeConfig;
 constexpr ConfigField<E> kEpisode[] = {
     {"coverage_complete", &E::coverage_complete, kOpenUnit},
     {"eval_max_steps", &E::eval_max_steps, Range::at_least(1.0)},
-    {"train_max_steps", &E::train_max_steps, Range::at_least(0.0), AddedLater{"issue 15"}},
+    {"train_max_steps", &E::train_max_steps, Range::at_least(0.0), AddedLater{"generalisation"}},
     {"learn_during_eval", &E::learn_during_eval},
 };
 
@@ -159,7 +163,7 @@ constexpr ConfigField<S> kSim[] = {
      [](const YamlValue& value, const S& s) {
        if (!is_sim_integrator(s.integrator)) value.fail(not_a_sim_integrator(s.integrator));
      },
-     AddedLater{"issue 18"}},
+     AddedLater{"speed, round two"}},
 };
 
 using W = RewardConfig;
@@ -170,7 +174,8 @@ constexpr ConfigField<W> kRewards[] = {
     {"forward", &W::forward},
     {"exploration", &W::exploration},
     {"victim", &W::victim},
-    {"frontier_progress", &W::frontier_progress, Range::at_least(0.0), AddedLater{"issue 15"}},
+    {"frontier_progress", &W::frontier_progress, Range::at_least(0.0),
+     AddedLater{"generalisation"}},
 };
 
 using F = FrontierConfig;

@@ -4,7 +4,7 @@
 ///
 /// The paper's state sees the map only through the 10 × 10 m exploration grid that moves with
 /// the robot; once the space around it is explored, every input reads the same in every
-/// direction and the agent has nothing to steer by (issue 15 measured it circling an explored
+/// direction and the agent has nothing to steer by (measured circling an explored
 /// room). The cue is what a frontier planner knows, reduced to a direction:
 ///
 /// - A Dijkstra search (8-connected, octile steps) from the robot's cell over passable cells:

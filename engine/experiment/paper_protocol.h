@@ -32,7 +32,7 @@ struct Arm {
 /// baseline the paper could not run, and rl-1000-blind, the ablation it never ran (does the
 /// agent find victims faster with the tag inputs and the victim reward than without?).
 std::vector<Arm> paper_arms();
-/// The arms of the generalisation experiment (issue 15): rl-paper (trained in the paper's room
+/// The arms of the generalisation experiment: rl-paper (trained in the paper's room
 /// only), rl-mix (trained in a set's training worlds, episodes cycling through them), each for
 /// train_steps steps, the random walk and the frontier baseline. Which worlds an arm trains in
 /// is the experiment's to say (run_arm_across).
@@ -91,7 +91,7 @@ RunResult run_arm(const world::World& world, const Config& config, sensors::Sens
                   const Arm& arm, std::uint64_t seed, long max_steps,
                   const RunProgress& progress = {});
 
-/// The same protocol across worlds (the generalisation experiment, issue 15): an rl arm trains
+/// The same protocol across worlds (the generalisation experiment): an rl arm trains
 /// once, its episodes cycling through the `train` worlds in order (TrainingRun; one runner and
 /// one policy per world, one network), and is then evaluated in each `eval` world in turn, each
 /// evaluation from a copy of the trained network (learning during one evaluation does not carry

@@ -1,5 +1,5 @@
 #pragma once
-/// Where in a Kinect frame a world tag can be (issue 18): the tag detector searches only these
+/// Where in a Kinect frame a world tag can be: the tag detector searches only these
 /// regions instead of the whole frame. A tag is a candidate when it faces the camera, lies within
 /// range and is not hidden wholly behind one obstacle at least as tall as the camera and the tag
 /// (the rays to both ends of the tag meet it first). Its region is the box of its projected
