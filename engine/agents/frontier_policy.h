@@ -53,6 +53,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/agents/goal_driver.h"
 #include "engine/agents/policy.h"
 #include "engine/config/config.h"
 #include "engine/mapping/frontier.h"
@@ -112,20 +113,16 @@ class FrontierPolicy : public Policy {
   static int retry_growth_cells(const mapping::Costmap& map);
   void drop_target(bool blacklist);
   bool select_target(const mapping::Costmap& map, const Eigen::Vector2i& robot, const Pose2& pose);
-  void mark_bumps(const Pose2& pose, const sim::Bumps& bumps);
-  sim::Action steer(const mapping::Costmap& map, const Pose2& pose);
-  bool forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw) const;
 
   Config config_;
   FrontierConfig params_;
   mapping::FrontierFinder finder_;
-  std::optional<mapping::PathPlanner> planner_;
+  GoalDriver driver_;
   std::optional<Target> target_;
   std::optional<Target> released_;  ///< the target let go this step as explored, if any
   std::vector<Eigen::Vector2i> path_;
   std::vector<Eigen::Vector2i> blacklist_;
-  bool search_ = false;          ///< frontier-search: the frontiers of the searched area
-  bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
+  bool search_ = false;  ///< frontier-search: the frontiers of the searched area
   bool done_ = false;
   int look_turns_left_ = 0;         ///< turns left of a look around, with nothing to pursue
   int known_at_retry_ = -1;         ///< the map's known cells at the last retry (-1: none yet)
