@@ -168,6 +168,8 @@ sar_cli_test(ExperimentGeneraliseNeedsTestSeeds 2 "^error: --set .*set_without_t
 sar_cli_test(ExperimentGeneraliseRejectsTwoSetsOfOneName 2 "^error: --set: two sets are called 'small'" experiment generalise --set small --set ${CMAKE_CURRENT_SOURCE_DIR}/../assets/worlds/sets/small.yaml --worlds 1 --out ${SAR_CLI_OUT}/twosets)
 add_test(NAME Cli.ExperimentNoiseRunsEndToEnd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/noise.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/noise)
+add_test(NAME Cli.SearchExperimentRunsEveryArmAndWritesTheSearchColumns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/search_spec.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/search)
 add_test(NAME Cli.ExperimentRunIsResumableAndEqualsThePaperCommand
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiment_spec.sh $<TARGET_FILE:sar> ${SAR_CLI_OUT}/spec)
 if(SAR_WITH_MPI)
@@ -176,7 +178,7 @@ if(SAR_WITH_MPI)
                    ${MPIEXEC_EXECUTABLE} ${SAR_CLI_OUT}/mpi)
 endif()
 sar_cli_test(ExperimentRunNeedsASpecFile 2 "^error: .*nosuch.yaml" experiment run ${SAR_CLI_OUT}/nosuch.yaml --out ${SAR_CLI_OUT}/x)
-sar_cli_test(ExperimentRunLocatesASpecError 2 "^error: .*bad_spec.yaml:5: arms\\[0\\].policy: 'greedy' is not one of rl, random, tabular, frontier, frontier-search" experiment run ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_spec.yaml --out ${SAR_CLI_OUT}/x)
+sar_cli_test(ExperimentRunLocatesASpecError 2 "^error: .*bad_spec.yaml:5: arms\\[0\\].policy: 'greedy' is not one of rl, random, tabular, frontier, frontier-search, searcher, frontier-features" experiment run ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_spec.yaml --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentNoiseRejectsAnUnknownRemedy 2 "^error: --remedy: 'luck' is not one of none, confirm, train-noisy" experiment noise --remedy luck --out ${SAR_CLI_OUT}/x)
 sar_cli_test(ExperimentNoiseRejectsARateAboveOne 2 "^error: --misses: '1.5' is not a rate in \\(0, 1\\]" experiment noise --misses 1.5 --out ${SAR_CLI_OUT}/noise_bad)
 sar_cli_test(ExperimentNoiseRejectsAnUnknownLevel 2 "^error: --levels: 'dark' is not one of clean, low, medium, high" experiment noise --levels clean,dark --out ${SAR_CLI_OUT}/noise_bad)

@@ -135,8 +135,20 @@ nlohmann::json run_result_json(const experiment::RunResult& r, const std::string
                       {"learning_during_eval", r.learning_during_eval},
                       {"coverage_curve", r.coverage_curve},
                       {"pairs_curve", r.pairs_curve},
-                      {"trail", trail}};
+                      {"trail", trail},
+                      {"stopped", r.stopped},
+                      {"steps_after_last_victim", r.steps_after_last_victim()},
+                      {"victims_missed_by_stopping", r.victims_missed_by_stopping()}};
   add_victims_json(j, r.victims, r.classifier);
+  if (r.feature_judgements) {
+    const agents::Judgements& f = *r.feature_judgements;
+    j["feature_classifier"] = {{"true_positives", f.true_positives},
+                               {"false_positives", f.false_positives},
+                               {"false_negatives", f.false_negatives},
+                               {"true_negatives", f.true_negatives}};
+  } else {
+    j["feature_classifier"] = nullptr;
+  }
   return j;
 }
 

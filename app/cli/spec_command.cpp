@@ -26,6 +26,13 @@
 #include <unordered_set>
 #include <vector>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
@@ -38,9 +45,11 @@
 #include "engine/core/atomic_file.h"
 #include "engine/core/error.h"
 #include "engine/core/unfinished_outputs.h"
+#include "engine/experiment/agent_checkpoint.h"
 #include "engine/experiment/experiment_spec.h"
 #include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/run_statistics.h"
+#include "engine/learning/checkpoint.h"
 #include "engine/world/world_generator.h"
 #include "engine/world/world_loader.h"
 
@@ -62,7 +71,70 @@ struct RunOneOptions {
   std::string spec;
   std::size_t index = 0;
   std::string id;
+  std::string agents;  ///< where trained agents are kept ("" : none)
 };
+
+/// An exclusive lock on a file (flock), held until released or destroyed.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : path_(path) {}
+  ~FileLock() { release(); }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+  void acquire() {
+    fd_ = ::open(path_.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0)
+      throw RuntimeFailure("cannot lock " + path_ + ": " + std::strerror(errno));
+  }
+  void release() {
+    if (fd_ < 0) return;
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+    fd_ = -1;
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+/// The store of trained agents in dir: DIR/<training id>.ckpt (the learners) and .json (the
+/// training's physics resets), written once by the first run that trains the agent while the
+/// others that need it wait on DIR/<training id>.lock.
+experiment::AgentStore agent_store(const std::string& dir, const PlannedRun& run,
+                                   std::shared_ptr<FileLock> lock) {
+  const std::string stem = dir + "/" + run.training_id();
+  const Config config = run.train_config();
+  const std::string learner = experiment::learner_of(run.arm->policy);
+  auto state = [learner](experiment::Learners& l) {
+    return experiment::AgentState{learner, l.network.get(), l.table.get(), nullptr,
+                                  l.searcher.get()};
+  };
+  experiment::AgentStore store;
+  store.load = [=](experiment::Learners& learners, int& resets) {
+    lock->acquire();
+    std::error_code ec;
+    if (!fs::exists(stem + ".ckpt", ec) || !fs::exists(stem + ".json", ec)) return false;
+    const learning::Checkpoint c = learning::load_checkpoint(stem + ".ckpt");
+    experiment::AgentState st = state(learners);
+    experiment::restore_checkpoint(c, stem + ".ckpt", config, st, true);
+    resets = nlohmann::json::parse(read_text_file(stem + ".json", "stored agent"))
+                 .at("training_physics_resets")
+                 .get<int>();
+    lock->release();
+    return true;
+  };
+  store.save = [=](experiment::Learners& learners, int resets) {
+    write_file_atomic(
+        stem + ".json",
+        nlohmann::json{{"training_physics_resets", resets}, {"key", run.training_key()}}.dump(1) +
+            "\n");
+    learning::save_checkpoint(stem + ".ckpt",
+                              experiment::agent_checkpoint(config, state(learners)));
+    lock->release();
+  };
+  return store;
+}
 
 experiment::SpecDefaults spec_defaults() {
   return {app::asset_dir() + "/config/paper.yaml", app::asset_dir() + "/worlds/sets"};
@@ -108,12 +180,19 @@ void run_one(const RunOneOptions& o) {
       for (const experiment::WorldRef& w : run.arm->train_worlds)
         train.push_back(slot(w, run.train_config()));
   }
-  const std::vector<experiment::RunResult> results =
-      experiment::run_arm_across(train, eval, run.train_config(), run.eval_config(), arm, run.seed,
-                                 run.max_steps(), [](long done, long total) {
-                                   std::printf("progress %ld %ld\n", done, total);
-                                   std::fflush(stdout);
-                                 });
+  // An agent trained in worlds of its own is trained once and kept for the other runs.
+  std::optional<experiment::AgentStore> store;
+  std::error_code ec;
+  if (!o.agents.empty() && !run.training_id().empty() && fs::is_directory(o.agents, ec))
+    store = agent_store(o.agents, run,
+                        std::make_shared<FileLock>(o.agents + "/" + run.training_id() + ".lock"));
+  const std::vector<experiment::RunResult> results = experiment::run_arm_across(
+      train, eval, run.train_config(), run.eval_config(), arm, run.seed, run.max_steps(),
+      [](long done, long total) {
+        std::printf("progress %ld %ld\n", done, total);
+        std::fflush(stdout);
+      },
+      store ? &*store : nullptr);
   nlohmann::json j =
       run_result_json(results.front(), stacks.front()->sensors().name(), run.max_steps());
   j["run_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -187,12 +266,33 @@ std::string number_cell(const nlohmann::json& v) {
   return v.is_null() ? std::string() : fixed(v.get<double>(), 4);
 }
 
+/// The searcher's feature classifier in a stored result: its pooled counts, precision, recall.
+struct FeatureScores {
+  int tp = 0, fp = 0, fn = 0, tn = 0;
+  std::optional<double> precision, recall;
+};
+
+FeatureScores feature_scores(const nlohmann::json& j) {
+  FeatureScores f;
+  const auto it = j.find("feature_classifier");
+  if (it == j.end() || it->is_null()) return f;
+  f.tp = it->at("true_positives").get<int>();
+  f.fp = it->at("false_positives").get<int>();
+  f.fn = it->at("false_negatives").get<int>();
+  f.tn = it->at("true_negatives").get<int>();
+  if (f.tp + f.fp > 0) f.precision = static_cast<double>(f.tp) / (f.tp + f.fp);
+  if (f.tp + f.fn > 0) f.recall = static_cast<double>(f.tp) / (f.tp + f.fn);
+  return f;
+}
+
 void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
                     const ExperimentSpec& spec) {
   std::ostringstream s;
   s << "id,arm,policy,world,condition,seed,train_steps,sensors,status,steps,max_steps,"
        "steps_to_explore,steps_to_all_pairs,coverage,pairs_found,valid_pairs,victims_confirmed,"
-       "victim_reports,false_reports,precision,recall,bumped_steps,physics_resets,error\n";
+       "victim_reports,false_reports,precision,recall,bumped_steps,physics_resets,"
+       "steps_to_all_victims,victims_found,victims,steps_after_last_victim,"
+       "victims_missed_by_stopping,feature_precision,feature_recall,error\n";
   for (const Row& r : rows) {
     const PlannedRun& p = *r.run;
     s << p.id() << "," << p.arm->name << "," << p.arm->policy << "," << p.world->name() << ","
@@ -209,9 +309,14 @@ void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
         << "," << j.at("victim_reports").get<int>() << "," << j.at("false_reports").get<int>()
         << "," << (c.is_null() ? std::string() : number_cell(c.at("precision"))) << ","
         << (c.is_null() ? std::string() : number_cell(c.at("recall"))) << ","
-        << j.at("bumped_steps").get<int>() << "," << j.at("physics_resets").get<int>() << ",\n";
+        << j.at("bumped_steps").get<int>() << "," << j.at("physics_resets").get<int>() << ","
+        << steps_cell(j, "steps_to_all_pairs") << "," << j.at("pairs_found").get<int>() << ","
+        << j.at("valid_pairs").get<int>() << "," << j.value("steps_after_last_victim", 0L) << ","
+        << j.value("victims_missed_by_stopping", 0) << ",";
+      const FeatureScores f = feature_scores(j);
+      s << fixed_or_blank(f.precision, 4) << "," << fixed_or_blank(f.recall, 4) << ",\n";
     } else {
-      s << ",,,,,,,,,,,,,," << csv_text(r.stored->error) << "\n";
+      s << ",,,,,,,,,,,,,,,,,,,,," << csv_text(r.stored->error) << "\n";
     }
   }
   write_file_atomic(out("runs.csv"), s.str());
@@ -230,12 +335,16 @@ struct GroupStats {
   double coverage_median = 0, found_median = 0, false_reports_mean = 0;  ///< ok > 0 only
   bool classifier = false;
   experiment::ClassifierCounts pooled;
+  FeatureScores features;  ///< pooled over the runs whose policy has the feature classifier
+  bool feature_classifier = false;
+  int victims_found = 0, victims = 0, missed_by_stopping = 0;
+  double after_last_median = 0;  ///< steps after the last victim, ok > 0 only
 };
 
 GroupStats stats_of(const Group& g) {
   GroupStats st;
   std::vector<long> explore, pairs;
-  std::vector<double> coverage, found;
+  std::vector<double> coverage, found, after_last;
   double false_reports = 0;
   for (const Row* r : g.rows) {
     if (!r->stored->ok) {
@@ -251,6 +360,18 @@ GroupStats stats_of(const Group& g) {
                     std::max(1, j.at("valid_pairs").get<int>()));
     false_reports += j.at("false_reports").get<int>();
     st.resets += j.at("physics_resets").get<int>();
+    st.victims_found += j.at("pairs_found").get<int>();
+    st.victims += j.at("valid_pairs").get<int>();
+    st.missed_by_stopping += j.value("victims_missed_by_stopping", 0);
+    after_last.push_back(static_cast<double>(j.value("steps_after_last_victim", 0L)));
+    if (const auto f = j.find("feature_classifier"); f != j.end() && !f->is_null()) {
+      const FeatureScores one = feature_scores(j);
+      st.feature_classifier = true;
+      st.features.tp += one.tp;
+      st.features.fp += one.fp;
+      st.features.fn += one.fn;
+      st.features.tn += one.tn;
+    }
     if (const nlohmann::json& c = j.at("classifier"); !c.is_null()) {
       st.classifier = true;
       st.pooled.true_positives += c.at("true_positives").get<int>();
@@ -265,7 +386,11 @@ GroupStats stats_of(const Group& g) {
     st.coverage_median = experiment::quantile(coverage, 0.5);
     st.found_median = experiment::quantile(found, 0.5);
     st.false_reports_mean = false_reports / st.ok;
+    st.after_last_median = experiment::quantile(after_last, 0.5);
   }
+  FeatureScores& f = st.features;
+  if (f.tp + f.fp > 0) f.precision = static_cast<double>(f.tp) / (f.tp + f.fp);
+  if (f.tp + f.fn > 0) f.recall = static_cast<double>(f.tp) / (f.tp + f.fn);
   return st;
 }
 
@@ -280,7 +405,11 @@ std::string summary_line(const Group& g, bool by_world) {
     << "," << (ok ? fixed(st.found_median, 4) : "") << ","
     << (ok ? fixed(st.false_reports_mean, 4) : "") << ","
     << (st.classifier ? fixed_or_blank(st.pooled.precision(), 4) : "") << ","
-    << (st.classifier ? fixed_or_blank(st.pooled.recall(), 4) : "") << "," << st.resets << "\n";
+    << (st.classifier ? fixed_or_blank(st.pooled.recall(), 4) : "") << "," << st.resets << ","
+    << st.victims_found << "," << st.victims << "," << (ok ? fixed(st.after_last_median, 1) : "")
+    << "," << st.missed_by_stopping << ","
+    << (st.feature_classifier ? fixed_or_blank(st.features.precision, 4) : "") << ","
+    << (st.feature_classifier ? fixed_or_blank(st.features.recall, 4) : "") << "\n";
   return s.str();
 }
 
@@ -304,7 +433,8 @@ void write_summaries(const ResultFiles& out, const std::vector<Row>& rows,
   const std::string columns =
       "runs,failed,explore_success_rate,explore_median,all_pairs_success_rate,all_pairs_median,"
       "coverage_median,pairs_found_fraction_median,false_reports_mean,precision,recall,"
-      "physics_resets\n";
+      "physics_resets,victims_found,victims,steps_after_last_victim_median,"
+      "victims_missed_by_stopping,feature_precision,feature_recall\n";
   std::string summary = "arm,condition," + columns, by_world = "arm,condition,world," + columns;
   for (const Group& g : groups(rows, spec, false)) summary += summary_line(g, false);
   for (const Group& g : groups(rows, spec, true)) by_world += summary_line(g, true);
@@ -392,7 +522,8 @@ void run_spec(const RunSpecOptions& o, int ranks) {
         app::detection_rates_for(r.eval_config());
       }
   }
-  for (const char* sub : {"", "/runs", "/logs"}) ensure_writable_dir(o.out + sub, "--out");
+  for (const char* sub : {"", "/runs", "/logs", "/agents"})
+    ensure_writable_dir(o.out + sub, "--out");
   const std::string spec_text = read_text_file(o.spec, "experiment spec");
 
   // By id: runs of one key (two arms or conditions that differ in name only) are one run.
@@ -424,11 +555,11 @@ void run_spec(const RunSpecOptions& o, int ranks) {
       continue;
     }
     s.reset();  // a failed run is tried again
-    tasks.push_back(
-        {r.id(),
-         r.label(),
-         r.cost(),
-         {"experiment", "run-one", spec_path, "--index", std::to_string(r.index), "--id", r.id()}});
+    tasks.push_back({r.id(),
+                     r.label(),
+                     r.cost(),
+                     {"experiment", "run-one", spec_path, "--index", std::to_string(r.index),
+                      "--id", r.id(), "--agents", fs::absolute(o.out + "/agents").string()}});
   }
   const int slots = o.jobs > 0 ? o.jobs
                     : mpi::launched()
@@ -562,6 +693,7 @@ void add_spec_commands(CLI::App& experiment) {
   run_one_cmd->add_option("spec", one->spec, "The spec file")->required();
   run_one_cmd->add_option("--index", one->index, "The run's place in the plan")->required();
   run_one_cmd->add_option("--id", one->id, "The run's id (its key's hash)")->required();
+  run_one_cmd->add_option("--agents", one->agents, "Where trained agents are kept");
   run_one_cmd->callback([one] { run_one(*one); });
 }
 

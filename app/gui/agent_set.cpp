@@ -6,8 +6,8 @@ namespace sar::gui {
 
 AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_t seed)
     : config_(config), seed_(seed) {
-  learners_.add_for("rl", config.learning, seed);
-  learners_.add_for("tabular", config.learning, seed);
+  learners_.add_for("rl", config, seed);
+  learners_.add_for("tabular", config, seed);
   using experiment::make_policy;
   train_ = make_policy("rl", learners_, world, config, true);
   evaluate_ = make_policy("rl", learners_, world, config, config.episode.learn_during_eval);

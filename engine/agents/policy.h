@@ -58,6 +58,12 @@ struct Transition {
   double reward;  ///< of the policy's learning_signal()
   const Eigen::VectorXd& next_state;
   const sensors::Observation& next_obs;  ///< observation of `next_state`
+  int new_victims = 0;  ///< victims (valid pairs) the episode's tally found for the first time
+};
+
+/// A classifier's judgements against the ground truth.
+struct Judgements {
+  int true_positives = 0, false_positives = 0, false_negatives = 0, true_negatives = 0;
 };
 
 /// The interface every agent implements.
@@ -91,6 +97,10 @@ class Policy {
   /// left); the evaluation then ends. Decided in choose(), so the step on which it turns true
   /// has already been taken.
   virtual bool done() const { return false; }
+  /// The learned searcher's victim classifier, judged on every feature it saw first this
+  /// episode ("a victim lies within the world's radius of it" against the ground truth); none
+  /// for a policy without one.
+  virtual std::optional<Judgements> feature_judgements() const { return std::nullopt; }
   /// m: > 0 asks the episode for the searched area, what the scans saw within this range
   /// (PolicyInput::searched).
   virtual double search_range() const { return 0.0; }

@@ -127,6 +127,12 @@ struct EpisodeConfig {
   /// world mix, moves on to the next world). 0: the paper's training episodes.
   int train_max_steps = 0;
   bool learn_during_eval = true;  ///< the paper's agent keeps learning online
+  /// Whether the number of victims is known (experiment/episode_goal.h): "known", an episode
+  /// ends once its goal is met (every victim found; in the paper's pair worlds, exploration
+  /// complete and every valid pair found); "unknown", it ends only when the policy stops (or at
+  /// the step limit): the searcher then has a stop choice, the baselines stop when nothing is
+  /// left to search.
+  std::string victims = "known";
 };
 
 /// Cost-map and exploration grid geometry.
@@ -218,6 +224,26 @@ struct FrontierConfig {
   double search_range = 1.5;
 };
 
+/// The learned searcher (agents/searcher_policy.h): a Q-network that scores candidate goals, and
+/// the victim classifier it reads. A documented departure from the paper (docs/architecture.md
+/// §11).
+struct SearcherConfig {
+  std::vector<int> hidden = {16};  ///< hidden layer sizes (inputs and the one output fixed)
+  double alpha = 0.05;             ///< back-propagation learning rate
+  double momentum = 0.5;           ///< its momentum
+  double gamma = 0.995;            ///< discount per step (an option of k steps: gamma^k)
+  double victim_reward = 1.0;      ///< reward of a victim found
+  double step_cost = 0.005;        ///< reward lost per step
+  double tau_scale = 0.25;         ///< Boltzmann temperature over the candidates: tau x this
+  int replay = 16;                 ///< stored options replayed per option learned
+  int replay_capacity = 4000;      ///< options the replay buffer keeps
+  int max_candidates = 16;         ///< nearest frontier clusters scored (feature views besides)
+  int option_steps = 80;           ///< an option this long ends and the searcher chooses again
+  double classifier_rate = 0.2;    ///< learning rate of the victim classifier
+  /// The ablation: every feature and classifier input held at 0 (searcher-blind).
+  bool blind = false;
+};
+
 /// Everything one run is configured by; defaults are the paper's (assets/config/paper.yaml).
 struct Config {
   std::string source;  ///< path it was loaded from ("" for built-in defaults)
@@ -233,6 +259,7 @@ struct Config {
   SimConfig sim;
   RewardConfig rewards;
   FrontierConfig frontier;
+  SearcherConfig searcher;
 };
 
 }  // namespace sar

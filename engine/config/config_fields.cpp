@@ -128,6 +128,12 @@ constexpr ConfigField<E> kEpisode[] = {
     {"eval_max_steps", &E::eval_max_steps, Range::at_least(1.0)},
     {"train_max_steps", &E::train_max_steps, Range::at_least(0.0), AddedLater{"generalisation"}},
     {"learn_during_eval", &E::learn_during_eval},
+    {"victims", &E::victims, Range::any(),
+     [](const YamlValue& value, const E& e) {
+       if (e.victims != "known" && e.victims != "unknown")
+         value.fail("'" + e.victims + "' is not one of known, unknown");
+     },
+     AddedLater{"the learned searcher"}},
 };
 
 using M = MappingConfig;
@@ -194,6 +200,24 @@ constexpr ConfigField<F> kFrontier[] = {
     {"search_range", &F::search_range, Range{0.0, 5.0, true, false}, AddedLater{"search worlds"}},
 };
 
+using Se = SearcherConfig;
+constexpr AddedLater kSearcher{"the learned searcher"};
+constexpr ConfigField<Se> kSearcherFields[] = {
+    {"hidden", &Se::hidden, Range::closed(1.0, 4096.0), kSearcher},
+    {"alpha", &Se::alpha, Range{0.0, 10.0, true, false}, kSearcher},
+    {"momentum", &Se::momentum, kUnitBelowOne, kSearcher},
+    {"gamma", &Se::gamma, kOpenUnit, kSearcher},
+    {"victim_reward", &Se::victim_reward, Range::at_least(0.0), kSearcher},
+    {"step_cost", &Se::step_cost, Range::at_least(0.0), kSearcher},
+    {"tau_scale", &Se::tau_scale, Range{0.0, 100.0, true, false}, kSearcher},
+    {"replay", &Se::replay, Range::closed(0.0, 1000.0), kSearcher},
+    {"replay_capacity", &Se::replay_capacity, Range::closed(0.0, 1e6), kSearcher},
+    {"max_candidates", &Se::max_candidates, Range::closed(1.0, 1000.0), kSearcher},
+    {"option_steps", &Se::option_steps, Range::at_least(1.0), kSearcher},
+    {"classifier_rate", &Se::classifier_rate, Range{0.0, 10.0, true, false}, kSearcher},
+    {"blind", &Se::blind, Range::any(), kSearcher},
+};
+
 // A member added to a section struct must be added to its table too (config_fields_test also
 // checks that no entry names a member twice, which would let one go missing unnoticed).
 static_assert(aggregate_field_count<R>() == std::size(kRobot));
@@ -208,6 +232,7 @@ static_assert(aggregate_field_count<M>() == std::size(kMapping));
 static_assert(aggregate_field_count<S>() == std::size(kSim));
 static_assert(aggregate_field_count<W>() == std::size(kRewards));
 static_assert(aggregate_field_count<F>() == std::size(kFrontier));
+static_assert(aggregate_field_count<Se>() == std::size(kSearcherFields));
 // Config holds `source` and one member per section.
 static_assert(aggregate_field_count<Config>() == 1 + std::tuple_size_v<ConfigSections>);
 
@@ -227,6 +252,7 @@ const ConfigSections& config_sections() {
       ConfigSection<S>{"sim", &Config::sim, kSim},
       ConfigSection<W>{"rewards", &Config::rewards, kRewards},
       ConfigSection<F>{"frontier", &Config::frontier, kFrontier},
+      ConfigSection<Se>{"searcher", &Config::searcher, kSearcherFields},
   };
   return sections;
 }

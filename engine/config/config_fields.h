@@ -78,11 +78,13 @@ struct ConfigSection {
 };
 
 /// Every section of Config, in the order of the file, the loader and canonical_text.
-using ConfigSections = std::tuple<
-    ConfigSection<RobotConfig>, ConfigSection<KinectConfig>, ConfigSection<KinectRgbConfig>,
-    ConfigSection<ScanConfig>, ConfigSection<DetectorConfig>, ConfigSection<DetectionConfig>,
-    ConfigSection<LearningConfig>, ConfigSection<EpisodeConfig>, ConfigSection<MappingConfig>,
-    ConfigSection<SimConfig>, ConfigSection<RewardConfig>, ConfigSection<FrontierConfig>>;
+using ConfigSections =
+    std::tuple<ConfigSection<RobotConfig>, ConfigSection<KinectConfig>,
+               ConfigSection<KinectRgbConfig>, ConfigSection<ScanConfig>,
+               ConfigSection<DetectorConfig>, ConfigSection<DetectionConfig>,
+               ConfigSection<LearningConfig>, ConfigSection<EpisodeConfig>,
+               ConfigSection<MappingConfig>, ConfigSection<SimConfig>, ConfigSection<RewardConfig>,
+               ConfigSection<FrontierConfig>, ConfigSection<SearcherConfig>>;
 
 /// The table (config_fields.cpp).
 const ConfigSections& config_sections();

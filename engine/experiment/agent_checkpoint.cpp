@@ -6,21 +6,29 @@
 
 namespace sar::experiment {
 
-learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
-                                     const learning::TauSchedule& schedule, long step, int episode,
-                                     const EpisodeRunner& runner) {
+learning::Checkpoint agent_checkpoint(const Config& config, const AgentState& agent) {
   learning::Checkpoint c;
   c.config_hash = config_hash(config);
-  c.step = static_cast<std::uint64_t>(step);
-  c.episode = static_cast<std::uint64_t>(episode);
   c.policy = agent.policy;
-  if (agent.policy == "tabular")
+  if (agent.policy == "tabular") {
     learning::pack_tabular(*agent.table, c);
-  else {
+  } else if (agent.policy == "searcher") {
+    learning::pack_mlp(agent.searcher->network(), c);
+    c.learner_state = agent.searcher->save();
+  } else {
     learning::pack_mlp(agent.network->network(), c);
     c.replay = agent.network->replay().save();
   }
   if (agent.rng != nullptr) c.rng_state = learning::rng_state(*agent.rng);
+  return c;
+}
+
+learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,
+                                     const learning::TauSchedule& schedule, long step, int episode,
+                                     const EpisodeRunner& runner) {
+  learning::Checkpoint c = agent_checkpoint(config, agent);
+  c.step = static_cast<std::uint64_t>(step);
+  c.episode = static_cast<std::uint64_t>(episode);
   c.tau_max = schedule.tau_max();
   c.tau_min = schedule.tau_min();
   c.schedule_steps = schedule.total_steps();
@@ -42,6 +50,10 @@ void restore_checkpoint(const learning::Checkpoint& ckpt, const std::string& pat
     } catch (const Error& e) {
       throw InputError(path + ": " + e.what());
     }
+  } else if (agent.policy == "searcher") {
+    learning::check_compatible(ckpt, agent.searcher->network().layers(), path);
+    learning::unpack_mlp(ckpt, agent.searcher->network());
+    agent.searcher->restore(ckpt.learner_state, path);
   } else {
     learning::check_compatible(ckpt, agent.network->network().layers(), path);
     learning::unpack_mlp(ckpt, agent.network->network());

@@ -8,6 +8,7 @@
 #include "engine/config/config.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/learning/checkpoint.h"
+#include "engine/learning/goal_learner.h"
 #include "engine/learning/q_learner.h"
 #include "engine/learning/tabular_q.h"
 
@@ -15,14 +16,18 @@ namespace sar::experiment {
 
 class EpisodeRunner;
 
-/// The learner a run trains: "rl" (the Q-network) or "tabular".
+/// The learner a run trains: "rl" (the Q-network), "tabular" or "searcher".
 struct AgentState {
   std::string policy = "rl";
-  learning::QLearner* network = nullptr;  ///< used when policy == "rl"
-  learning::TabularQ* table = nullptr;    ///< used when policy == "tabular"
-  std::mt19937_64* rng = nullptr;         ///< action-selection generator
+  learning::QLearner* network = nullptr;      ///< used when policy == "rl"
+  learning::TabularQ* table = nullptr;        ///< used when policy == "tabular"
+  std::mt19937_64* rng = nullptr;             ///< action-selection generator
+  learning::GoalLearner* searcher = nullptr;  ///< used when policy == "searcher"
 };
 
+/// A checkpoint of the agent's learner and generator alone (no schedule, counters or episode):
+/// a trained agent kept for other runs to evaluate.
+learning::Checkpoint agent_checkpoint(const Config& config, const AgentState& agent);
 /// A checkpoint of the agent after `step` steps of `episode` episodes under schedule, with the
 /// episode the runner is in (its snapshot), so that a resume goes on step for step.
 learning::Checkpoint make_checkpoint(const Config& config, const AgentState& agent,

@@ -11,17 +11,20 @@
 #include "engine/agents/policy.h"
 #include "engine/config/config.h"
 #include "engine/experiment/agent_checkpoint.h"
+#include "engine/learning/goal_learner.h"
 #include "engine/learning/q_learner.h"
 #include "engine/learning/tabular_q.h"
 #include "engine/world/world.h"
 
 namespace sar::experiment {
 
-/// The policies an agent can be built as: "rl", "random", "tabular", "frontier".
+/// The policies an agent can be built as: "rl", "random", "tabular", "frontier",
+/// "frontier-search", "searcher", "frontier-features".
 const std::vector<std::string>& policy_names();
 
 /// The learner `policy` acts with, which is what a checkpoint of it holds: "rl" (the Q-network,
-/// which the random walk acts with too), "tabular", or "" (frontier: it learns nothing).
+/// which the random walk acts with too), "tabular", "searcher" (the searcher's goal network and
+/// classifier), or "" (frontier, frontier-search, frontier-features: they learn nothing).
 /// Throws sar::Error naming the known policies for an unknown name.
 std::string learner_of(const std::string& policy);
 
@@ -31,10 +34,13 @@ std::string learner_of(const std::string& policy);
 struct Learners {
   std::unique_ptr<learning::QLearner> network;
   std::unique_ptr<learning::TabularQ> table;
+  std::unique_ptr<learning::GoalLearner> searcher;
 
   /// Adds the learner `policy` acts with, unless it is there: a network with weights from seed,
   /// or an all-zero table.
-  void add_for(const std::string& policy, const LearningConfig& config, std::uint64_t seed);
+  void add_for(const std::string& policy, const Config& config, std::uint64_t seed);
+  /// A deep copy (each learner copied).
+  Learners copy() const;
 };
 
 /// The policy `name` acting with learners' learner (add_for(name) first). `learn` switches online

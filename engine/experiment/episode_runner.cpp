@@ -1,6 +1,8 @@
 #include "engine/experiment/episode_runner.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "engine/core/error.h"
 #include "engine/core/stage_clock.h"
@@ -46,10 +48,40 @@ void EpisodeRunner::map_frame(const sensors::SensorFrame& frame) {
   const Eigen::Isometry3d cam = camera_.world_from_optical(frame.pose);
   costmap_.update(cam.translation().head<2>(), frame.pose.yaw, frame.scan);
   if (searched_) {
-    // The same beams, seen only as far as the search range: a return beyond it clears to it.
+    // The same beams, seen only as far as the search range: a return beyond it clears to it; and
+    // a return from a face seen at a grazing angle is not a search of it (a tag there is not
+    // decoded), so that beam is left out.
     search_scan_ = frame.scan;
     search_scan_.range_max = std::min(frame.scan.range_max, policy_.search_range());
+    drop_grazing_returns(search_scan_);
     searched_->update(cam.translation().head<2>(), frame.pose.yaw, search_scan_);
+  }
+}
+
+void drop_grazing_returns(sensors::LaserScan& scan) {
+  // The face a return came from, by the returns on either side of it (when they are near enough
+  // to lie on the same face): the beam grazes it when it runs within kGrazing of the face's
+  // direction, that is, meets it more than 90° - kGrazing from its normal.
+  constexpr double kSameFace = 0.15;         // m between neighbouring returns
+  const double grazing = std::cos(kPi / 6);  // beams within 30 deg of the face
+  const std::size_t n = scan.ranges.size();
+  std::vector<Eigen::Vector2d> at(n);
+  std::vector<bool> hit(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = static_cast<double>(scan.ranges[i]);
+    hit[i] = std::isfinite(r) && r >= 0.0 && r <= scan.range_max;
+    at[i] = hit[i] ? Eigen::Vector2d(r * std::cos(scan.bearings[i]), r * std::sin(scan.bearings[i]))
+                   : Eigen::Vector2d::Zero();
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (!hit[i] || !hit[i - 1] || !hit[i + 1]) continue;
+    const Eigen::Vector2d face = at[i + 1] - at[i - 1];
+    if ((at[i + 1] - at[i]).norm() > kSameFace || (at[i] - at[i - 1]).norm() > kSameFace ||
+        face.norm() < 1e-9)
+      continue;
+    const Eigen::Vector2d beam = at[i].normalized();
+    if (std::abs(beam.dot(face.normalized())) > grazing)
+      scan.ranges[i] = std::numeric_limits<float>::quiet_NaN();
   }
 }
 
@@ -201,7 +233,7 @@ StepRecord EpisodeRunner::step(long step, double tau) {
                                ? reward.total()
                                : rewards_.collision_only(choice.action, obs_, next_obs_,
                                                          config_.learning.tabular_proximity);
-    policy_.learn({state_, obs_, choice, learned, next_state_, next_obs_});
+    policy_.learn({state_, obs_, choice, learned, next_state_, next_obs_, sighting.new_pairs});
   }
 
   std::swap(obs_, next_obs_);

@@ -62,6 +62,11 @@ struct StepRecord {
 /// start pose (K physics resets so far)".
 std::string physics_reset_message(const StepRecord& r, int resets_so_far);
 
+/// Leaves out (NaN) the returns of scan that graze the face they hit — a beam within 30° of the
+/// face's direction, estimated from the returns on either side — so that the searched area does
+/// not count as searched a face no tag on which would be decoded from there.
+void drop_grazing_returns(sensors::LaserScan& scan);
+
 /// Called with every Kinect frame once it has updated the cost-map (displays, benchmarks).
 using FrameObserver = std::function<void(const sensors::SensorFrame&)>;
 

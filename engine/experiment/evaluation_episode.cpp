@@ -1,5 +1,7 @@
 #include "engine/experiment/evaluation_episode.h"
 
+#include "engine/experiment/episode_goal.h"
+
 namespace sar::experiment {
 
 EvaluationEpisode::EvaluationEpisode(EpisodeRunner& runner, long max_steps)
@@ -31,15 +33,17 @@ StepRecord EvaluationEpisode::step(double tau, long number) {
   if (r.bumps.any()) ++m_.bumped_steps;
   if (m_.steps_to_explore < 0 && r.exploration_complete) m_.steps_to_explore = step;
   if (m_.steps_to_all_pairs < 0 && m_.victims.all_found()) m_.steps_to_all_pairs = step;
-  // Both goals met ends the episode first; only otherwise does it end for the policy.
-  const bool goals = m_.steps_to_explore > 0 && m_.steps_to_all_pairs > 0;
-  if (!goals && runner_.policy().done()) m_.policy_done = true;
+  if (!goal_over() && runner_.policy().done()) m_.policy_done = true;
   return r;
 }
 
+bool EvaluationEpisode::goal_over() const {
+  return goal_ends_episode(runner_.config()) &&
+         episode_goal_met(runner_.world(), m_.steps_to_explore > 0, m_.steps_to_all_pairs > 0);
+}
+
 bool EvaluationEpisode::done() const {
-  return (m_.steps_to_explore > 0 && m_.steps_to_all_pairs > 0) || m_.policy_done ||
-         m_.steps >= max_steps_;
+  return goal_over() || m_.policy_done || m_.steps >= max_steps_;
 }
 
 }  // namespace sar::experiment

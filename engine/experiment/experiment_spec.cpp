@@ -156,6 +156,17 @@ std::string WorldRef::name() const {
 
 std::string PlannedRun::id() const { return hex(hash); }
 
+std::string PlannedRun::training_key() const {
+  if (arm->train_steps == 0 || arm->train_worlds.empty()) return "";
+  return group->key_head + "\nseed=" + std::to_string(seed) + "\nsensors=" + group->sensors +
+         "\n[train]\n" + canonical_text(group->train_config);
+}
+
+std::string PlannedRun::training_id() const {
+  const std::string key = training_key();
+  return key.empty() ? "" : hex(fnv1a64(key));
+}
+
 ExperimentSpec parse_experiment_spec(const std::string& text, const std::string& source,
                                      const SpecDefaults& defaults) {
   const YamlValue root = parse_yaml(text, source);
@@ -210,7 +221,8 @@ ExperimentSpec parse_experiment_spec(const std::string& text, const std::string&
     }
     if (const auto t = a.find("train_steps")) {
       arm.train_steps = t->as_int(Range::closed(0, 100000000));
-      if (arm.train_steps > 0 && arm.policy != "rl" && arm.policy != "tabular")
+      if (arm.train_steps > 0 && arm.policy != "rl" && arm.policy != "tabular" &&
+          arm.policy != "searcher")
         t->fail("the " + arm.policy + " policy does not train");
     }
     Config c = base;
@@ -288,6 +300,7 @@ std::shared_ptr<const PlannedGroup> plan_group(const ExperimentSpec& spec, const
       g->key_head += arm.train_worlds[i].key();
     }
   }
+  g->sensors = spec.sensors;
   g->key_tail = "\nsensors=" + spec.sensors + "\nmax_steps=" + std::to_string(g->max_steps) +
                 "\n[train]\n" + train_text + "[eval]\n" + canonical_text(g->eval_config);
   return g;

@@ -93,6 +93,7 @@ struct PlannedGroup {
   long max_steps = 0;
   std::string key_head;  ///< "policy=...\ntrain_steps=...[\ntrain_worlds=...]"
   std::string key_tail;  ///< "\nsensors=...\nmax_steps=...\n[train]\n...[eval]\n..."
+  std::string sensors;   ///< the spec's backend
 };
 
 /// One run the spec stands for, resolved.
@@ -116,6 +117,13 @@ struct PlannedRun {
   long cost() const { return arm->train_steps + group->max_steps; }
   /// "arm world condition seed", for messages.
   std::string label() const;
+  /// The canonical text of what decides the agent it trains — policy, training steps and worlds,
+  /// seed, sensors and the training config — for an arm that trains in train_worlds of its own
+  /// (its agent is then the same whatever world it is evaluated in); "" otherwise.
+  std::string training_key() const;
+  /// The FNV-1a of training_key() as 16 hex digits ("" when there is none): the stored agent's
+  /// file stem.
+  std::string training_id() const;
 };
 
 /// Where a spec's defaults live: the config it uses when it names none, and the directory of the

@@ -55,29 +55,33 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
 std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
                                       std::span<const WorldSensors> eval, const Config& train_base,
                                       const Config& eval_base, const Arm& arm, std::uint64_t seed,
-                                      long max_steps, const RunProgress& progress) {
+                                      long max_steps, const RunProgress& progress,
+                                      const AgentStore* store) {
   // The runners keep references to these.
   const Config training_config = arm_config(train_base, arm);
   const Config config = arm_config(eval_base, arm);
   const long total = arm.train_steps + max_steps * static_cast<long>(eval.size());
-  if (arm.train_steps > 0 && learner_of(arm.policy) != "rl")
-    throw InputError("arm '" + arm.name + "': only the RL agent trains");
+  const std::string learner = learner_of(arm.policy);
+  if (arm.train_steps > 0 && learner != "rl" && learner != "searcher")
+    throw InputError("arm '" + arm.name + "': only the RL agent and the searcher train");
   if (arm.train_steps > 0 && train.empty())
     throw LogicError("run_arm_across: arm '" + arm.name + "' trains, but no world to train in");
   for (const std::span<const WorldSensors> list : {train, eval})
     for (const WorldSensors& w : list)
       if (!w.world || !w.sensors) throw LogicError("run_arm_across: a world without sensors");
   Learners learners;
-  learners.add_for(arm.policy, training_config.learning, seed);
+  learners.add_for(arm.policy, training_config, seed);
 
   int training_resets = 0;
-  if (arm.train_steps > 0) {
-    // One policy and runner per world (a policy knows its world's valid pairs), one network.
+  const bool stored = arm.train_steps > 0 && store && store->load(learners, training_resets);
+  if (arm.train_steps > 0 && !stored) {
+    // One policy and runner per world (a policy knows its world's valid pairs), one learner.
     std::vector<std::unique_ptr<agents::Policy>> trainees;
     std::vector<std::unique_ptr<EpisodeRunner>> runners;
     std::vector<EpisodeRunner*> order;
     for (const WorldSensors& w : train) {
-      trainees.push_back(make_policy("rl", learners, *w.world, training_config, true));
+      trainees.push_back(make_policy(learner == "searcher" ? "searcher" : "rl", learners, *w.world,
+                                     training_config, true));
       runners.push_back(std::make_unique<EpisodeRunner>(*w.world, training_config, *w.sensors,
                                                         *trainees.back(), seed));
       order.push_back(runners.back().get());
@@ -92,7 +96,9 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
       if (progress && (step % 25 == 0 || step == arm.train_steps)) progress(step, total);
     }
     for (const auto& r : runners) training_resets += r->physics_resets();
+    if (store) store->save(learners, training_resets);
   }
+  if (stored && progress) progress(arm.train_steps, total);
 
   std::vector<RunResult> results;
   long done = arm.train_steps;
@@ -100,9 +106,7 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
     const world::World& world = *w.world;
     // The evaluation acts with (a copy of) the trained network; it keeps learning only if the
     // config says so, and with its own seed, so that it does not replay the training's stream.
-    Learners copy;
-    if (learners.network) copy.network = std::make_unique<learning::QLearner>(*learners.network);
-    if (learners.table) copy.table = std::make_unique<learning::TabularQ>(*learners.table);
+    Learners copy = learners.copy();
     const std::unique_ptr<agents::Policy> policy =
         make_policy(arm.policy, copy, world, config, config.episode.learn_during_eval);
     EpisodeRunner runner(world, config, *w.sensors, *policy, seed ^ 0x5EEDE5A1ULL);
@@ -115,14 +119,42 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
     }
     done += max_steps;
     const EvaluationMeasures& m = evaluation.measures();
-    results.push_back(RunResult{
-        arm.name, world.name, seed, arm.train_steps, m.steps, m.steps_to_explore,
-        m.steps_to_all_pairs, runner.coverage(), world.valid_pair_count(), m.victims,
-        policy->classifies_victims(), m.bumped_steps, training_resets + runner.physics_resets(),
-        policy->learns(), m.coverage_curve, m.pairs_curve, m.trail, runner.costmap()});
+    results.push_back(RunResult{arm.name,
+                                world.name,
+                                seed,
+                                arm.train_steps,
+                                m.steps,
+                                m.steps_to_explore,
+                                m.steps_to_all_pairs,
+                                runner.coverage(),
+                                world.valid_pair_count(),
+                                m.victims,
+                                policy->classifies_victims(),
+                                m.bumped_steps,
+                                training_resets + runner.physics_resets(),
+                                policy->learns(),
+                                m.coverage_curve,
+                                m.pairs_curve,
+                                m.trail,
+                                runner.costmap(),
+                                m.policy_done && m.steps < max_steps,
+                                policy->feature_judgements()});
   }
   if (progress) progress(total, total);
   return results;
+}
+
+long RunResult::steps_after_last_victim() const {
+  const int found = pairs_curve.empty() ? 0 : pairs_curve.back();
+  if (found == 0) return steps;
+  long last = 0;  // the first step at which the final count was reached
+  for (std::size_t i = pairs_curve.size(); i-- > 0 && pairs_curve[i] == found;)
+    last = static_cast<long>(i) + 1;
+  return steps - last;
+}
+
+int RunResult::victims_missed_by_stopping() const {
+  return stopped ? valid_pairs - victims.pairs_found() : 0;
 }
 
 RunResult run_arm(const world::World& world, const Config& config, sensors::Sensors& sensors,

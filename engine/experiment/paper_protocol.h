@@ -5,12 +5,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "engine/agents/policy.h"
 #include "engine/config/config.h"
 #include "engine/core/pose2.h"
+#include "engine/experiment/agent_factory.h"
 #include "engine/experiment/victim_tally.h"
 #include "engine/mapping/costmap.h"
 #include "engine/sensors/sensor_frame.h"
@@ -65,6 +68,16 @@ struct RunResult {
   std::vector<int> pairs_curve;        ///< valid pairs found after each evaluation step
   std::vector<Pose2> trail;            ///< the start pose, then the pose after each step
   mapping::Costmap costmap;            ///< the map at the end of the evaluation
+  /// The evaluation ended because the policy stopped (nothing left to search, or the
+  /// searcher's stop choice) before the step limit.
+  bool stopped = false;
+  /// The searcher's victim classifier over the features it saw (none for other policies).
+  std::optional<agents::Judgements> feature_judgements;
+
+  /// Steps taken after the last victim was found (all of them when none was found).
+  long steps_after_last_victim() const;
+  /// Victims left unfound when the policy stopped before the step limit (0 otherwise).
+  int victims_missed_by_stopping() const;
 };
 
 /// The config an arm runs under: config itself, or for a blind arm a copy with
@@ -101,13 +114,25 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
                                       std::span<const WorldSensors> eval, const Config& config,
                                       const Arm& arm, std::uint64_t seed, long max_steps,
                                       const RunProgress& progress = {});
+/// Where a trained agent is kept for the runs that would train it the same way (an experiment
+/// spec's runs of one arm and seed in its train_worlds, which differ only in the world they
+/// evaluate in). load() fills the learners and the training's physics resets and returns true
+/// when the agent is stored; otherwise the run trains it and hands it to save().
+struct AgentStore {
+  std::function<bool(Learners& learners, int& training_resets)> load;
+  std::function<void(Learners& learners, int training_resets)> save;
+};
+
 /// The same with the training under one config and the evaluation under another (an
 /// experiment spec's evaluation conditions: the agent learns as `train_config` says and is then
-/// judged with `eval_config`'s rules, step limit aside); each goes through arm_config().
+/// judged with `eval_config`'s rules, step limit aside); each goes through arm_config(). With a
+/// store, an agent trained before is loaded instead of trained again (the results are the same:
+/// training is deterministic and the store keeps the learners bit for bit).
 std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
                                       std::span<const WorldSensors> eval,
                                       const Config& train_config, const Config& eval_config,
                                       const Arm& arm, std::uint64_t seed, long max_steps,
-                                      const RunProgress& progress = {});
+                                      const RunProgress& progress = {},
+                                      const AgentStore* store = nullptr);
 
 }  // namespace sar::experiment

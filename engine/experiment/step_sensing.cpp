@@ -1,13 +1,17 @@
 #include "engine/experiment/step_sensing.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/core/stage_clock.h"
 
 namespace sar::experiment {
 
 StepSensing::StepSensing(sim::Robot& robot, sensors::Sensors& sensors, const Config& config)
-    : robot_(robot), sensors_(sensors), sectors_(config.scan.sectors) {}
+    : robot_(robot),
+      sensors_(sensors),
+      sectors_(config.scan.sectors),
+      mount_(config.kinect.mount_x, config.kinect.mount_y) {}
 
 void StepSensing::begin(sensors::Observation& out) {
   out.tags.clear();
@@ -33,9 +37,15 @@ void StepSensing::collect(sensors::Observation& out, const FrameSink& sink) {
   sensors_.collect(frame);
   --pending_;
   ++out.frames;
-  for (const auto& t : frame.tags) {
+  const double c = std::cos(frame.pose.yaw), s = std::sin(frame.pose.yaw);
+  for (auto t : frame.tags) {
+    // Optical z is forward, optical x to the right: the tag in the base frame, then the world.
+    const Eigen::Vector2d base(mount_.x() + t.position_optical.z(),
+                               mount_.y() - t.position_optical.x());
+    t.floor_position = frame.pose.position() +
+                       Eigen::Vector2d(c * base.x() - s * base.y(), s * base.x() + c * base.y());
     auto it =
-        std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& s) { return s.id == t.id; });
+        std::find_if(out.tags.begin(), out.tags.end(), [&](const auto& d) { return d.id == t.id; });
     if (it == out.tags.end())
       out.tags.push_back(t);
     else

@@ -50,8 +50,9 @@ class StepSensing {
   sim::Robot& robot_;
   sensors::Sensors& sensors_;
   int sectors_;
-  int pending_ = 0;  ///< frames submitted to sensors_ and not yet collected
-  int taken_ = 0;    ///< frames collected this step: frames_[0 .. taken_)
+  Eigen::Vector2d mount_;  ///< the optical centre in the base frame (kinect.mount_x, mount_y)
+  int pending_ = 0;        ///< frames submitted to sensors_ and not yet collected
+  int taken_ = 0;          ///< frames collected this step: frames_[0 .. taken_)
   std::vector<sensors::SensorFrame> frames_;  ///< reused, so their buffers are too
   sensors::SensorFrame dropped_;              ///< where frames of a diverged step go
 };

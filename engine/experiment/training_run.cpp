@@ -3,12 +3,18 @@
 #include <utility>
 
 #include "engine/core/error.h"
+#include "engine/experiment/episode_goal.h"
 
 namespace sar::experiment {
 
 bool training_episode_over(const EpisodeRunner& runner, const StepRecord& r) {
   const long cap = runner.config().episode.train_max_steps;
-  return r.exploration_complete || (cap > 0 && runner.episode_steps() >= cap);
+  if (runner.policy().done() || (cap > 0 && runner.episode_steps() >= cap)) return true;
+  // A search world's episode is over once every victim is found (when their number is known);
+  // the paper's training episode, once exploration completes.
+  if (runner.world().has_victim_tags())
+    return goal_ends_episode(runner.config()) && runner.all_pairs_found();
+  return r.exploration_complete;
 }
 
 StepRecord training_step(EpisodeRunner& runner, long step, double tau) {

@@ -12,8 +12,10 @@
 
 namespace sar::experiment {
 
-/// True when the step just taken (its record r) ended the training episode: it completed
-/// exploration, or the episode has run episode.train_max_steps steps (when that is above 0).
+/// True when the step just taken (its record r) ended the training episode: the policy is done,
+/// the episode has run episode.train_max_steps steps (when that is above 0), or — in a search
+/// world with episode.victims "known" — every victim is found, or — in a pair world — it
+/// completed exploration.
 bool training_episode_over(const EpisodeRunner& runner, const StepRecord& r);
 
 /// One training step numbered `step` at temperature tau, then a new episode when it ended the

@@ -90,7 +90,8 @@ std::string inconsistency(const Checkpoint& c) {
   if (expected < 0 || expected > kMaxNetworkParameters)
     return "layer sizes " + describe_layers(c.layers) + " are not a network sar builds (at most " +
            std::to_string(kMaxNetworkParameters) + " parameters)";
-  if (c.layers.back() < 2)
+  // The searcher's network scores one candidate: its single output is its Q-value.
+  if (c.layers.back() < (c.policy == "searcher" ? 1 : 2))
     return "layer sizes " + describe_layers(c.layers) +
            " leave no motion output beside the victim output";
   if (static_cast<std::uint64_t>(expected) != c.parameters.size())
@@ -165,6 +166,7 @@ std::string encode_checkpoint_unchecked(const Checkpoint& c) {
   w.u(c.replay.cursor, 8);
   w.str(c.replay.rng_state);
   w.str(c.episode_state);
+  w.str(c.learner_state);
   std::string& bytes = w.bytes();
   const std::uint64_t size = bytes.size() + kCrcBytes;
   for (int i = 0; i < 8; ++i) bytes[kVersionEnd + i] = static_cast<char>((size >> (8 * i)) & 0xFFU);
@@ -220,6 +222,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   c.replay.cursor = r.u(8, "replay cursor");
   c.replay.rng_state = r.str("replay rng_state");
   if (version >= 3) c.episode_state = r.str("episode state");
+  if (version >= 4) c.learner_state = r.str("learner state");
   if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
   if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);
   if (const std::string why = unusable_number(c); !why.empty()) r.fail(why);

@@ -14,16 +14,17 @@
 
 namespace sar::learning {
 
-/// The state of a training run. File format version 3, all fields little-endian:
+/// The state of a training run. File format version 4, all fields little-endian:
 ///   "SARCKPT\n", u32 version, u64 file size (all bytes, checksum included), u64 config_hash,
 ///   u64 step, u64 episode, f64 tau_max, f64 tau_min, i64 schedule_steps, str policy,
 ///   [i32] layers, [f64] parameters, [f64] momentum, [f64] tabular, str rng_state,
 ///   [f64] replay states, [f64] replay next states, [i32] replay actions, [f64] replay rewards,
 ///   [f64] replay victim targets, u64 replay cursor, str replay rng_state, str episode state,
-///   u32 CRC-32 of every byte before it;
+///   str learner state, u32 CRC-32 of every byte before it;
 /// where str and [T] are a u64 count followed by that many bytes / values
 /// (engine/core/binary_io.h). Version 2 files (no episode) are still read, as checkpoints without
-/// an episode.
+/// an episode, and version 3 files (no learner state) as checkpoints of the learners that have
+/// none.
 struct Checkpoint {
   std::uint64_t config_hash = 0;    ///< hash of the run's config, to refuse a mismatched resume
   std::uint64_t step = 0;           ///< training steps done
@@ -39,10 +40,14 @@ struct Checkpoint {
   std::string policy;               ///< learner name ("nn", "tabular", ...)
   ReplayState replay;               ///< the network learner's replay buffer (empty without one)
   std::string episode_state;        ///< the episode in progress (encode_episode), or ""
+  /// What a learner keeps beyond its network (the searcher: its replayed options, its victim
+  /// classifier and the replay generator; learning/goal_learner.h), or "".
+  std::string learner_state;
 };
 
 /// The format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 3;  // 2: the replay buffer; 3: the episode
+// 2: the replay buffer; 3: the episode; 4: the learner state.
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 /// The oldest format version this build still reads.
 inline constexpr std::uint32_t kOldestCheckpointVersion = 2;
 /// Every number a checkpoint holds (weights, momentum, the table, replay states and rewards) lies

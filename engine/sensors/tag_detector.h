@@ -21,6 +21,7 @@
 /// the geometric sensor applies too, so both backends see the same tags).
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -55,6 +56,10 @@ struct TagDetection {
   Eigen::Vector3d position_optical{0.0, 0.0, 0.0};  ///< tag centre in the optical frame, m
   double decision_margin = 0.0;                     ///< apriltag's mean bit contrast of the decode
   int hamming = 0;                                  ///< bits corrected
+  /// The tag's centre on the floor plane in world coordinates, estimated from position_optical
+  /// and the pose the frame was taken from (experiment/step_sensing.h sets it; NaN until then).
+  Eigen::Vector2d floor_position{std::numeric_limits<double>::quiet_NaN(),
+                                 std::numeric_limits<double>::quiet_NaN()};
   /// False when a fault made it (a false positive, or a tag reported by another id;
   /// detection_faults.h): the tag with this id is not where it is reported.
   bool genuine = true;

@@ -521,6 +521,16 @@ bool place_search(const GeneratorParams& p, Rng& rng, Plan& plan, const Reach& r
       features.push_back(add(*t, kFeatureClasses[c].first_id + k));
     }
   }
+  // 4. Without lone features, the predictive ones no victim was placed near go (after every draw,
+  // so that the rest of the world is the one the same seed gives with them).
+  if (!sp.keep_lone_features)
+    for (const std::size_t k : free_features) {
+      const Eigen::Vector2d at = predictive[k];
+      std::erase_if(w.tags, [&](const Tag& t) {
+        return t.kind == TagKind::Feature && kFeatureClasses[t.feature_class].predictive &&
+               (t.center.head<2>() - at).norm() < 1e-9;
+      });
+    }
   return true;
 }
 
@@ -560,7 +570,8 @@ std::string to_yaml(const GeneratorParams& p, std::uint64_t seed, const Plan& pl
       y += std::string(c ? "," : "") + " " + kFeatureClasses[c].name + " " +
            std::to_string(sp.features[static_cast<std::size_t>(c)]);
     y += "; a victim within " + format_number(sp.radius) + " m of a predictive feature with p " +
-         format_number(sp.probability) + ".\n";
+         format_number(sp.probability) +
+         (sp.keep_lone_features ? "" : ", every predictive feature with a victim near it") + ".\n";
   }
   y += "# Plan: " + std::to_string(plan.rooms.size()) + " rooms joined by " +
        std::to_string(plan.doors.size()) + " doors (a tree), " +
@@ -850,7 +861,7 @@ WorldSet load_world_set(const std::string& path) {
     root.read("tag_z", p.tag_z, Range::positive());
     if (const auto search = root.find("search")) {
       search->expect_keys({"victims", "features", "radius", "probability", "victim_tag_size",
-                           "victim_tag_z", "victim_view_far"});
+                           "victim_tag_z", "victim_view_far", "keep_lone_features"});
       SearchParams& sp = p.search;
       sp.victims = search->at("victims").as_int(Range::closed(1, 10));
       const YamlValue features = search->at("features");
@@ -864,6 +875,8 @@ WorldSet load_world_set(const std::string& path) {
       search->read("victim_tag_size", sp.victim_tag_size, Range::positive());
       search->read("victim_tag_z", sp.victim_tag_z, Range::positive());
       search->read("victim_view_far", sp.victim_view_far, Range::positive());
+      if (const auto keep = search->find("keep_lone_features"))
+        sp.keep_lone_features = keep->as_bool();
     }
     set.train_seeds = read_seeds(root, "train_seeds");
     set.test_seeds = read_seeds(root, "test_seeds");

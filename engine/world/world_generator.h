@@ -27,7 +27,9 @@ inline constexpr int kGeneratorVersion = 1;
 /// `probability` (one victim per feature at most), otherwise anywhere its tag can be seen from,
 /// farther than `radius` from every feature; the decoy classes' features are placed last, farther
 /// than `radius` from every victim. Victim tags are small and low (seen only up close), feature
-/// tags are the set's tag_size at tag_z.
+/// tags are the set's tag_size at tag_z. With keep_lone_features false, the predictive features no
+/// victim was placed near are taken out again at the end (every other tag stays where it was):
+/// a predictive feature then always has a victim within `radius`.
 struct SearchParams {
   int victims = 0;                          ///< victim tags; 0: a pair world (the paper's)
   std::array<int, 4> features{0, 0, 0, 0};  ///< feature tags per class (kFeatureClasses order)
@@ -38,6 +40,8 @@ struct SearchParams {
   /// m: the farthest view point the generator accepts for a victim tag (its decode range with a
   /// margin: the calibrated detector's measured range is in docs/architecture.md §5).
   double victim_view_far = 1.3;
+  /// Keep the predictive features no victim lies near (true), or take them out (false).
+  bool keep_lone_features = true;
 };
 
 /// What the generator makes; every length in metres.

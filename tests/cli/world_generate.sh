@@ -17,7 +17,7 @@ grep -q '^# Regenerate with: sar world generate --set medium --seed 11 ' "$dir/a
 "$sar" world generate --set search_medium --seed 2004 --out "$dir/s3.yaml" 2>/dev/null
 cmp "$dir/s1.yaml" "$dir/s2.yaml" || { echo "search_medium seed 2003 twice differed"; exit 1; }
 if cmp -s "$dir/s1.yaml" "$dir/s3.yaml"; then echo "search seeds 2003 and 2004 agree"; exit 1; fi
-grep -q '5 victim tags, 12 features)' "$dir/s1.err" || { cat "$dir/s1.err"; exit 1; }
+grep -q '5 victim tags, 10 features)' "$dir/s1.err" || { cat "$dir/s1.err"; exit 1; }
 grep -q '^  - {id: 300, .*size: 0.100, z: 0.120}  # victim$' "$dir/s1.yaml" ||
   { echo "no small victim tag 300"; exit 1; }
 cp "$dir/a.yaml" "$dir/keep.yaml"

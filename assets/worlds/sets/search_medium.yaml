@@ -2,7 +2,8 @@
 # victim tags and feature tags of four classes whose ids mean the same in every world
 # (engine/world/world.h, kFeatureClasses): blood 100-139 and clothing 140-179 predict a victim
 # within the radius, paint 180-219 and rubble 220-259 are decoys; victims are 300-399.
-# Informative: a victim lies near a predictive feature with p = 0.9. Victim tags are 0.1 m at z
+# Informative: a victim lies near a predictive feature with p = 0.9, and every predictive
+# feature has a victim near it (keep_lone_features: false). Victim tags are 0.1 m at z
 # 0.12 m, decoded to about 2.5 m head-on and 1.5 m at 60 deg; features are 0.5 m, decoded to the
 # detector's 5 m (docs/architecture.md §5, "Search worlds"). Generator parameters for `sar world
 # generate --set search_medium --seed S --out W.yaml` (engine/world/world_generator.h); all
@@ -30,6 +31,7 @@ search:
   victim_tag_size: 0.1
   victim_tag_z: 0.12
   victim_view_far: 1.5    # m: the farthest view point the generator accepts for a victim tag
+  keep_lone_features: false  # every predictive feature has a victim within the radius
 train_seeds: [1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007,
               1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015]
 test_seeds: [2000, 2001, 2002, 2003, 2004, 2005, 2006, 2007, 2008, 2009,

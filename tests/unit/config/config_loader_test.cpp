@@ -204,7 +204,7 @@ TEST(ConfigLoader, LoadConfigNamesThePathInLocatedErrors) {
 TEST(ConfigLoader, RejectsAnUnknownSection) {
   EXPECT_EQ(error_of("robot: {radius: 0.2}\nlidar: {range: 5}\n"),
             "c.yaml:2: unknown key 'lidar' (expected one of: robot, kinect, scan, detector, "
-            "detection, learning, episode, mapping, sim, rewards, frontier)");
+            "detection, learning, episode, mapping, sim, rewards, frontier, searcher)");
 }
 
 TEST(ConfigLoader, RejectsAnUnknownKey) {

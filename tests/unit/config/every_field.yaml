@@ -64,6 +64,7 @@ episode:
   eval_max_steps: 500
   train_max_steps: 300
   learn_during_eval: false
+  victims: unknown
 mapping:
   resolution: 0.1
   grid_cells: 5
@@ -102,3 +103,17 @@ frontier:
   bump_limit: 3
   blacklist_radius: 0.4
   search_range: 1.2
+searcher:
+  hidden: [12, 6]
+  alpha: 0.03
+  momentum: 0.4
+  gamma: 0.99
+  victim_reward: 2.0
+  step_cost: 0.01
+  tau_scale: 0.5
+  replay: 8
+  replay_capacity: 2000
+  max_candidates: 10
+  option_steps: 60
+  classifier_rate: 0.1
+  blind: true

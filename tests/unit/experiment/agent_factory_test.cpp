@@ -19,15 +19,18 @@ TEST(AgentFactory, EveryNameBuildsItsPolicyWithTheLearnerItActsWith) {
     EXPECT_EQ(a.learner(), learner_of(name));
     EXPECT_EQ(a.learners.network != nullptr, a.learner() == "rl") << name;
     EXPECT_EQ(a.learners.table != nullptr, a.learner() == "tabular") << name;
+    EXPECT_EQ(a.learners.searcher != nullptr, a.learner() == "searcher") << name;
     EXPECT_EQ(a.state(nullptr).policy, a.learner()) << "a checkpoint holds the learner";
   }
   EXPECT_EQ(policy_names(),
-            (std::vector<std::string>{"rl", "random", "tabular", "frontier", "frontier-search"}));
+            (std::vector<std::string>{"rl", "random", "tabular", "frontier", "frontier-search",
+                                      "searcher", "frontier-features"}));
 }
 
 TEST(AgentFactory, AnUnknownNameIsAnInputErrorNamingTheKnownOnes) {
   EXPECT_EQ(sar::test::error_message_of([] { learner_of("greedy"); }, "greedy"),
-            "unknown policy 'greedy' (known: rl, random, tabular, frontier, frontier-search)");
+            "unknown policy 'greedy' (known: rl, random, tabular, frontier, frontier-search, "
+            "searcher, frontier-features)");
   EXPECT_THROW(make_agent("greedy", test::paper_room(), Config{}, 1, true), InputError);
 }
 
@@ -45,7 +48,7 @@ TEST(AgentFactory, LearningIsSwitchedForTheLearnersAndNeverOnForFrontier) {
 TEST(AgentFactory, TheRandomWalkIsTheNetworkActingAtTauOne) {
   const Config config;
   Learners learners;
-  learners.add_for("rl", config.learning, 5);
+  learners.add_for("rl", config, 5);
   auto rl = make_policy("rl", learners, test::paper_room(), config, false);
   auto random = make_policy("random", learners, test::paper_room(), config, false);
   const Eigen::VectorXd s = Eigen::VectorXd::Constant(state_inputs(config.learning), 0.3);

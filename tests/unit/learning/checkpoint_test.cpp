@@ -213,18 +213,19 @@ TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;
   EXPECT_EQ(load_error(bytes),
-            "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 3");
+            "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 4");
   bytes[8] = 1;
   EXPECT_EQ(load_error(bytes),
-            "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 3");
+            "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 4");
 }
 
 TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
-  // Version 2 is version 3 without the trailing episode string.
+  // Version 2 is version 4 without the trailing episode and learner strings.
   Checkpoint c = sample();
   c.episode_state.clear();
+  c.learner_state.clear();
   std::string bytes = encode_checkpoint(c);
-  bytes.erase(bytes.size() - 4 - 8, 8);  // the empty episode string's count
+  bytes.erase(bytes.size() - 4 - 16, 16);  // the empty strings' counts
   bytes[8] = 2;
   put_u64(bytes, 12, bytes.size());
   reseal(bytes);
@@ -232,7 +233,28 @@ TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
   EXPECT_TRUE(r.episode_state.empty());
   EXPECT_EQ(r.parameters, c.parameters);
   EXPECT_EQ(r.replay.rng_state, c.replay.rng_state);
-  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-3 file
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-4 file
+}
+
+TEST(Checkpoint, AVersion3FileStillLoadsAsACheckpointWithoutALearnerState) {
+  // Version 3 is version 4 without the trailing learner string.
+  Checkpoint c = sample();
+  c.learner_state.clear();
+  std::string bytes = encode_checkpoint(c);
+  bytes.erase(bytes.size() - 4 - 8, 8);  // the empty learner string's count
+  bytes[8] = 3;
+  put_u64(bytes, 12, bytes.size());
+  reseal(bytes);
+  const Checkpoint r = decode_checkpoint(bytes, "old.ckpt");
+  EXPECT_TRUE(r.learner_state.empty());
+  EXPECT_EQ(r.episode_state, c.episode_state);
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));
+}
+
+TEST(Checkpoint, TheLearnerStateRoundTrips) {
+  Checkpoint c = sample();
+  c.learner_state = std::string("searcher\0state", 14);
+  EXPECT_EQ(decode_checkpoint(encode_checkpoint(c), "run.ckpt").learner_state, c.learner_state);
 }
 
 TEST(Checkpoint, EveryTruncationIsReportedAsTruncated) {

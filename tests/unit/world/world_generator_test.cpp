@@ -297,8 +297,20 @@ TEST(WorldGenerator, SearchSetsPutVictimsNearPredictiveFeaturesAtTheirRateAndNev
               << "feature " << t.id << " seen from nowhere";
         }
       }
-      for (int c = 0; c < kFeatureClassCount; ++c)
-        EXPECT_EQ(per_class[static_cast<std::size_t>(c)], sp.features[static_cast<std::size_t>(c)]);
+      // Decoys as many as asked; predictive features too, or, without lone ones, at most that.
+      for (int c = 0; c < kFeatureClassCount; ++c) {
+        const int asked = sp.features[static_cast<std::size_t>(c)];
+        if (kFeatureClasses[c].predictive && !sp.keep_lone_features)
+          EXPECT_LE(per_class[static_cast<std::size_t>(c)], asked);
+        else
+          EXPECT_EQ(per_class[static_cast<std::size_t>(c)], asked);
+      }
+      if (!sp.keep_lone_features)
+        for (const Tag* f : predictive) {
+          bool has_victim = false;
+          for (const Tag* v : victim_tags) has_victim = has_victim || apart(*v, *f) <= sp.radius;
+          EXPECT_TRUE(has_victim) << "predictive feature " << f->id << " with no victim near it";
+        }
       ASSERT_EQ(static_cast<int>(victim_tags.size()), sp.victims);
       EXPECT_EQ(w.valid_pair_count(), sp.victims);
       for (const Tag* v : victim_tags) {
