@@ -8,6 +8,7 @@ AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_
     : config_(config), seed_(seed) {
   learners_.add_for("rl", config, seed);
   learners_.add_for("tabular", config, seed);
+  learners_.add_for("searcher", config, seed);
   using experiment::make_policy;
   train_ = make_policy("rl", learners_, world, config, true);
   evaluate_ = make_policy("rl", learners_, world, config, config.episode.learn_during_eval);
@@ -18,6 +19,11 @@ AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_
   frontier_.reset(dynamic_cast<agents::FrontierPolicy*>(frontier.get()));
   if (!frontier_) throw LogicError("AgentSet: 'frontier' is not the frontier policy");
   frontier.release();
+  std::unique_ptr<agents::Policy> searcher =
+      make_policy("searcher", learners_, world, config, true);
+  searcher_.reset(dynamic_cast<agents::SearcherPolicy*>(searcher.get()));
+  if (!searcher_) throw LogicError("AgentSet: 'searcher' is not the searcher policy");
+  searcher.release();
 }
 
 agents::Policy& AgentSet::policy(Mode mode) {
@@ -34,6 +40,8 @@ agents::Policy& AgentSet::policy(Mode mode) {
       return teleop_;
     case Mode::Frontier:
       return *frontier_;
+    case Mode::Search:
+      return *searcher_;
   }
   throw LogicError("AgentSet: no policy for mode " + std::to_string(static_cast<int>(mode)));
 }
@@ -57,7 +65,8 @@ void AgentSet::set_learning_rates(std::optional<double> alpha_nn, std::optional<
 }
 
 experiment::AgentState AgentSet::state(const std::string& learner, std::mt19937_64& rng) {
-  return experiment::AgentState{learner, learners_.network.get(), learners_.table.get(), &rng};
+  return experiment::AgentState{learner, learners_.network.get(), learners_.table.get(), &rng,
+                                learners_.searcher.get()};
 }
 
 }  // namespace sar::gui

@@ -65,8 +65,8 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
   if (begin_panel(title, r, ImGuiWindowFlags_NoScrollbar)) {
     const mapping::GridGeometry& g = s.map_geometry;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float legend_h =
-        ImGui::GetTextLineHeightWithSpacing() * (s.mode == Mode::Frontier ? 2.0f : 1.0f);
+    const float legend_h = ImGui::GetTextLineHeightWithSpacing() *
+                           (s.mode == Mode::Frontier || s.mode == Mode::Search ? 2.0f : 1.0f);
     const float side = std::max(16.0f, std::min(avail.x, avail.y - legend_h));
     // The map keeps its aspect ratio inside the side x side square (a 40 x 20 m world is drawn
     // twice as wide as high, not stretched).
@@ -123,6 +123,31 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
         dl->AddLine(ImVec2(q.x - 5, q.y - 5), ImVec2(q.x + 5, q.y + 5), palette::kFrontier, 2.0f);
         dl->AddLine(ImVec2(q.x - 5, q.y + 5), ImVec2(q.x + 5, q.y - 5), palette::kFrontier, 2.0f);
       }
+      if (!s.candidates.empty()) {
+        // The searcher's candidate goals coloured by value, low to high over those shown; the
+        // chosen one larger, outlined, and drawn last so that it stays on top.
+        double lo = s.candidates.front().value, hi = lo;
+        for (const GoalCandidate& gc : s.candidates) {
+          lo = std::min(lo, gc.value);
+          hi = std::max(hi, gc.value);
+        }
+        auto shade = [lo, hi](double v) {
+          return palette::goal_value(hi - lo > 1e-12 ? (v - lo) / (hi - lo) : 0.5);
+        };
+        const GoalCandidate* chosen = nullptr;
+        for (const GoalCandidate& gc : s.candidates) {
+          if (gc.chosen) chosen = &gc;
+          if (gc.chosen) continue;
+          const ImVec2 q = at(gc.position.x(), gc.position.y());
+          dl->AddCircleFilled(q, 4.0f, shade(gc.value));
+          dl->AddCircle(q, 4.0f, palette::rgba(0, 0, 0, 160), 0, 1.0f);
+        }
+        if (chosen != nullptr) {
+          const ImVec2 q = at(chosen->position.x(), chosen->position.y());
+          dl->AddCircleFilled(q, 7.0f, shade(chosen->value));
+          dl->AddCircle(q, 8.0f, palette::kGoalChosen, 0, 2.0f);
+        }
+      }
       const ImVec2 c = at(s.observation.pose.x, s.observation.pose.y);
       const float rad = std::max(3.0f, static_cast<float>(0.176 / span_x) * map_w);
       dl->AddCircleFilled(c, rad, palette::kRobot);
@@ -149,6 +174,12 @@ void CostmapPanel::draw(const Rect& r, const Snapshot& s, UiContext& /*ui*/) {
     swatch(palette::kLethal, "lethal");
     swatch(palette::kTrail, "trail");
     if (s.mode == Mode::Frontier) swatch(palette::kFrontier, "frontier");
+    if (s.mode == Mode::Search) {
+      swatch(palette::kFrontier, "path");
+      swatch(palette::goal_value(0.0), "goal Q low");
+      swatch(palette::goal_value(1.0), "high");
+      swatch(palette::kGoalChosen, "chosen");
+    }
     ImGui::NewLine();
   }
   ImGui::End();

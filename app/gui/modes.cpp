@@ -2,14 +2,15 @@
 
 namespace sar::gui {
 
-const std::array<ModeInfo, 6>& modes() {
+const std::array<ModeInfo, 7>& modes() {
   // A mode that is not built shows greyed out with its reason (available false).
-  static const std::array<ModeInfo, 6> list{{
+  static const std::array<ModeInfo, 7> list{{
       {Mode::Train, "train", "train (Q-learning)", true, ""},
       {Mode::Evaluate, "evaluate", "evaluate (tau_min)", true, ""},
       {Mode::RandomWalk, "random", "random walk (tau 1)", true, ""},
       {Mode::Frontier, "frontier", "frontier (Yamauchi)", true, ""},
       {Mode::Tabular, "tabular", "tabular Q (collisions)", true, ""},
+      {Mode::Search, "search", "searcher (learned goals)", true, ""},
       {Mode::Teleop, "teleop", "teleop (arrows / WASD)", true, ""},
   }};
   return list;

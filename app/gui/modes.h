@@ -1,5 +1,6 @@
 #pragma once
-/// The GUI's run modes (train, evaluate, baselines, teleop) as data: id, label, whether built.
+/// The GUI's run modes (train, evaluate, baselines, the learned searcher, teleop) as data: id,
+/// label, whether built.
 
 #include <array>
 #include <optional>
@@ -8,7 +9,7 @@
 namespace sar::gui {
 
 /// What drives the robot.
-enum class Mode { Train, Evaluate, RandomWalk, Frontier, Tabular, Teleop };
+enum class Mode { Train, Evaluate, RandomWalk, Frontier, Tabular, Search, Teleop };
 
 /// One entry of the mode list.
 struct ModeInfo {
@@ -20,12 +21,12 @@ struct ModeInfo {
 };
 
 /// Every mode in display order.
-const std::array<ModeInfo, 6>& modes();
+const std::array<ModeInfo, 7>& modes();
 /// The entry of a mode.
 const ModeInfo& mode_info(Mode mode);
 /// The mode with that id, or nullopt.
 std::optional<Mode> parse_mode(const std::string& id);
-/// "train|evaluate|random|frontier|tabular|teleop", for help and messages.
+/// "train|evaluate|random|frontier|tabular|search|teleop", for help and messages.
 std::string mode_ids();
 
 }  // namespace sar::gui

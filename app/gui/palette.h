@@ -25,6 +25,9 @@ inline constexpr ImU32 kFrontier = rgba(60, 230, 120);   ///< frontier cells, an
 inline constexpr ImU32 kExploring = rgba(255, 200, 40);  ///< exploring ring (inner 8)
 inline constexpr ImU32 kSensing = rgba(80, 170, 255);    ///< sensing ring (outer 16)
 inline constexpr ImU32 kChosen = rgba(255, 200, 40);
+inline constexpr ImU32 kGoalLow = rgba(40, 70, 230);       ///< a searcher goal of the lowest value
+inline constexpr ImU32 kGoalHigh = rgba(250, 230, 30);     ///< a searcher goal of the highest value
+inline constexpr ImU32 kGoalChosen = rgba(255, 255, 255);  ///< the outline of the chosen goal
 inline constexpr ImU32 kBar = rgba(100, 150, 220);
 inline constexpr ImU32 kGrid = rgba(255, 255, 255, 40);
 inline constexpr ImU32 kText = rgba(230, 230, 230);
@@ -37,6 +40,17 @@ inline constexpr ImU32 kExploration = rgba(90, 200, 255);
 inline constexpr ImU32 kVictim = rgba(80, 220, 100);
 inline constexpr ImU32 kCoverage = rgba(255, 200, 40);
 inline constexpr ImU32 kTau = rgba(200, 130, 255);
+
+/// The colour at t (0-1, clamped) of the ramp from kGoalLow to kGoalHigh.
+inline ImU32 goal_value(double t) {
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  auto mix = [t](int shift) {
+    const double a = static_cast<double>((kGoalLow >> shift) & 0xff);
+    const double b = static_cast<double>((kGoalHigh >> shift) & 0xff);
+    return static_cast<int>(a + (b - a) * t + 0.5);
+  };
+  return rgba(mix(0), mix(8), mix(16));
+}
 
 /// The colour of a tag by its pair's validity (-1: unpaired).
 inline ImU32 tag_color(int pair, bool valid) {

@@ -13,6 +13,10 @@ class PolicySwitch : public agents::Policy {
  public:
   /// Routes calls to p from the next step on.
   void set(agents::Policy& p) { current_ = &p; }
+  /// The search range every policy reports (0: the current policy's own). The runner reads it
+  /// when it is built and on every frame, so one range serves every mode: the searcher's, whose
+  /// searched area must be there whenever the searcher is switched to.
+  void set_search_range(double range) { search_range_ = range; }
   /// The policy in use.
   agents::Policy& current() const {
     assert(current_ != nullptr);
@@ -35,9 +39,16 @@ class PolicySwitch : public agents::Policy {
   }
   void reset_episode() override { current().reset_episode(); }
   bool done() const override { return current().done(); }
+  std::optional<agents::Judgements> feature_judgements() const override {
+    return current().feature_judgements();
+  }
+  double search_range() const override {
+    return search_range_ > 0.0 ? search_range_ : current().search_range();
+  }
 
  private:
   agents::Policy* current_ = nullptr;
+  double search_range_ = 0.0;
 };
 
 }  // namespace sar::gui

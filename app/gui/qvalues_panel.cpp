@@ -70,13 +70,50 @@ ChartY bars(ImDrawList* dl, ImVec2 p0, ImVec2 size, const double* v, int n, int 
   return scale;
 }
 
+const char* kind_name(agents::SearcherPolicy::Candidate::Kind kind) {
+  using Kind = agents::SearcherPolicy::Candidate::Kind;
+  switch (kind) {
+    case Kind::Frontier:
+      return "frontier";
+    case Kind::FeatureView:
+      return "feature view";
+    case Kind::Stop:
+      return "stop";
+    case Kind::Explore:
+      return "explore";
+  }
+  return "?";
+}
+
+/// The searcher's candidate goals, one line each (kind and Q-value), the chosen one highlighted:
+/// the cost map shows where they are.
+void draw_goal_values(const Snapshot& s) {
+  if (s.candidates.empty()) {
+    ImGui::TextDisabled("searcher: no candidate goals yet");
+    return;
+  }
+  ImGui::TextDisabled("searcher goals (on the cost map)");
+  const float bottom = ImGui::GetCursorScreenPos().y + ImGui::GetContentRegionAvail().y;
+  for (std::size_t i = 0; i < s.candidates.size(); ++i) {
+    if (ImGui::GetCursorScreenPos().y + ImGui::GetTextLineHeight() > bottom) {
+      ImGui::TextDisabled("... %zu more", s.candidates.size() - i);
+      break;
+    }
+    const GoalCandidate& g = s.candidates[i];
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(g.chosen ? palette::kChosen : palette::kText),
+                       "%s %-12s Q %+.3f", g.chosen ? ">" : " ", kind_name(g.kind), g.value);
+  }
+}
+
 }  // namespace
 
 void draw_qvalues_panel(const Rect& r, const Snapshot& s) {
   const Decision& d = s.decision;
   const agents::Choice& c = d.choice;
   if (begin_panel("Q-values (last decision)", r, ImGuiWindowFlags_NoScrollbar)) {
-    if (c.values.empty()) {
+    if (s.mode == Mode::Search) {
+      draw_goal_values(s);
+    } else if (c.values.empty()) {
       // Only the learners compute values; the others choose another way.
       ImGui::TextDisabled(s.mode == Mode::Frontier
                               ? "the frontier planner chooses by path cost: no values"

@@ -33,6 +33,7 @@ SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
   check_backend(settings_.sensors);
   agents_ = std::make_unique<AgentSet>(scene_.world, scene_.config, settings_.seed);
   policy_.set(agents_->policy(mode_));
+  policy_.set_search_range(agents_->searcher().search_range());
   build_runner();
   new_episode();
 }
@@ -93,6 +94,7 @@ void SimRun::restart(std::uint64_t seed) {
   settings_.seed = seed;
   agents_ = std::make_unique<AgentSet>(scene_.world, scene_.config, seed);
   policy_.set(agents_->policy(mode_));
+  policy_.set_search_range(agents_->searcher().search_range());
   build_runner();
   step_ = training_steps_ = 0;
   episodes_before_ = 0;
@@ -169,7 +171,7 @@ experiment::StepRecord SimRun::step() {
   ++episode_step_;
   frames_ += r.frames;
   sim_time_ += r.sim_seconds;
-  if (mode_ == Mode::Train || mode_ == Mode::Tabular) ++training_steps_;
+  if (mode_ == Mode::Train || mode_ == Mode::Tabular || mode_ == Mode::Search) ++training_steps_;
   history_.push(r);
   // The runner has started a new episode already: after a physics reset, or (training) after
   // exploration completed.
@@ -199,7 +201,9 @@ std::string SimRun::evaluation_summary() const {
 
 std::string SimRun::save(const std::string& path) {
   if (path.empty()) throw InputError("save: give a checkpoint path");
-  const std::string learner = AgentSet::uses_table(mode_) ? "tabular" : "rl";
+  const std::string learner = AgentSet::uses_table(mode_) ? "tabular"
+                              : mode_ == Mode::Search     ? "searcher"
+                                                          : "rl";
   const LearningConfig& lc = scene_.config.learning;
   const learning::TauSchedule schedule(lc.tau_max, lc.tau_min, settings_.schedule_steps);
   app::ensure_writable_file(path, "save");
@@ -212,7 +216,7 @@ std::string SimRun::save(const std::string& path) {
 
 std::string SimRun::load(const std::string& path) {
   const learning::Checkpoint ckpt = learning::load_checkpoint(path);
-  if (ckpt.policy != "rl" && ckpt.policy != "tabular")
+  if (ckpt.policy != "rl" && ckpt.policy != "tabular" && ckpt.policy != "searcher")
     throw InputError(path + ": a checkpoint of a '" + ckpt.policy +
                      "' learner, which the GUI cannot drive");
   experiment::AgentState st = agents_->state(ckpt.policy, runner_->rng());
@@ -264,6 +268,19 @@ void SimRun::fill(Snapshot& s) {
     s.frontier_cells = f.frontiers().cells();
     s.plan = f.path();
     if (f.target()) s.goal = f.target()->goal;
+  }
+  s.candidates.clear();
+  if (mode_ == Mode::Search) {
+    const agents::SearcherPolicy& p = agents_->searcher();
+    const std::vector<agents::SearcherPolicy::Candidate>& cs = p.candidates();
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      const agents::SearcherPolicy::Candidate& c = cs[i];
+      if (!map.geometry().contains(c.goal.x(), c.goal.y())) continue;  // the stop choice
+      s.candidates.push_back({map.cell_to_world(c.goal.x(), c.goal.y()), c.kind, c.value,
+                              static_cast<int>(i) == p.chosen()});
+    }
+    s.plan = p.path();
+    if (p.goal()) s.goal = p.goal()->goal;
   }
 
   // The policy's last choice, as it computed it; before the first step of an episode, what it

@@ -12,6 +12,7 @@
 
 #include "app/gui/modes.h"
 #include "engine/agents/policy.h"
+#include "engine/agents/searcher_policy.h"
 #include "engine/experiment/episode_runner.h"
 #include "engine/mapping/exploration_tracker.h"
 #include "engine/mapping/grid_geometry.h"
@@ -27,6 +28,14 @@ struct Decision {
   bool tabular = false;  ///< the table's 3 actions instead of the network's 8 outputs
   agents::Choice choice;
   long step = 0;  ///< step the decision was made for
+};
+
+/// A goal the learned searcher weighed at its last decision, where the cost map draws it.
+struct GoalCandidate {
+  Eigen::Vector2d position{0, 0};  ///< world position of the goal cell's centre, m
+  agents::SearcherPolicy::Candidate::Kind kind = agents::SearcherPolicy::Candidate::Kind::Frontier;
+  double value = 0.0;  ///< its Q-value
+  bool chosen = false;
 };
 
 /// Per-step series for the plots, oldest first, one entry per step since first_step.
@@ -91,10 +100,14 @@ struct Snapshot {
   mapping::GridGeometry map_geometry;
   std::vector<std::uint8_t> map_cells;  ///< Costmap::data(), row 0 = south
   mapping::ExplorationStep grid;
-  // Frontier mode only: the frontier cells found this step, the planned path and its goal (cells).
+  // Frontier mode: the frontier cells found this step; frontier and search modes: the planned
+  // path and its goal (cells).
   std::vector<Eigen::Vector2i> frontier_cells;
   std::vector<Eigen::Vector2i> plan;
   std::optional<Eigen::Vector2i> goal;
+  // Search mode only: the candidate goals of the searcher's last decision that have a goal cell
+  // (the stop choice has none); its path and goal are in plan and goal.
+  std::vector<GoalCandidate> candidates;
 
   Decision decision;
   History history;

@@ -49,6 +49,19 @@ TEST(GuiHeadless, PanelMatchesGolden) {
   EXPECT_TRUE(matches_golden(img, "gui_headless"));
 }
 
+TEST(GuiHeadless, SearchModeShowsCandidateGoalsOnTheCostMap) {
+  // The learned searcher after 150 steps: the cost map draws its candidate goals (the map's
+  // frontier clusters in this pair world) coloured by value, the chosen one ringed, and the
+  // Q-values panel lists them (tests/golden/gui_headless_search.png).
+  int status = -1;
+  const image::Image img =
+      headless_panel(kBase + " --mode search --steps 150", "gui_headless_search.run", &status);
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 800);
+  EXPECT_TRUE(matches_golden(img, "gui_headless_search"));
+}
+
 TEST(GuiHeadless, SameRunGivesIdenticalPixels) {
   int a_status = -1, b_status = -1;
   const image::Image a = headless_panel(kBase + " --steps 20", "gui_headless.a", &a_status);

@@ -138,6 +138,65 @@ TEST(SimRun, ASavedCheckpointLoadsBackIntoAnotherRun) {
   EXPECT_THROW(b.load(path + ".missing"), InputError);
 }
 
+TEST(SimRun, SearchModeShowsTheSearchersCandidateGoals) {
+  SimRun run(test::paper_scene(), geometric(Mode::Search, 3));
+  for (int i = 0; i < 30; ++i) run.step();
+  Snapshot s;
+  run.fill(s);
+  ASSERT_FALSE(s.candidates.empty()) << "a pair world's map has frontier clusters to go to";
+  int chosen = 0;
+  const Eigen::Vector2d lo = s.map_geometry.origin;
+  const Eigen::Vector2d hi =
+      lo + s.map_geometry.resolution * Eigen::Vector2d(s.map_geometry.width, s.map_geometry.height);
+  for (const GoalCandidate& c : s.candidates) {
+    chosen += c.chosen ? 1 : 0;
+    EXPECT_TRUE(std::isfinite(c.value));
+    EXPECT_GT(c.position.x(), lo.x());
+    EXPECT_GT(c.position.y(), lo.y());
+    EXPECT_LT(c.position.x(), hi.x());
+    EXPECT_LT(c.position.y(), hi.y());
+  }
+  EXPECT_EQ(chosen, 1) << "one goal is the one driven to";
+  EXPECT_TRUE(s.goal.has_value());
+  EXPECT_EQ(s.training_steps, 30) << "the searcher learns as it goes";
+
+  // The other modes show no candidates.
+  run.set_mode(Mode::Train);
+  run.fill(s);
+  EXPECT_TRUE(s.candidates.empty());
+}
+
+TEST(SimRun, InASearchWorldTheSearcherCanBeSwitchedToFromAnotherMode) {
+  // The runner is built once for every mode: it keeps the searched area the searcher needs even
+  // when the run starts in a mode that does not search.
+  app::SceneOptions o = app::default_scene_options();
+  o.world_path = app::asset_dir() + "/worlds/generated/search_medium_example.yaml";
+  const app::Scene scene = app::load_scene(o);
+  SimRun run(scene, geometric(Mode::Train, 2));
+  for (int i = 0; i < 5; ++i) run.step();
+  run.set_mode(Mode::Search);
+  for (int i = 0; i < 20; ++i) EXPECT_NO_THROW(run.step());
+  Snapshot s;
+  run.fill(s);
+  EXPECT_FALSE(s.candidates.empty());
+}
+
+TEST(SimRun, ASearcherCheckpointLoadsBackIntoAnotherRun) {
+  const std::string path =
+      (std::filesystem::path(testing::TempDir()) / "gui_searcher.ckpt").string();
+  SimRun a(test::paper_scene(), geometric(Mode::Search, 4));
+  for (int i = 0; i < 12; ++i) a.step();
+  const std::string saved = a.save(path);
+  EXPECT_NE(saved.find("saved the searcher learner"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("12 training steps"), std::string::npos) << saved;
+  SimRun b(test::paper_scene(), geometric(Mode::Train, 9));
+  const std::string loaded = b.load(path);
+  EXPECT_NE(loaded.find("loaded the searcher learner"), std::string::npos) << loaded;
+  Snapshot sb;
+  b.fill(sb);
+  EXPECT_EQ(sb.training_steps, 12);
+}
+
 TEST(SimRun, AnUnknownSensorBackendIsRefusedAndTheRunGoesOn) {
   SimRun run(test::paper_scene(), geometric(Mode::Train, 1));
   run.step();
