@@ -20,8 +20,9 @@ constexpr double kRetryArea = 0.25;       // m^2 of newly searched area that cle
 constexpr double kPairWorldRadius = 2.0;  // m: "near" where the world gives no victim radius
 constexpr int kLooks = 6;                 // L60 turns: a full circle
 constexpr int kMaxTries = 64;             // goals tried in one step before giving up for the step
-// Cells left to search near a feature below which it counts as searched (0.025 m^2 at 5 cm).
-constexpr std::size_t kMinUnsearched = 10;
+// Cells left to search near a feature below which it counts as searched: fewer than a small
+// victim tag's width (0.1 m, 2 cells at 5 cm) leaves nowhere for one to be.
+constexpr std::size_t kMinUnsearched = 2;
 
 Eigen::Vector2d direction(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
 
@@ -150,7 +151,7 @@ void SearcherPolicy::remember(const sensors::Observation& obs) {
 }
 
 std::vector<std::pair<double, Eigen::Vector2i>> SearcherPolicy::unsearched_near(
-    const Feature& f) const {
+    const Feature& f, std::size_t enough) const {
   const mapping::Costmap& map = *map_;
   const mapping::Costmap& seen = *seen_;
   std::vector<std::pair<double, Eigen::Vector2i>> out;
@@ -166,6 +167,7 @@ std::vector<std::pair<double, Eigen::Vector2i>> SearcherPolicy::unsearched_near(
           continue;
         const double d = (map.cell_to_world(x, y) - f.position).norm();
         if (d <= radius_) out.emplace_back(d, Eigen::Vector2i(x, y));
+        if (out.size() >= enough) return out;
       }
   }
   // The frontiers within the radius: of the searched area, and of the map (what lies beyond).
@@ -174,6 +176,7 @@ std::vector<std::pair<double, Eigen::Vector2i>> SearcherPolicy::unsearched_near(
     for (const Eigen::Vector2i& c : finder->cells()) {
       const double d = (map.cell_to_world(c.x(), c.y()) - f.position).norm();
       if (d <= radius_) out.emplace_back(d, c);
+      if (out.size() >= enough) return out;
     }
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
@@ -189,7 +192,8 @@ void SearcherPolicy::resolve_features() {
     if (f.resolved) continue;
     for (const Eigen::Vector2d& v : victims_seen_)
       if ((v - f.position).norm() <= radius_) f.resolved = true;
-    if (!f.resolved && unsearched_near(f).size() < kMinUnsearched) f.resolved = true;
+    if (!f.resolved && unsearched_near(f, kMinUnsearched).size() < kMinUnsearched)
+      f.resolved = true;
   }
 }
 

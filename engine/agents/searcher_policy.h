@@ -17,7 +17,7 @@
 ///   feature still to be searched within the world's victim radius of it (a cell the map has
 ///   Free and the searched area Unknown, or a frontier cell of either). A feature (a tag of
 ///   kFeatureClasses, placed where its detection put it) is resolved once a victim tag was seen
-///   within the radius of it, or fewer than 10 cells are left to search there;
+///   within the radius of it, or fewer than 2 cells are left to search there;
 /// - with episode.victims "unknown", the stop choice (the learned searcher only).
 /// Each candidate's inputs (kInputs): path cost / 10 m; frontier size / 5 m (at most 2); 1 for a
 /// feature view point; per feature class, the unresolved features within the radius of the goal
@@ -41,6 +41,7 @@
 /// left the searcher looks around (a full turn in place) once and then is done.
 
 #include <array>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -118,8 +119,10 @@ class SearcherPolicy : public Policy {
   void remember(const sensors::Observation& obs);
   void resolve_features();
   /// What is left to search within the radius of f (map_, seen_ of this step), nearest first:
-  /// cells the map has Free and the searched area Unknown, and the frontier cells there.
-  std::vector<std::pair<double, Eigen::Vector2i>> unsearched_near(const Feature& f) const;
+  /// cells the map has Free and the searched area Unknown, and the frontier cells there. With
+  /// `enough`, it stops (unsorted) once it has found that many.
+  std::vector<std::pair<double, Eigen::Vector2i>> unsearched_near(
+      const Feature& f, std::size_t enough = std::numeric_limits<std::size_t>::max()) const;
   /// True when the aim cell is still to be searched (as unsearched_near counts it).
   bool still_to_search(const Eigen::Vector2i& aim) const;
   /// Why the option in progress ends on this step, if it does.

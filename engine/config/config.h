@@ -238,8 +238,10 @@ struct SearcherConfig {
   int replay = 16;                 ///< stored options replayed per option learned
   int replay_capacity = 4000;      ///< options the replay buffer keeps
   int max_candidates = 16;         ///< nearest frontier clusters scored (feature views besides)
-  int option_steps = 80;           ///< an option this long ends and the searcher chooses again
-  double classifier_rate = 0.2;    ///< learning rate of the victim classifier
+  /// An option this long ends and the searcher chooses again (a safety net: options end when
+  /// their goal is reached or searched, and a goal the path does not get nearer to is given up).
+  int option_steps = 400;
+  double classifier_rate = 0.2;  ///< learning rate of the victim classifier
   /// The ablation: every feature and classifier input held at 0 (searcher-blind).
   bool blind = false;
 };
