@@ -99,9 +99,11 @@ learning::Checkpoint checkpoint(const Scene& scene, experiment::Agent& agent,
 /// guaranteed").
 void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent) {
   const learning::QLearner* network = agent.learners.network.get();
+  const learning::GoalLearner* searcher = agent.learners.searcher.get();
   const char* what = !std::isfinite(r.reward.total())          ? "the reward"
                      : (network && !std::isfinite(r.choice.q)) ? "the chosen Q-value"
-                     : (network && !network->network().parameters().allFinite())
+                     : (network && !network->network().parameters().allFinite()) ||
+                             (searcher && !searcher->network().parameters().allFinite())
                          ? "a network weight"
                          : nullptr;
   if (what != nullptr)
@@ -137,6 +139,10 @@ void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
     const experiment::EpisodeSnapshot episode =
         experiment::decode_episode(ckpt.episode_state, o.resume);
     runner.restore(episode, o.resume);
+    if (o.policy == "searcher")
+      notes.push_back(
+          "the searcher's memory of the episode (the features it saw, its goal, the searched area) "
+          "is not in a checkpoint and starts afresh");
     if (episode.sensors != sensors)
       notes.push_back("the checkpoint's run sensed with " + episode.sensors +
                       " sensors, this one with " + sensors);
@@ -253,7 +259,7 @@ void add_train_command(CLI::App& app) {
       ->check(CLI::Range(1L, 100000000L));
   cmd->add_option("--resume", o->resume, "Continue a run from its checkpoint");
   cmd->add_option("--policy", o->policy, "Learner")
-      ->check(CLI::IsMember({"rl", "tabular"}))
+      ->check(CLI::IsMember({"rl", "tabular", "searcher"}))
       ->capture_default_str();
   cmd->add_option("--frames", o->frames,
                   "Save the Kinect RGB and depth of every --every-th step here");

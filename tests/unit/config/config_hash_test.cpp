@@ -25,7 +25,7 @@ TEST(ConfigHash, OfPaperYamlIsPinned) {
 }
 
 TEST(ConfigHash, OfAConfigChangingEveryFieldIsPinned) {
-  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x4FE0E42A1D8EFBB7ULL);
+  EXPECT_EQ(config_hash(load_config(kEveryField)), 0x2281BB9231AF40DFULL);
 }
 
 TEST(ConfigHash, AFieldAddedLaterChangesTheHashOnlyAwayFromItsDefault) {
