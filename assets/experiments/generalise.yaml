@@ -3,9 +3,8 @@
 #   sar experiment run assets/experiments/generalise.yaml --out results/generalise
 # rl-paper trains in the paper's room only, rl-mix in the small set's eight training worlds
 # (episodes cycling through them); every arm is evaluated in the ten held-out worlds and in the
-# two shipped ones. A run trains its own copy of the agent, so an rl arm's training is repeated
-# per evaluation world (generalise trains once and evaluates the copies: the same numbers, at
-# more cost, and each run resumable on its own).
+# two shipped ones. Each rl arm trains once (in its train_worlds) and its runs share the agent
+# (DIR/agents).
 name: generalise
 config: ../config/paper.yaml
 sensors: geometric
