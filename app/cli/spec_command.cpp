@@ -266,23 +266,23 @@ std::string number_cell(const nlohmann::json& v) {
   return v.is_null() ? std::string() : fixed(v.get<double>(), 4);
 }
 
-/// The searcher's feature classifier in a stored result: its pooled counts, precision, recall.
-struct FeatureScores {
-  int tp = 0, fp = 0, fn = 0, tn = 0;
-  std::optional<double> precision, recall;
-};
+/// A classifier's counts as a stored result holds them (its "classifier" or
+/// "feature_classifier" object).
+experiment::ClassifierCounts counts_of(const nlohmann::json& c) {
+  experiment::ClassifierCounts n;
+  n.true_positives = c.at("true_positives").get<int>();
+  n.false_positives = c.at("false_positives").get<int>();
+  n.false_negatives = c.at("false_negatives").get<int>();
+  n.true_negatives = c.at("true_negatives").get<int>();
+  return n;
+}
 
-FeatureScores feature_scores(const nlohmann::json& j) {
-  FeatureScores f;
+/// The searcher's feature classifier in a stored result (none for the other policies, and in
+/// results stored before it was recorded).
+std::optional<experiment::ClassifierCounts> feature_counts(const nlohmann::json& j) {
   const auto it = j.find("feature_classifier");
-  if (it == j.end() || it->is_null()) return f;
-  f.tp = it->at("true_positives").get<int>();
-  f.fp = it->at("false_positives").get<int>();
-  f.fn = it->at("false_negatives").get<int>();
-  f.tn = it->at("true_negatives").get<int>();
-  if (f.tp + f.fp > 0) f.precision = static_cast<double>(f.tp) / (f.tp + f.fp);
-  if (f.tp + f.fn > 0) f.recall = static_cast<double>(f.tp) / (f.tp + f.fn);
-  return f;
+  if (it == j.end() || it->is_null()) return std::nullopt;
+  return counts_of(*it);
 }
 
 void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
@@ -313,8 +313,9 @@ void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
         << steps_cell(j, "steps_to_all_pairs") << "," << j.at("pairs_found").get<int>() << ","
         << j.at("valid_pairs").get<int>() << "," << j.value("steps_after_last_victim", 0L) << ","
         << j.value("victims_missed_by_stopping", 0) << ",";
-      const FeatureScores f = feature_scores(j);
-      s << fixed_or_blank(f.precision, 4) << "," << fixed_or_blank(f.recall, 4) << ",\n";
+      const std::optional<experiment::ClassifierCounts> f = feature_counts(j);
+      s << (f ? fixed_or_blank(f->precision(), 4) : "") << ","
+        << (f ? fixed_or_blank(f->recall(), 4) : "") << ",\n";
     } else {
       s << ",,,,,,,,,,,,,,,,,,,,," << csv_text(r.stored->error) << "\n";
     }
@@ -335,7 +336,7 @@ struct GroupStats {
   double coverage_median = 0, found_median = 0, false_reports_mean = 0;  ///< ok > 0 only
   bool classifier = false;
   experiment::ClassifierCounts pooled;
-  FeatureScores features;  ///< pooled over the runs whose policy has the feature classifier
+  experiment::ClassifierCounts features;  ///< pooled over the runs with the feature classifier
   bool feature_classifier = false;
   int victims_found = 0, victims = 0, missed_by_stopping = 0;
   double after_last_median = 0;  ///< steps after the last victim, ok > 0 only
@@ -364,20 +365,13 @@ GroupStats stats_of(const Group& g) {
     st.victims += j.at("valid_pairs").get<int>();
     st.missed_by_stopping += j.value("victims_missed_by_stopping", 0);
     after_last.push_back(static_cast<double>(j.value("steps_after_last_victim", 0L)));
-    if (const auto f = j.find("feature_classifier"); f != j.end() && !f->is_null()) {
-      const FeatureScores one = feature_scores(j);
+    if (const std::optional<experiment::ClassifierCounts> f = feature_counts(j)) {
       st.feature_classifier = true;
-      st.features.tp += one.tp;
-      st.features.fp += one.fp;
-      st.features.fn += one.fn;
-      st.features.tn += one.tn;
+      st.features += *f;
     }
     if (const nlohmann::json& c = j.at("classifier"); !c.is_null()) {
       st.classifier = true;
-      st.pooled.true_positives += c.at("true_positives").get<int>();
-      st.pooled.false_positives += c.at("false_positives").get<int>();
-      st.pooled.false_negatives += c.at("false_negatives").get<int>();
-      st.pooled.true_negatives += c.at("true_negatives").get<int>();
+      st.pooled += counts_of(c);
     }
   }
   st.explore = experiment::steps_quartiles(explore);
@@ -388,9 +382,6 @@ GroupStats stats_of(const Group& g) {
     st.false_reports_mean = false_reports / st.ok;
     st.after_last_median = experiment::quantile(after_last, 0.5);
   }
-  FeatureScores& f = st.features;
-  if (f.tp + f.fp > 0) f.precision = static_cast<double>(f.tp) / (f.tp + f.fp);
-  if (f.tp + f.fn > 0) f.recall = static_cast<double>(f.tp) / (f.tp + f.fn);
   return st;
 }
 
@@ -408,8 +399,8 @@ std::string summary_line(const Group& g, bool by_world) {
     << (st.classifier ? fixed_or_blank(st.pooled.recall(), 4) : "") << "," << st.resets << ","
     << st.victims_found << "," << st.victims << "," << (ok ? fixed(st.after_last_median, 1) : "")
     << "," << st.missed_by_stopping << ","
-    << (st.feature_classifier ? fixed_or_blank(st.features.precision, 4) : "") << ","
-    << (st.feature_classifier ? fixed_or_blank(st.features.recall, 4) : "") << "\n";
+    << (st.feature_classifier ? fixed_or_blank(st.features.precision(), 4) : "") << ","
+    << (st.feature_classifier ? fixed_or_blank(st.features.recall(), 4) : "") << "\n";
   return s.str();
 }
 

@@ -38,7 +38,7 @@ struct OptionTransition {
 
 class GoalLearner {
  public:
-  /// Candidate inputs of the searcher.
+  /// The feature classes the classifier tells apart (world::kFeatureClassCount).
   static constexpr int kClasses = 4;
 
   /// A network inputs-hidden...-1 with weights from seed; throws sar::Error for bad sizes.
