@@ -64,12 +64,14 @@ void GoalDriver::mark_bumps(const Pose2& pose, const sim::Bumps& bumps) {
   }
 }
 
-bool GoalDriver::forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw) const {
+bool GoalDriver::forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw,
+                               bool tight) const {
   const Eigen::Vector2d from = pose.position();
   const auto cell = map.world_to_cell(from);
   // Inside the inflated zone (after a bump) a move that gets no nearer to an obstacle is allowed.
   const double here = cell ? planner_->clearance(cell->x(), cell->y()) : 0.0;
-  const double need = std::min(planner_->inflated_radius(), here - map.resolution());
+  const double keep = tight ? config_.robot.radius + map.resolution() : planner_->inflated_radius();
+  const double need = std::min(keep, here - map.resolution());
   return planner_->segment_clear(map, from, from + config_.sim.forward_distance * direction(yaw),
                                  need, true);
 }
@@ -79,7 +81,7 @@ sim::Action GoalDriver::steer(const mapping::Costmap& map, const Pose2& pose,
   const Eigen::Vector2d pos = pose.position();
   if (commit_forward_) {
     commit_forward_ = false;
-    if (forward_clear(map, pose, pose.yaw)) return sim::Action::Forward;
+    if (forward_clear(map, pose, pose.yaw, commit_tight_)) return sim::Action::Forward;
   }
   // The waypoint: the farthest path cell within the lookahead seen along a clear, known line.
   const auto cell = map.world_to_cell(pos);
@@ -100,17 +102,24 @@ sim::Action GoalDriver::steer(const mapping::Costmap& map, const Pose2& pose,
   const Eigen::Vector2d to = waypoint - pos;
   const double error = wrap_angle(std::atan2(to.y(), to.x()) - pose.yaw);
   if (std::abs(error) > config_.frontier.heading_tolerance) return nearest_turn(error);
-  if (forward_clear(map, pose, pose.yaw)) return sim::Action::Forward;
+  if (forward_clear(map, pose, pose.yaw, false)) return sim::Action::Forward;
   // Aligned, but forward would run into the inflated zone (the path bends just ahead): the turn
   // nearest the waypoint after which forward is clear, then forward.
   auto turns = kTurns;
   std::sort(turns.begin(), turns.end(), [&](const auto& a, const auto& b) {
     return std::abs(a.first - error) < std::abs(b.first - error);
   });
-  for (const auto& [angle, action] : turns) {
-    if (forward_clear(map, pose, pose.yaw + angle)) {
-      commit_forward_ = true;
-      return action;
+  for (const bool tight : {false, true}) {
+    // No turn clears the inflated zone (a path past a corner nearer than one 0.5 m step can
+    // follow): the same choice keeping only the robot's own radius and one cell clear, so that
+    // it drives on instead of turning there and back on the spot.
+    if (tight && forward_clear(map, pose, pose.yaw, true)) return sim::Action::Forward;
+    for (const auto& [angle, action] : turns) {
+      if (forward_clear(map, pose, pose.yaw + angle, tight)) {
+        commit_forward_ = true;
+        commit_tight_ = tight;
+        return action;
+      }
     }
   }
   return error >= 0.0 ? sim::Action::L60 : sim::Action::R60;

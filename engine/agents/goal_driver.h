@@ -9,7 +9,8 @@
 /// robot sees in a straight, clear line. A heading error above frontier.heading_tolerance turns by
 /// the nearest of ±π/12, ±π/6, ±π/3; otherwise Forward (0.5 m) when that stretch keeps clear of
 /// obstacles, else the turn nearest the waypoint after which it does (and Forward next step if it
-/// is still clear). The driver never writes the costmap.
+/// is still clear); where none does, the same with only the robot's radius and one cell kept
+/// clear. The driver never writes the costmap.
 
 #include <vector>
 
@@ -47,11 +48,14 @@ class GoalDriver {
 
  private:
   void mark_bumps(const Pose2& pose, const sim::Bumps& bumps);
-  bool forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw) const;
+  /// Forward from pose at yaw keeps clear of obstacles: by the inflated radius, or (tight) by the
+  /// robot's radius and one cell; never nearer than the robot already is.
+  bool forward_clear(const mapping::Costmap& map, const Pose2& pose, double yaw, bool tight) const;
 
   Config config_;
   std::optional<mapping::PathPlanner> planner_;
   bool commit_forward_ = false;  ///< the last turn was the fallback: go forward if still clear
+  bool commit_tight_ = false;    ///< ... by the tight clearance
 };
 
 /// The turn of the action set whose angle is nearest to `angle` (rad, left positive).

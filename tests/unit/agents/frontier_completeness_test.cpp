@@ -1,7 +1,8 @@
 // The frontier baseline never quits early: in generated small and medium worlds (among them every
 // small world of seeds 1-200 where an explorer that only pursued reachable frontier goals stopped
 // early, at 1-87 % coverage) and in a side room behind a 1.0 m door seen only as a thin strip, it
-// explores to episode.coverage_complete within the evaluation budget. A run that ends with the
+// explores to episode.coverage_complete within the evaluation budget, as it does in the large
+// world where its steering once turned there and back on the spot. A run that ends with the
 // policy done short of that is an error naming the world, the step and what was left.
 // (The measurement over 200 worlds per set: docs/results/frontier_completeness.md.) And
 // frontier-search, the exhaustive searcher, finds the small victim tags exploration passes by.
@@ -79,6 +80,13 @@ TEST(FrontierCompleteness, AGoalThatIsNoFrontierCellStillCountsItsProgress) {
   // which is let go as explored at every step and chosen again; while progress restarted with
   // each choice, the robot turned L15, R15, L15, ... in place until the step limit.
   for (std::uint64_t s : {154, 171}) expect_explored(generated("medium", s), 2000);
+}
+
+TEST(FrontierCompleteness, ARobotWhoseEveryForwardCutsTheInflatedZoneDrivesOn) {
+  // large 179: at a bend, forward and every turn's forward passed nearer an obstacle than the
+  // inflated radius though the path itself kept clear; the last-resort L60 and the turn back to
+  // the waypoint alternated on the spot until every target was given up, at coverage 0.37.
+  expect_explored(generated("large", 179), 4000);
 }
 
 TEST(FrontierSearch, FindsEveryVictimTagThatExplorationAt5MetresPassesBy) {
