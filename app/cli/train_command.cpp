@@ -170,6 +170,7 @@ int run_train(const TrainOptions& o) {
   if (!o.frames.empty()) ensure_writable_dir(o.frames, "--frames");
   experiment::Agent agent =
       experiment::make_agent(o.policy, scene.world, scene.config, o.sim.seed, true);
+  agent.policy->set_training(true);
   SensorStack stack(scene, o.sim);
   experiment::EpisodeRunner runner(scene.world, scene.config, stack.sensors(), *agent.policy,
                                    o.sim.seed);

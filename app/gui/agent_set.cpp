@@ -24,6 +24,7 @@ AgentSet::AgentSet(const world::World& world, const Config& config, std::uint64_
   searcher_.reset(dynamic_cast<agents::SearcherPolicy*>(searcher.get()));
   if (!searcher_) throw LogicError("AgentSet: 'searcher' is not the searcher policy");
   searcher.release();
+  searcher_->set_training(true);  // it trains in the world it shows, as sar train does
 }
 
 agents::Policy& AgentSet::policy(Mode mode) {

@@ -104,6 +104,10 @@ class Policy {
   /// m: > 0 asks the episode for the searched area, what the scans saw within this range
   /// (PolicyInput::searched).
   virtual double search_range() const { return 0.0; }
+  /// Training episodes, in labelled training worlds: a policy may be taught by the world's ground
+  /// truth (the searcher's victim classifier). Otherwise (the default: evaluation) it learns only
+  /// from what its own search finds.
+  virtual void set_training(bool /*training*/) {}
 };
 
 }  // namespace sar::agents

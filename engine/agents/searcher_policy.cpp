@@ -144,7 +144,7 @@ void SearcherPolicy::remember(const sensors::Observation& obs) {
       const bool said = f.probability > 0.5;
       (said ? (truth ? judgements_.true_positives : judgements_.false_positives)
             : (truth ? judgements_.false_negatives : judgements_.true_negatives))++;
-      if (learn_) learner_->learn_victim(f.feature_class, truth);
+      if (learn_ && training_) learner_->learn_victim(f.feature_class, truth);
     }
     features_.emplace(d.id, f);
   }
@@ -190,10 +190,14 @@ std::vector<std::pair<double, Eigen::Vector2i>> SearcherPolicy::unsearched_near(
 void SearcherPolicy::resolve_features() {
   for (auto& [id, f] : features_) {
     if (f.resolved) continue;
+    bool victim = false;
     for (const Eigen::Vector2d& v : victims_seen_)
-      if ((v - f.position).norm() <= radius_) f.resolved = true;
-    if (!f.resolved && unsearched_near(f, kMinUnsearched).size() < kMinUnsearched)
-      f.resolved = true;
+      if ((v - f.position).norm() <= radius_) victim = true;
+    f.resolved = victim || unsearched_near(f, kMinUnsearched).size() < kMinUnsearched;
+    // Outside training the classifier learns from what the search found there: a victim seen
+    // near the feature, or its surroundings searched without one.
+    if (f.resolved && learn_ && !training_ && f.feature_class >= 0)
+      learner_->learn_victim(f.feature_class, victim);
   }
 }
 

@@ -28,7 +28,10 @@
 ///
 /// "searcher" draws a candidate by Boltzmann selection over the network's Q-values at τ ×
 /// searcher.tau_scale and learns (GoalLearner) from each option's reward: victim_reward per
-/// victim found less step_cost per step, discounted by gamma per step. "frontier-features" is
+/// victim found less step_cost per step, discounted by gamma per step. Its victim classifier is
+/// taught in training (set_training) by the ground truth at each feature's first genuine
+/// sighting; in evaluation only by what the search found once a feature is resolved (a victim
+/// seen within the radius: yes; the surroundings searched without one: no). "frontier-features" is
 /// told which classes predict victims (an oracle prior): it goes to the nearest view point of an
 /// unresolved predictive feature while there is one, else to the nearest exploration frontier
 /// while there is one (to see the features), else to the nearest frontier of the searched area,
@@ -80,6 +83,7 @@ class SearcherPolicy : public Policy {
   void reset_episode() override;
   bool done() const override { return done_; }
   std::optional<Judgements> feature_judgements() const override;
+  void set_training(bool training) override { training_ = training; }
 
   /// A goal the searcher weighed at its last decision.
   struct Candidate {
@@ -146,6 +150,7 @@ class SearcherPolicy : public Policy {
   Config config_;
   Mode mode_;
   bool learn_;
+  bool training_ = false;  ///< the classifier is taught by the ground truth (set_training)
   bool search_world_;
   double radius_;  ///< m: the world's victim radius (2 m in a pair world)
   GoalDriver driver_;

@@ -82,6 +82,7 @@ std::vector<RunResult> run_arm_across(std::span<const WorldSensors> train,
     for (const WorldSensors& w : train) {
       trainees.push_back(make_policy(learner == "searcher" ? "searcher" : "rl", learners, *w.world,
                                      training_config, true));
+      trainees.back()->set_training(true);
       runners.push_back(std::make_unique<EpisodeRunner>(*w.world, training_config, *w.sensors,
                                                         *trainees.back(), seed));
       order.push_back(runners.back().get());

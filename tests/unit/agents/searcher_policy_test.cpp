@@ -5,6 +5,7 @@
 #include "engine/agents/searcher_policy.h"
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -141,6 +142,70 @@ TEST(SearcherPolicy, TheClassifierLearnsWhichClassesPredictVictimsFromTheGroundT
   for (int c = 0; c < world::kFeatureClassCount; ++c)
     EXPECT_EQ(learner.victim_probability(c) > 0.5, world::kFeatureClasses[c].predictive)
         << world::kFeatureClasses[c].name;
+}
+
+/// Steps the searcher (learning, in training or not) in a search world and reports, per step,
+/// whether its classifier changed, and how many features it had seen and resolved by then.
+struct ClassifierStep {
+  bool changed = false;
+  int seen = 0, resolved = 0;
+};
+std::vector<ClassifierStep> classifier_steps(bool training, long steps) {
+  const world::World w = search_world(3002);
+  const Config config;
+  experiment::Agent agent = experiment::make_agent("searcher", w, config, 4, true);
+  agent.policy->set_training(training);
+  auto& policy = dynamic_cast<SearcherPolicy&>(*agent.policy);
+  sensors::GeometricSensors sensors(w, sensors::CameraModel::from_config(config.kinect), config, 1);
+  experiment::EpisodeRunner runner(w, config, sensors, policy, 1);
+  runner.reset_episode();
+  std::vector<ClassifierStep> out;
+  auto classifier = [&] {
+    std::vector<double> p;
+    for (int c = 0; c < world::kFeatureClassCount; ++c)
+      p.push_back(agent.learners.searcher->victim_probability(c));
+    return p;
+  };
+  for (long step = 1; step <= steps; ++step) {
+    const std::vector<double> before = classifier();
+    runner.step(step, 0.3);
+    ClassifierStep s;
+    s.changed = classifier() != before;
+    for (const auto& [id, f] : policy.features()) {
+      ++s.seen;
+      s.resolved += f.resolved ? 1 : 0;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(SearcherPolicy, InEvaluationTheClassifierLearnsOnlyFromFeaturesItsSearchResolved) {
+  // No ground truth outside training: the classifier moves only on a step that resolved a
+  // feature (a victim seen near it, or its surroundings searched), never on a first sighting.
+  const std::vector<ClassifierStep> steps = classifier_steps(false, 400);
+  int changes = 0, prev_resolved = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (steps[i].changed) {
+      ++changes;
+      EXPECT_GT(steps[i].resolved, prev_resolved) << "step " << i + 1;
+    }
+    prev_resolved = steps[i].resolved;
+  }
+  EXPECT_GT(changes, 0) << "no feature was resolved in 400 steps";
+}
+
+TEST(SearcherPolicy, InTrainingTheClassifierIsTaughtAtAFeaturesFirstSighting) {
+  const std::vector<ClassifierStep> steps = classifier_steps(true, 400);
+  int taught_on_sight = 0, prev_seen = 0;
+  for (const ClassifierStep& s : steps) {
+    if (s.changed) {
+      EXPECT_GT(s.seen, prev_seen) << "taught on a step that saw no new feature";
+      ++taught_on_sight;
+    }
+    prev_seen = s.seen;
+  }
+  EXPECT_GT(taught_on_sight, 0);
 }
 
 TEST(SearcherPolicy, ATerminalOptionsTargetIsItsRewardAndAnUpdateMovesQTowardsIt) {
