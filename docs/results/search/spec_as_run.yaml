@@ -7,7 +7,7 @@
 # them); rl-cue is the paper's agent with the frontier cue, trained the same way. Every arm is
 # evaluated in the held-out worlds of the three informative sets, of the control set (features
 # that say nothing: a searcher trained where they do is misled there) and in the paper's room.
-# A run trains its own copy of a learning arm, so that training is repeated per evaluation world.
+# Each learning arm trains once; its runs share the agent (DIR/agents).
 name: search
 config: ../config/paper.yaml
 sensors: geometric
