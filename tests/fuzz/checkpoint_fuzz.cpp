@@ -82,7 +82,9 @@ void decode_and_use(const std::string& bytes) {
     return;  // bad input, reported the way the loader promises
   }
   const std::string again = learning::encode_checkpoint(c);
-  if (bytes[8] == 2)
+  // A file of this build's version encodes back to itself; an older one (read as what it holds)
+  // is written in this version, which then encodes back to itself.
+  if (static_cast<std::uint8_t>(bytes[8]) != learning::kCheckpointVersion)
     require(learning::encode_checkpoint(learning::decode_checkpoint(again, "again")) == again);
   else
     require(again == bytes);

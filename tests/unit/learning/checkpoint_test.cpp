@@ -484,7 +484,12 @@ TEST(Checkpoint, InputsKeptFromFuzzingDecodeOrFailWithAnError) {
   for (const auto& [name, bytes] : test::fuzz_inputs("regressions/checkpoint")) {
     try {
       const Checkpoint c = decode_checkpoint(bytes, name);
-      EXPECT_EQ(encode_checkpoint(c), bytes) << name;
+      // Of this build's version: encodes back to itself; older: its rewrite in this version does.
+      const std::string again = encode_checkpoint(c);
+      if (static_cast<std::uint8_t>(bytes[8]) == kCheckpointVersion)
+        EXPECT_EQ(again, bytes) << name;
+      else
+        EXPECT_EQ(encode_checkpoint(decode_checkpoint(again, name)), again) << name;
       // Its episode, as the fuzzer checks it: decodes and encodes back, or is a sar::Error.
       try {
         EXPECT_EQ(experiment::encode_episode(experiment::decode_episode(c.episode_state, name)),
