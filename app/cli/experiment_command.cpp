@@ -261,10 +261,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<experiment::A
       if (const nlohmann::json& c = r.j.at("classifier"); !c.is_null()) {
         classifier = true;
         confirmed.push_back(r.j.at("victims_confirmed").get<int>());
-        pooled.true_positives += c.at("true_positives").get<int>();
-        pooled.false_positives += c.at("false_positives").get<int>();
-        pooled.false_negatives += c.at("false_negatives").get<int>();
-        pooled.true_negatives += c.at("true_negatives").get<int>();
+        pooled += classifier_counts_of(c);
       }
     }
     const double cov_median = experiment::quantile(final_cov, 0.5);

@@ -67,6 +67,15 @@ json pairs_json(const std::vector<int>& pairs, const world::World& world) {
   return out;
 }
 
+experiment::ClassifierCounts classifier_counts_of(const json& c) {
+  experiment::ClassifierCounts n;
+  n.true_positives = c.at("true_positives").get<int>();
+  n.false_positives = c.at("false_positives").get<int>();
+  n.false_negatives = c.at("false_negatives").get<int>();
+  n.true_negatives = c.at("true_negatives").get<int>();
+  return n;
+}
+
 void add_victims_json(json& out, const experiment::VictimTally& victims, bool classifier) {
   auto step = [](long s) { return s >= 0 ? json(s) : json(nullptr); };
   auto maybe = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };

@@ -32,6 +32,9 @@ nlohmann::json pairs_json(const std::vector<int>& pairs, const world::World& wor
 /// recall} (null for an agent without a classifier; precision and recall null when undefined);
 /// pairs [{pair, valid, found, first_seen, sightings, judged, confirmed_at}] (null: never).
 void add_victims_json(nlohmann::json& out, const experiment::VictimTally& victims, bool classifier);
+/// A classifier's counts read back from a stored result's "classifier" or "feature_classifier"
+/// object (as add_victims_json and run_result_json write them).
+experiment::ClassifierCounts classifier_counts_of(const nlohmann::json& c);
 /// One evaluation of an experiment (sar experiment's workers): arm, world, seed, sensors,
 /// train_steps, steps, max_steps, steps_to_explore, steps_to_all_pairs (-1: never), coverage,
 /// valid_pairs, bumped_steps, physics_resets, learning_during_eval, coverage_curve, pairs_curve,

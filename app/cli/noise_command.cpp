@@ -148,11 +148,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
     std::string precision, recall, sightings;
     if (!c.is_null()) {
       p.has_classifier = true;
-      experiment::ClassifierCounts k;
-      k.true_positives = c.at("true_positives").get<int>();
-      k.false_positives = c.at("false_positives").get<int>();
-      k.false_negatives = c.at("false_negatives").get<int>();
-      k.true_negatives = c.at("true_negatives").get<int>();
+      const experiment::ClassifierCounts k = classifier_counts_of(c);
       p.classifier += k;
       sightings = std::to_string(k.sightings());
       precision = fixed_or_blank(k.precision());

@@ -266,23 +266,12 @@ std::string number_cell(const nlohmann::json& v) {
   return v.is_null() ? std::string() : fixed(v.get<double>(), 4);
 }
 
-/// A classifier's counts as a stored result holds them (its "classifier" or
-/// "feature_classifier" object).
-experiment::ClassifierCounts counts_of(const nlohmann::json& c) {
-  experiment::ClassifierCounts n;
-  n.true_positives = c.at("true_positives").get<int>();
-  n.false_positives = c.at("false_positives").get<int>();
-  n.false_negatives = c.at("false_negatives").get<int>();
-  n.true_negatives = c.at("true_negatives").get<int>();
-  return n;
-}
-
 /// The searcher's feature classifier in a stored result (none for the other policies, and in
 /// results stored before it was recorded).
 std::optional<experiment::ClassifierCounts> feature_counts(const nlohmann::json& j) {
   const auto it = j.find("feature_classifier");
   if (it == j.end() || it->is_null()) return std::nullopt;
-  return counts_of(*it);
+  return classifier_counts_of(*it);
 }
 
 void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
@@ -371,7 +360,7 @@ GroupStats stats_of(const Group& g) {
     }
     if (const nlohmann::json& c = j.at("classifier"); !c.is_null()) {
       st.classifier = true;
-      st.pooled += counts_of(c);
+      st.pooled += classifier_counts_of(c);
     }
   }
   st.explore = experiment::steps_quartiles(explore);
