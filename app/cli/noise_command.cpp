@@ -1,5 +1,5 @@
 // sar experiment noise: how victim discovery degrades when detection is imperfect
-// (README "Robustness"). The paper: "it was not possible to evaluate the robustness of the victim
+// (docs/robustness.md). The paper: "it was not possible to evaluate the robustness of the victim
 // discovery learning to uncertainties in feature detection or to feature misclassification".
 //
 // The parent writes one evaluation config per condition — the camera levels (kinect.rgb.level,

@@ -2,7 +2,7 @@
 // as `sar train` runs it; the per-stage split of the same loop is `sar bench`'s. The geometric
 // step also runs on the 10 x 10 m paper room and the 40 x 40 m warehouse (16 times the cells) in
 // one run, so that the two compare on the same machine: a step's cost should not grow with the
-// map (README "Performance").
+// map (docs/performance.md).
 #include <memory>
 
 #include <benchmark/benchmark.h>
