@@ -95,8 +95,7 @@ learning::Checkpoint checkpoint(const Scene& scene, experiment::Agent& agent,
                                      run.steps_done(), runner.episode(), runner);
 }
 
-/// Stops the run before a non-finite number reaches the network's checkpoint (README "What is
-/// guaranteed").
+/// Stops the run before a non-finite number reaches the network's checkpoint (docs/guarantees.md).
 void check_finite(const experiment::StepRecord& r, const experiment::Agent& agent) {
   const learning::QLearner* network = agent.learners.network.get();
   const learning::GoalLearner* searcher = agent.learners.searcher.get();
@@ -139,10 +138,10 @@ void resume(const TrainOptions& o, const Scene& scene, experiment::Agent& agent,
     const experiment::EpisodeSnapshot episode =
         experiment::decode_episode(ckpt.episode_state, o.resume);
     runner.restore(episode, o.resume);
-    if (o.policy == "searcher")
+    if (o.policy == "searcher" && episode.policy.empty())
       notes.push_back(
-          "the searcher's memory of the episode (the features it saw, its goal, the searched area) "
-          "is not in a checkpoint and starts afresh");
+          "the checkpoint holds no memory of the searcher's episode (the features it saw, its "
+          "goal, the searched area: format version 4 or older), so the searcher starts it afresh");
     if (episode.sensors != sensors)
       notes.push_back("the checkpoint's run sensed with " + episode.sensors +
                       " sensors, this one with " + sensors);
@@ -184,7 +183,7 @@ int run_train(const TrainOptions& o) {
     run.start();
   const long first = run.steps_done() + 1;
 
-  // Outputs replace the user's files only when the run succeeds (README "What is guaranteed").
+  // Outputs replace the user's files only when the run succeeds (docs/guarantees.md).
   std::optional<CheckpointOutput> save;
   if (!o.save.empty())
     save.emplace(o.save, !o.resume.empty() && same_file(o.resume, partial_path(o.save)));

@@ -36,13 +36,44 @@ void GoalDriver::reset() {
   commit_forward_ = false;
 }
 
-bool GoalDriver::prepare(const mapping::Costmap& map, const sensors::Observation& obs) {
-  if (!planner_ || !(planner_->geometry() == map.geometry())) {
-    const FrontierConfig& f = config_.frontier;
-    planner_.emplace(map.geometry(),
-                     mapping::PlannerParams{config_.robot.radius, f.inflation_margin,
-                                            f.clearance_distance, f.clearance_cost});
+void GoalDriver::plan_on(const mapping::GridGeometry& geometry) {
+  if (planner_ && planner_->geometry() == geometry) return;
+  const FrontierConfig& f = config_.frontier;
+  planner_.emplace(geometry, mapping::PlannerParams{config_.robot.radius, f.inflation_margin,
+                                                    f.clearance_distance, f.clearance_cost});
+}
+
+GoalDriver::Memory GoalDriver::memory() const {
+  Memory m;
+  m.commit_forward = commit_forward_;
+  m.commit_tight = commit_tight_;
+  if (planner_) {
+    const mapping::GridGeometry& g = planner_->geometry();
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x)
+        if (planner_->is_obstacle(x, y)) m.obstacles.push_back(g.index(x, y));
   }
+  return m;
+}
+
+bool GoalDriver::restore(const Memory& m, const mapping::Costmap& map) {
+  const int cells = map.geometry().cells();
+  for (std::size_t i = 0; i < m.obstacles.size(); ++i)
+    if (m.obstacles[i] < 0 || m.obstacles[i] >= cells ||
+        (i > 0 && m.obstacles[i] <= m.obstacles[i - 1]))
+      return false;
+  plan_on(map.geometry());
+  planner_->reset();
+  // The clearance of a cell is its distance to the nearest obstacle, whatever order they came in.
+  for (const int i : m.obstacles)
+    planner_->add_obstacle(i % map.geometry().width, i / map.geometry().width);
+  commit_forward_ = m.commit_forward;
+  commit_tight_ = m.commit_tight;
+  return true;
+}
+
+bool GoalDriver::prepare(const mapping::Costmap& map, const sensors::Observation& obs) {
+  plan_on(map.geometry());
   const bool bumped = obs.bumps.any();
   if (bumped) {
     mark_bumps(obs.pose, obs.bumps);

@@ -46,7 +46,21 @@ class GoalDriver {
   /// Forgets a forward owed after a fallback turn (the goal changed).
   void release() { commit_forward_ = false; }
 
+  /// What the driver remembers of an episode: the forward owed, and the planner's remembered
+  /// obstacles (map cells, bumps included; the rest of the planner is rebuilt from them).
+  struct Memory {
+    bool commit_forward = false;
+    bool commit_tight = false;
+    std::vector<int> obstacles;  ///< cell indices (y * width + x), ascending
+  };
+  Memory memory() const;
+  /// Continues memory on map (as after reset(), then the steps that made it); false, changing
+  /// nothing, when an obstacle is not a cell of the map or the indices are not ascending.
+  bool restore(const Memory& memory, const mapping::Costmap& map);
+
  private:
+  /// The planner for maps on geometry, built when there is none for it.
+  void plan_on(const mapping::GridGeometry& geometry);
   void mark_bumps(const Pose2& pose, const sim::Bumps& bumps);
   /// Forward from pose at yaw keeps clear of obstacles: by the inflated radius, or (tight) by the
   /// robot's radius and one cell; never nearer than the robot already is.

@@ -5,10 +5,12 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/core/error.h"
 #include "engine/mapping/costmap.h"
 #include "engine/sensors/observation.h"
 #include "engine/sim/action.h"
@@ -108,6 +110,23 @@ class Policy {
   /// truth (the searcher's victim classifier). Otherwise (the default: evaluation) it learns only
   /// from what its own search finds.
   virtual void set_training(bool /*training*/) {}
+  /// The policy's memory of the episode in progress, as the bytes a checkpoint carries beside the
+  /// episode (experiment/episode_snapshot.h): what it must know to go on choosing as it would
+  /// have. "" for a policy that keeps none (the Q-network and tabular agents).
+  virtual std::string episode_memory() const { return {}; }
+  /// Continues the episode whose episode_memory() `bytes` are, on `map` (the episode's cost-map,
+  /// already restored), in place of reset_episode(); "" starts the episode afresh. Throws
+  /// sar::InputError "<where>: corrupt ..." for bytes this policy cannot have written in this
+  /// world, and changes nothing then.
+  virtual void restore_episode_memory(const std::string& bytes, const mapping::Costmap& /*map*/,
+                                      const std::string& where) {
+    if (!bytes.empty())
+      throw input_error(where, 0,
+                        std::string("corrupt episode: a memory of ") +
+                            std::to_string(bytes.size()) + " bytes for policy " + name() +
+                            ", which keeps none");
+    reset_episode();
+  }
 };
 
 }  // namespace sar::agents

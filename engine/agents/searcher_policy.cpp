@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/binary_io.h"
 #include "engine/core/error.h"
 #include "engine/learning/boltzmann.h"
 
@@ -25,6 +26,77 @@ constexpr int kMaxTries = 64;             // goals tried in one step before givi
 constexpr std::size_t kMinUnsearched = 2;
 
 Eigen::Vector2d direction(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
+
+// The episode memory's fields (episode_memory): cells as i32 x, y; vectors as u64 count then
+// f64 each; flags as one byte.
+void write_cell(BinaryWriter& out, const Eigen::Vector2i& c) {
+  out.i32(c.x());
+  out.i32(c.y());
+}
+
+void write_vector(BinaryWriter& out, const Eigen::VectorXd& v) {
+  out.u(static_cast<std::uint64_t>(v.size()), 8);
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.f64(v[i]);
+}
+
+void write_cells(BinaryWriter& out, const std::vector<Eigen::Vector2i>& cells) {
+  out.u(cells.size(), 8);
+  for (const Eigen::Vector2i& c : cells) write_cell(out, c);
+}
+
+/// Reads what the writers above wrote, checking it against the map and the candidates' width.
+class MemoryReader {
+ public:
+  MemoryReader(const std::string& bytes, const std::string& where,
+               const mapping::GridGeometry& grid)
+      : in_(bytes, 0, bytes.size(), where, "searcher memory"), grid_(grid) {}
+
+  BinaryReader& in() { return in_; }
+  [[noreturn]] void fail(const std::string& why) const { in_.fail(why); }
+
+  bool flag(const char* field) {
+    const std::uint64_t v = in_.u(1, field);
+    if (v > 1) fail(std::string("'") + field + "' is " + std::to_string(v) + ", not 0 or 1");
+    return v == 1;
+  }
+  int count(const char* field) {
+    const std::int64_t v = in_.i32(field);
+    if (v < 0) fail(std::string("'") + field + "' is negative");
+    return static_cast<int>(v);
+  }
+  double finite(const char* field) {
+    const double v = in_.f64(field);
+    if (!std::isfinite(v)) fail(std::string("'") + field + "' is not a finite number");
+    return v;
+  }
+  /// A cell of the map; with none_allowed, also (-1, -1).
+  Eigen::Vector2i cell(const char* field, bool none_allowed = false) {
+    const int x = in_.i32(field), y = in_.i32(field);
+    if (!grid_.contains(x, y) && !(none_allowed && x == -1 && y == -1))
+      fail(std::string("'") + field + "' (" + std::to_string(x) + ", " + std::to_string(y) +
+           ") is not a cell of the map");
+    return {x, y};
+  }
+  std::vector<Eigen::Vector2i> cells(const char* field) {
+    std::vector<Eigen::Vector2i> v(in_.count(field, 8));
+    for (Eigen::Vector2i& c : v) c = cell(field);
+    return v;
+  }
+  /// A vector of `size` finite numbers.
+  Eigen::VectorXd vector(const char* field, Eigen::Index size) {
+    const std::uint64_t n = in_.count(field, 8);
+    if (n != static_cast<std::uint64_t>(size))
+      fail(std::string("'") + field + "' has " + std::to_string(n) + " entries, not " +
+           std::to_string(size));
+    Eigen::VectorXd v(size);
+    for (Eigen::Index i = 0; i < size; ++i) v[i] = finite(field);
+    return v;
+  }
+
+ private:
+  BinaryReader in_;
+  mapping::GridGeometry grid_;
+};
 
 int growth_cells(const mapping::Costmap& map) {
   return static_cast<int>(std::ceil(kRetryArea / (map.resolution() * map.resolution())));
@@ -534,6 +606,227 @@ void SearcherPolicy::learn(const Transition& t) {
   option_reward_ += option_discount_ * (s.victim_reward * t.new_victims - s.step_cost);
   option_discount_ *= s.gamma;
   ++option_steps_;
+}
+
+}  // namespace sar::agents
+
+namespace sar::agents {
+namespace {
+
+void write_candidate(BinaryWriter& out, const SearcherPolicy::Candidate& c) {
+  out.u(static_cast<std::uint64_t>(c.kind), 1);
+  write_cell(out, c.goal);
+  write_cell(out, c.aim);
+  out.i32(c.feature);
+  out.f64(c.cost);
+  write_vector(out, c.inputs);
+  out.f64(c.value);
+}
+
+SearcherPolicy::Candidate read_candidate(MemoryReader& r) {
+  using Kind = SearcherPolicy::Candidate::Kind;
+  SearcherPolicy::Candidate c;
+  const std::uint64_t kind = r.in().u(1, "candidate kind");
+  if (kind > static_cast<std::uint64_t>(Kind::Explore))
+    r.fail("candidate kind " + std::to_string(kind) + " is none of the four");
+  c.kind = static_cast<Kind>(kind);
+  const bool stop = c.kind == Kind::Stop;
+  c.goal = r.cell("candidate goal", stop);
+  c.aim = r.cell("candidate aim", stop);
+  c.feature = r.in().i32("candidate feature");
+  if (c.kind == Kind::FeatureView ? world::tag_kind(c.feature) != world::TagKind::Feature
+                                  : c.feature != -1)
+    r.fail("candidate feature " + std::to_string(c.feature) + " does not fit its kind");
+  c.cost = r.finite("candidate cost");
+  c.inputs = r.vector("candidate inputs", SearcherPolicy::kInputs);
+  c.value = r.finite("candidate value");
+  return c;
+}
+
+}  // namespace
+
+std::string SearcherPolicy::episode_memory() const {
+  BinaryWriter out;
+  out.u(features_.size(), 8);
+  for (const auto& [id, f] : features_) {
+    out.i32(f.id);
+    out.f64(f.position.x());
+    out.f64(f.position.y());
+    out.f64(f.probability);
+    out.u(f.resolved ? 1 : 0, 1);
+  }
+  out.u(victim_ids_.size(), 8);
+  for (std::size_t i = 0; i < victim_ids_.size(); ++i) {
+    out.i32(victim_ids_[i]);
+    out.f64(victims_seen_[i].x());
+    out.f64(victims_seen_[i].y());
+  }
+  out.u(candidates_.size(), 8);
+  for (const Candidate& c : candidates_) write_candidate(out, c);
+  out.i32(chosen_);
+  out.u(goal_ ? 1 : 0, 1);
+  if (goal_) write_candidate(out, *goal_);
+  write_cells(out, path_);
+  write_cells(out, blacklist_);
+  out.i32(known_at_clear_);
+  out.i32(look_turns_left_);
+  out.u(looked_ ? 1 : 0, 1);
+  out.u(done_ ? 1 : 0, 1);
+  out.u(static_cast<std::uint64_t>(steps_), 8);
+  out.i32(found_);
+  out.i32(option_found_);
+  out.i32(option_steps_);
+  out.f64(option_reward_);
+  out.f64(option_discount_);
+  out.f64(last_cost_);
+  out.i32(stalled_);
+  out.i32(bumps_);
+  out.u(faced_aim_ ? 1 : 0, 1);
+  out.u(pending_ ? 1 : 0, 1);
+  if (pending_) {
+    write_vector(out, pending_->chosen);
+    out.f64(pending_->reward);
+    out.i32(pending_->steps);
+    out.u(static_cast<std::uint64_t>(pending_->next.cols()), 8);
+    for (Eigen::Index j = 0; j < pending_->next.cols(); ++j)
+      for (Eigen::Index i = 0; i < pending_->next.rows(); ++i) out.f64(pending_->next(i, j));
+    out.u(pending_->terminal ? 1 : 0, 1);
+  }
+  for (const int n : {judgements_.true_positives, judgements_.false_positives,
+                      judgements_.false_negatives, judgements_.true_negatives})
+    out.i32(n);
+  for (const int n : option_ends_) out.i32(n);
+  const GoalDriver::Memory driver = driver_.memory();
+  out.u(driver.commit_forward ? 1 : 0, 1);
+  out.u(driver.commit_tight ? 1 : 0, 1);
+  out.ints(driver.obstacles);
+  return std::move(out.bytes());
+}
+
+void SearcherPolicy::restore_episode_memory(const std::string& bytes, const mapping::Costmap& map,
+                                            const std::string& where) {
+  if (bytes.empty()) {
+    reset_episode();
+    return;
+  }
+  // Read into locals, then take them all: bytes that do not fit change nothing.
+  MemoryReader r(bytes, where, map.geometry());
+  BinaryReader& in = r.in();
+  std::map<int, Feature> features;
+  for (std::uint64_t n = in.count("features", 29), k = 0; k < n; ++k) {
+    Feature f;
+    f.id = in.i32("feature id");
+    if (world::tag_kind(f.id) != world::TagKind::Feature)
+      r.fail("feature " + std::to_string(f.id) + " is not a feature tag's id");
+    f.feature_class = world::feature_class_of(f.id);
+    f.position.x() = r.finite("feature position");
+    f.position.y() = r.finite("feature position");
+    f.probability = r.finite("feature probability");
+    if (f.probability < 0.0 || f.probability > 1.0)
+      r.fail("feature " + std::to_string(f.id) + "'s probability is outside [0, 1]");
+    f.resolved = r.flag("feature resolved");
+    if (!features.emplace(f.id, f).second)
+      r.fail("feature " + std::to_string(f.id) + " is there twice");
+  }
+  std::vector<int> victim_ids;
+  std::vector<Eigen::Vector2d> victims_seen;
+  for (std::uint64_t n = in.count("victims", 20), k = 0; k < n; ++k) {
+    const int id = in.i32("victim id");
+    if (world::tag_kind(id) != world::TagKind::Victim ||
+        std::find(victim_ids.begin(), victim_ids.end(), id) != victim_ids.end())
+      r.fail("victim " + std::to_string(id) + " is not a victim tag's id, or is there twice");
+    victim_ids.push_back(id);
+    const double x = r.finite("victim position");  // read in order: x, then y
+    const double y = r.finite("victim position");
+    victims_seen.emplace_back(x, y);
+  }
+  std::vector<Candidate> candidates(in.count("candidates", 33));
+  for (Candidate& c : candidates) c = read_candidate(r);
+  const int chosen = in.i32("chosen");
+  if (chosen < -1 || chosen >= static_cast<int>(candidates.size()))
+    r.fail("chosen candidate " + std::to_string(chosen) + " is not one of the " +
+           std::to_string(candidates.size()));
+  std::optional<Candidate> goal;
+  if (r.flag("goal")) {
+    goal = read_candidate(r);
+    if (goal->kind == Candidate::Kind::Stop) r.fail("the goal is the stop choice");
+  }
+  std::vector<Eigen::Vector2i> path = r.cells("path");
+  std::vector<Eigen::Vector2i> blacklist = r.cells("blacklist");
+  const int known_at_clear = in.i32("known at clear");
+  if (known_at_clear < -1) r.fail("'known at clear' is below -1");
+  const int look_turns_left = r.count("look turns left");
+  if (look_turns_left >= kLooks) r.fail("more look turns left than a look has");
+  const bool looked = r.flag("looked");
+  const bool done = r.flag("done");
+  const std::uint64_t steps = in.u(8, "steps");
+  if (steps > (std::uint64_t{1} << 62)) r.fail("'steps' is beyond what a run counts");
+  const int found = r.count("found");
+  const int option_found = r.count("option found");
+  const int option_steps = r.count("option steps");
+  const double option_reward = r.finite("option reward");
+  const double option_discount = r.finite("option discount");
+  const double last_cost = in.f64("last cost");
+  if (std::isnan(last_cost)) r.fail("'last cost' is not a number");
+  const int stalled = r.count("stalled");
+  const int bumps = r.count("bumps");
+  const bool faced_aim = r.flag("faced aim");
+  std::optional<learning::OptionTransition> pending;
+  if (r.flag("pending")) {
+    learning::OptionTransition t;
+    t.chosen = r.vector("pending chosen", kInputs);
+    t.reward = r.finite("pending reward");
+    t.steps = r.count("pending steps");
+    const std::uint64_t cols = in.count("pending next", 8 * kInputs);
+    t.next.resize(kInputs, static_cast<Eigen::Index>(cols));
+    for (Eigen::Index j = 0; j < t.next.cols(); ++j)
+      for (Eigen::Index i = 0; i < kInputs; ++i) t.next(i, j) = r.finite("pending next");
+    t.terminal = r.flag("pending terminal");
+    pending = std::move(t);
+  }
+  Judgements judgements;
+  for (int* n : {&judgements.true_positives, &judgements.false_positives,
+                 &judgements.false_negatives, &judgements.true_negatives})
+    *n = r.count("judgements");
+  std::array<int, 5> option_ends{};
+  for (int& n : option_ends) n = r.count("option ends");
+  GoalDriver::Memory driver;
+  driver.commit_forward = r.flag("commit forward");
+  driver.commit_tight = r.flag("commit tight");
+  driver.obstacles = in.ints("obstacles");
+  if (in.left() != 0) r.fail(std::to_string(in.left()) + " unexpected bytes after the last field");
+  // The driver checks its obstacles before it changes.
+  if (!driver_.restore(driver, map))
+    r.fail("an obstacle is not a cell of the map, or the obstacles are not in ascending order");
+
+  features_ = std::move(features);
+  victim_ids_ = std::move(victim_ids);
+  victims_seen_ = std::move(victims_seen);
+  candidates_ = std::move(candidates);
+  chosen_ = chosen;
+  goal_ = std::move(goal);
+  path_ = std::move(path);
+  blacklist_ = std::move(blacklist);
+  known_at_clear_ = known_at_clear;
+  look_turns_left_ = look_turns_left;
+  looked_ = looked;
+  done_ = done;
+  steps_ = static_cast<long>(steps);
+  found_ = found;
+  option_found_ = option_found;
+  option_steps_ = option_steps;
+  option_reward_ = option_reward;
+  option_discount_ = option_discount;
+  last_cost_ = last_cost;
+  stalled_ = stalled;
+  bumps_ = bumps;
+  faced_aim_ = faced_aim;
+  face_turn_.reset();
+  pending_ = std::move(pending);
+  judgements_ = judgements;
+  option_ends_ = option_ends;
+  map_ = nullptr;
+  seen_ = nullptr;
 }
 
 }  // namespace sar::agents

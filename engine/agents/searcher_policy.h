@@ -84,6 +84,12 @@ class SearcherPolicy : public Policy {
   bool done() const override { return done_; }
   std::optional<Judgements> feature_judgements() const override;
   void set_training(bool training) override { training_ = training; }
+  /// Everything it knows of the episode: the features and victims it saw, the candidates, the
+  /// goal and the option in progress, the blacklist, the counters, the option waiting to be
+  /// learned, and the driver's remembered obstacles.
+  std::string episode_memory() const override;
+  void restore_episode_memory(const std::string& bytes, const mapping::Costmap& map,
+                              const std::string& where) override;
 
   /// A goal the searcher weighed at its last decision.
   struct Candidate {

@@ -124,6 +124,9 @@ EpisodeSnapshot EpisodeRunner::snapshot() const {
   e.grid = grid_;
   e.discovered = victims_.found();
   e.observation = obs_;
+  e.steps = static_cast<std::uint64_t>(episode_steps_);
+  if (searched_) e.searched = std::string(searched_->cells());
+  e.policy = policy_.episode_memory();
   return e;
 }
 
@@ -151,23 +154,38 @@ void EpisodeRunner::restore(const EpisodeSnapshot& e, const std::string& where) 
     fail(std::to_string(obs.sectors.size()) + " scan sectors, the config has " +
          std::to_string(config_.scan.sectors));
   if (!costmap_.world_to_cell({e.robot.q[1], e.robot.q[2]})) fail("the robot is off the map");
+  if (!searched_ && !e.searched.empty())
+    fail("it holds a searched area, which this policy does not keep");
 
-  // The parts that check themselves throw before changing what they own; the cost-map and the
-  // noise go first and are put back if a later part refuses.
+  // The parts that check themselves throw before changing what they own; the maps, the noise
+  // and the policy's memory go first and are put back if a later part refuses.
   const std::string old_cells(costmap_.cells());
+  const std::string old_searched = searched_ ? std::string(searched_->cells()) : std::string();
   const std::string old_noise = sensing_.sensors().random_state();
+  const std::string old_memory = policy_.episode_memory();
+  int stage = 0;
   try {
     costmap_.assign(e.cells);
+    ++stage;
+    // A snapshot without its searched area (an older checkpoint's) starts the area empty.
+    if (searched_ && !e.searched.empty()) searched_->assign(e.searched);
+    if (searched_ && e.searched.empty()) searched_->reset();
+    ++stage;
     sensing_.sensors().restore_random_state(e.noise);
+    ++stage;
+    policy_.restore_episode_memory(e.policy, costmap_, where);
+    ++stage;
     robot_.restore(e.robot);
   } catch (const InputError& error) {
     costmap_.assign(old_cells);
-    sensing_.sensors().restore_random_state(old_noise);
+    if (stage >= 1 && searched_) searched_->assign(old_searched);
+    if (stage >= 2) sensing_.sensors().restore_random_state(old_noise);
+    if (stage >= 4) policy_.restore_episode_memory(old_memory, costmap_, where);
+    if (stage == 3) throw;  // the policy names the file and what in its memory does not fit
     fail(error.what());
   }
-  policy_.reset_episode();
-  if (searched_) searched_->reset();
   episode_ = static_cast<int>(e.episode);
+  episode_steps_ = static_cast<long>(e.steps);
   victims_.restore(e.discovered);
   obs_ = obs;
   grid_ = e.grid;

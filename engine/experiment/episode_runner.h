@@ -118,15 +118,15 @@ class EpisodeRunner {
   sim::Robot& robot() { return robot_; }
   std::mt19937_64& rng() { return rng_; }
 
-  /// The episode in progress, between steps (see EpisodeSnapshot). The policy's own episode
-  /// memory is not in it: the learners (rl, tabular) have none. Nor is the searched area: a
-  /// restored episode's starts empty (only frontier-search reads it, and it does not learn).
+  /// The episode in progress, between steps (see EpisodeSnapshot), with the searched area and
+  /// the policy's memory of it.
   EpisodeSnapshot snapshot() const;
   /// Continues a snapshot() instead of starting with reset_episode(); one sensed by another
   /// backend is accepted (the caller may say so: the run then differs). Throws sar::InputError
   /// naming `where` when it does not fit this world and config (map size, pair indices, scan
-  /// sectors, a pose off the map, a non-finite robot state, noise on one side only); nothing
-  /// changes then.
+  /// sectors, a pose off the map, a non-finite robot state, noise on one side only, a searched
+  /// area or policy memory this policy cannot continue); nothing changes then. A snapshot without
+  /// the policy's memory (an older checkpoint's) starts the policy's episode afresh.
   void restore(const EpisodeSnapshot& snapshot, const std::string& where);
 
  private:

@@ -164,6 +164,9 @@ std::string encode_episode(const EpisodeSnapshot& e) {
   write_grid(out, e.grid);
   out.ints(e.discovered);
   write_observation(out, e.observation);
+  out.u(e.steps, 8);
+  out.str(e.searched);
+  out.str(e.policy);
   return std::move(out.bytes());
 }
 
@@ -178,6 +181,10 @@ EpisodeSnapshot decode_episode(const std::string& bytes, const std::string& wher
   e.grid = read_grid(in);
   e.discovered = in.ints("discovered victims");
   e.observation = read_observation(in);
+  e.steps = in.u(8, "steps");
+  if (e.steps > (std::uint64_t{1} << 62)) in.fail("'steps' is beyond what a run counts");
+  e.searched = in.str("searched area");
+  e.policy = in.str("policy memory");
   if (in.left() != 0) in.fail(std::to_string(in.left()) + " unexpected bytes after the last field");
   return e;
 }

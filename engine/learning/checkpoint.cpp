@@ -222,6 +222,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& path) 
   c.replay.cursor = r.u(8, "replay cursor");
   c.replay.rng_state = r.str("replay rng_state");
   if (version >= 3) c.episode_state = r.str("episode state");
+  // An episode of versions 3 and 4 ends before its step count, searched area and policy memory
+  // (u64, str, str): read as 0 steps and neither.
+  if (version < 5 && !c.episode_state.empty()) c.episode_state.append(24, '\0');
   if (version >= 4) c.learner_state = r.str("learner state");
   if (r.left() != 0) r.fail(std::to_string(r.left()) + " unexpected bytes after the last field");
   if (const std::string why = inconsistency(c); !why.empty()) r.fail(why);

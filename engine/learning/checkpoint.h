@@ -14,7 +14,7 @@
 
 namespace sar::learning {
 
-/// The state of a training run. File format version 4, all fields little-endian:
+/// The state of a training run. File format version 5, all fields little-endian:
 ///   "SARCKPT\n", u32 version, u64 file size (all bytes, checksum included), u64 config_hash,
 ///   u64 step, u64 episode, f64 tau_max, f64 tau_min, i64 schedule_steps, str policy,
 ///   [i32] layers, [f64] parameters, [f64] momentum, [f64] tabular, str rng_state,
@@ -23,8 +23,9 @@ namespace sar::learning {
 ///   str learner state, u32 CRC-32 of every byte before it;
 /// where str and [T] are a u64 count followed by that many bytes / values
 /// (engine/core/binary_io.h). Version 2 files (no episode) are still read, as checkpoints without
-/// an episode, and version 3 files (no learner state) as checkpoints of the learners that have
-/// none.
+/// an episode, version 3 files (no learner state) as checkpoints of the learners that have none,
+/// and the episodes of versions 3 and 4 (which end before the episode's step count, searched area
+/// and policy memory) as episodes at step 0 with neither.
 struct Checkpoint {
   std::uint64_t config_hash = 0;    ///< hash of the run's config, to refuse a mismatched resume
   std::uint64_t step = 0;           ///< training steps done
@@ -46,8 +47,9 @@ struct Checkpoint {
 };
 
 /// The format version this build writes and reads.
-// 2: the replay buffer; 3: the episode; 4: the learner state.
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+// 2: the replay buffer; 3: the episode; 4: the learner state; 5: the episode's step count,
+// searched area and policy memory.
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 /// The oldest format version this build still reads.
 inline constexpr std::uint32_t kOldestCheckpointVersion = 2;
 /// Every number a checkpoint holds (weights, momentum, the table, replay states and rewards) lies

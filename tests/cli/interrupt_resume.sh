@@ -3,7 +3,7 @@
 # --resume from it takes exactly the steps of the unbroken run (the same CSV rows, the same final
 # checkpoint, byte for byte); SIGINT and SIGTERM finish the step, keep the CSV and a final
 # checkpoint as NAME.partial beside the user's files (which stay as they were), and exit
-# 130 / 143; --resume goes on.
+# 130 / 143; --resume goes on. The same holds for the searcher in a search world.
 set -uo pipefail
 sar=$1; dir=$2
 rm -rf "$dir"; mkdir -p "$dir"
@@ -43,6 +43,30 @@ for delay in 0 0.3 0.9; do
   test -e "$dir/k.ckpt.partial" && fail "after SIGKILL at ${delay} s: the run that finished left its .partial checkpoint"
   echo "SIGKILL after ${delay} s: resumed at step $first, steps $first-$steps identical to the unbroken run"
 done
+
+# The searcher in a generated search world, killed mid-episode: its memory of the episode (the
+# features it saw, its goal, the searched area, the planner's obstacles) is in the checkpoint,
+# so the resumed run repeats the unbroken one too.
+"$sar" world generate --set search_small --seed 3002 --out "$dir/search.yaml" >/dev/null 2>&1 ||
+  fail "cannot generate the search world"
+search=(--policy searcher --world "$dir/search.yaml" --steps 600 --sensors geometric --seed 4)
+"$sar" train "${search[@]}" --save "$dir/su.ckpt" --log "$dir/su.csv" 2>/dev/null ||
+  fail "the unbroken searcher run failed"
+"$sar" train "${search[@]}" --save "$dir/sk.ckpt" --checkpoint-every 11 --log "$dir/sk.csv" 2>/dev/null &
+pid=$!
+await "$dir/sk.ckpt.partial"
+sleep 0.5
+kill -KILL "$pid"; wait "$pid" 2>/dev/null
+"$sar" train "${search[@]}" --save "$dir/sk.ckpt" --resume "$dir/sk.ckpt.partial" --log "$dir/sr.csv" \
+  2> "$dir/sr.err" || fail "the searcher's --resume failed: $(cat "$dir/sr.err")"
+grep -q "^note:" "$dir/sr.err" && fail "the searcher's resume says it differs: $(cat "$dir/sr.err")"
+first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$dir/sr.err")
+test -n "$first" || fail "the searcher's resume did not say where it starts: $(cat "$dir/sr.err")"
+tail -n +$((first + 1)) "$dir/su.csv" | cmp -s - <(tail -n +2 "$dir/sr.csv") ||
+  fail "steps $first-600 of the resumed searcher run differ from the unbroken run's"
+cmp -s "$dir/su.ckpt" "$dir/sk.ckpt" ||
+  fail "the resumed searcher run's final checkpoint differs from the unbroken run's"
+echo "searcher killed and resumed at step $first: steps $first-600 identical to the unbroken run"
 
 # A checkpoint of a run in another world is refused with one line and exit status 2.
 other_world="$(dirname "$0")/../../assets/worlds/two_rooms.yaml"

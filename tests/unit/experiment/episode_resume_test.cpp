@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/agents/rl_policy.h"
+#include "engine/agents/searcher_policy.h"
 #include "engine/agents/tabular_policy.h"
 #include "engine/config/config.h"
 #include "engine/core/error.h"
@@ -18,6 +19,7 @@
 #include "engine/experiment/training_run.h"
 #include "engine/learning/boltzmann.h"
 #include "engine/sensors/geometric_sensors.h"
+#include "engine/world/world_generator.h"
 #include "engine/world/world_loader.h"
 
 namespace sar::experiment {
@@ -28,7 +30,12 @@ const world::World& world_named(const std::string& name) {
       world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/paper_room.yaml");
   static const world::World two =
       world::load_world(std::string(SAR_SOURCE_DIR) + "/assets/worlds/two_rooms.yaml");
-  return name == "two_rooms" ? two : paper;
+  // A generated search world (a tuning seed: never reported).
+  static const world::World search =
+      world::generate_world(world::load_generator_params(std::string(SAR_SOURCE_DIR) +
+                                                         "/assets/worlds/sets/search_small.yaml"),
+                            3001);
+  return name == "two_rooms" ? two : name == "search" ? search : paper;
 }
 
 /// Kinect noise on, so that the sensors' random stream is part of what must carry over.
@@ -49,7 +56,8 @@ std::string describe(const StepRecord& r) {
   return s;
 }
 
-/// One training run of the Q-network agent (or the tabular learner) in geometric mode.
+/// One training run of the Q-network agent, the tabular learner or the searcher in geometric
+/// mode.
 class TrainingRun {
  public:
   TrainingRun(const std::string& policy, std::uint64_t seed, const std::string& world = "paper",
@@ -58,13 +66,18 @@ class TrainingRun {
         config_(config),
         network_(config_.learning, seed),
         table_(config_.learning),
+        searcher_(config_.searcher, agents::SearcherPolicy::kInputs, seed),
         sensors_(world_, sensors::CameraModel::from_config(config_.kinect), config_, seed),
         policy_name_(policy) {
     if (policy == "tabular")
       policy_ = std::make_unique<agents::TabularPolicy>(table_, config_, true);
+    else if (policy == "searcher")
+      policy_ = std::make_unique<agents::SearcherPolicy>(
+          &searcher_, world_, config_, agents::SearcherPolicy::Mode::Learned, true);
     else
       policy_ = std::make_unique<agents::RlPolicy>(network_, world_, config_.learning, std::nullopt,
                                                    true);
+    policy_->set_training(true);
     runner_ = std::make_unique<EpisodeRunner>(world_, config_, sensors_, *policy_, seed);
   }
 
@@ -105,6 +118,7 @@ class TrainingRun {
     st.policy = policy_name_;
     st.network = &network_;
     st.table = &table_;
+    st.searcher = &searcher_;
     st.rng = &runner_->rng();
     return st;
   }
@@ -113,6 +127,7 @@ class TrainingRun {
   Config config_;
   learning::QLearner network_;
   learning::TabularQ table_;
+  learning::GoalLearner searcher_;
   sensors::GeometricSensors sensors_;
   std::string policy_name_;
   std::unique_ptr<agents::Policy> policy_;
@@ -122,14 +137,15 @@ class TrainingRun {
 /// The unbroken run's steps k+1..total against a run stopped after step k and resumed in a
 /// freshly built process-alike (new robot, sensors, learner, runner).
 void expect_resume_matches(const std::string& policy, std::uint64_t seed, long k, long total,
-                           const Config& config = noisy_config()) {
-  TrainingRun unbroken(policy, seed, "paper", config);
+                           const Config& config = noisy_config(),
+                           const std::string& world = "paper") {
+  TrainingRun unbroken(policy, seed, world, config);
   unbroken.runner().reset_episode();
   unbroken.steps(1, k, total);
   const std::string ckpt = unbroken.checkpoint(k, total);
   const std::vector<std::string> expected = unbroken.steps(k + 1, total, total);
 
-  TrainingRun resumed(policy, seed + 1000, "paper", config);  // another seed and history
+  TrainingRun resumed(policy, seed + 1000, world, config);  // another seed and history
   resumed.runner().reset_episode();
   resumed.steps(1, 3, total);  // and another history
   resumed.resume(ckpt);
@@ -138,6 +154,9 @@ void expect_resume_matches(const std::string& policy, std::uint64_t seed, long k
   for (std::size_t i = 0; i < got.size(); ++i)
     ASSERT_EQ(got[i], expected[i]) << policy << " seed " << seed << ": resumed after step " << k
                                    << ", first difference at step " << k + 1 + static_cast<long>(i);
+  // And they end in the same state: learner, generator, episode and the policy's memory of it.
+  EXPECT_TRUE(resumed.checkpoint(total, total) == unbroken.checkpoint(total, total))
+      << policy << " seed " << seed << ": the runs end in different checkpoints";
 }
 
 TEST(EpisodeResume, AResumedNetworkRunTakesTheUnbrokenRunsStepsBitForBit) {
@@ -157,6 +176,22 @@ TEST(EpisodeResume, AResumedRunWithDetectionFaultsTakesTheUnbrokenRunsStepsBitFo
 
 TEST(EpisodeResume, AResumedTabularRunTakesTheUnbrokenRunsStepsBitForBit) {
   expect_resume_matches("tabular", 5, 61, 120);
+}
+
+/// The searcher's training: episodes capped, so that the resumed run crosses into a new one.
+Config searcher_config() {
+  Config c = noisy_config();
+  c.episode.train_max_steps = 90;
+  return c;
+}
+
+TEST(EpisodeResume, AResumedSearcherRunInASearchWorldTakesTheUnbrokenRunsStepsBitForBit) {
+  // Mid-option, with features seen, a goal and a searched area, and a learner that replays.
+  expect_resume_matches("searcher", 7, 53, 150, searcher_config(), "search");
+}
+
+TEST(EpisodeResume, AResumedSearcherRunInThePaperRoomTakesTheUnbrokenRunsStepsBitForBit) {
+  expect_resume_matches("searcher", 8, 29, 110, searcher_config(), "paper");
 }
 
 TEST(EpisodeResume, AResumeRightAfterAnEpisodeEndedContinuesTheNewEpisode) {
@@ -206,6 +241,54 @@ TEST(EpisodeResume, ASnapshotOfOneRunnerRestoresExactlyIntoAnother) {
   EXPECT_EQ(b.runner().coverage(), a.runner().coverage());
   EXPECT_EQ(b.runner().state(), a.runner().state());
   EXPECT_EQ(b.runner().episode(), a.runner().episode());
+}
+
+TEST(EpisodeResume, ASearchersSnapshotRestoresExactlyIntoAnotherRunner) {
+  TrainingRun a("searcher", 3, "search", searcher_config());
+  a.runner().reset_episode();
+  a.steps(1, 40, 100);
+  const EpisodeSnapshot s = a.runner().snapshot();
+  ASSERT_FALSE(s.searched.empty());
+  ASSERT_FALSE(s.policy.empty());
+  TrainingRun b("searcher", 9, "search", searcher_config());
+  b.runner().reset_episode();
+  b.runner().restore(s, "x");
+  const EpisodeSnapshot r = b.runner().snapshot();
+  EXPECT_TRUE(r.policy == s.policy) << "the policy memories differ";
+  EXPECT_TRUE(r.searched == s.searched) << "the searched areas differ";
+  EXPECT_TRUE(r.cells == s.cells) << "the maps differ";
+  EXPECT_TRUE(encode_episode(r) == encode_episode(s)) << "the snapshots differ";
+  EXPECT_EQ(b.runner().episode_steps(), 40);
+}
+
+TEST(EpisodeResume, ASearcherMemoryThatDoesNotFitIsRefusedAndChangesNothing) {
+  TrainingRun a("searcher", 3, "search", searcher_config());
+  a.runner().reset_episode();
+  a.steps(1, 30, 100);
+  TrainingRun b("searcher", 5, "search", searcher_config());
+  b.runner().reset_episode();
+  b.steps(1, 10, 100);
+  const std::string before = encode_episode(b.runner().snapshot());
+  EpisodeSnapshot s = a.runner().snapshot();
+  std::string memory = s.policy;
+  for (const std::string& bad : {memory.substr(0, memory.size() - 1), memory + "x"}) {
+    s.policy = bad;
+    try {
+      b.runner().restore(s, "run.ckpt");
+      ADD_FAILURE() << "a searcher memory of " << bad.size() << " bytes was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("run.ckpt: corrupt searcher memory: ", 0), 0U)
+          << e.what();
+    }
+    EXPECT_TRUE(encode_episode(b.runner().snapshot()) == before)
+        << "the refused restore changed the runner";
+  }
+  // A memory for a policy that keeps none.
+  TrainingRun rl("rl", 3, "search", searcher_config());
+  rl.runner().reset_episode();
+  s.policy = memory;
+  s.searched.clear();
+  EXPECT_THROW(rl.runner().restore(s, "run.ckpt"), InputError);
 }
 
 }  // namespace

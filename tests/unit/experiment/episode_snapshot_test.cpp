@@ -54,6 +54,9 @@ EpisodeSnapshot sample() {
   o.tags[1].id = 12;
   o.pairs = {3};
   o.frames = 4;
+  e.steps = 57;
+  e.searched = std::string("\x00\xff\xfe\x00", 4);
+  e.policy = std::string("memory\0", 7);
   return e;
 }
 
@@ -79,6 +82,9 @@ TEST(EpisodeSnapshot, RoundTripIsBitwiseExact) {
   EXPECT_EQ(r.observation.tags[0].corners_px[2], Eigen::Vector2d(10.5, 20.25));
   EXPECT_TRUE(r.observation.bumps.left && r.observation.bumps.right && !r.observation.bumps.front);
   EXPECT_EQ(r.observation.frames, 4);
+  EXPECT_EQ(r.steps, 57U);
+  EXPECT_EQ(r.searched, sample().searched);
+  EXPECT_EQ(r.policy, sample().policy);
 }
 
 TEST(EpisodeSnapshot, EveryTruncationIsAnErrorNamingTheFile) {

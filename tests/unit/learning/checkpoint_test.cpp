@@ -213,14 +213,14 @@ TEST(Checkpoint, AnotherFormatVersionIsRefusedByNumber) {
   std::string bytes = encode_checkpoint(sample());
   bytes[8] = 7;
   EXPECT_EQ(load_error(bytes),
-            "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 4");
+            "run.ckpt: checkpoint format version 7, this sar reads versions 2 to 5");
   bytes[8] = 1;
   EXPECT_EQ(load_error(bytes),
-            "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 4");
+            "run.ckpt: checkpoint format version 1, this sar reads versions 2 to 5");
 }
 
 TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
-  // Version 2 is version 4 without the trailing episode and learner strings.
+  // Version 2 is version 5 without the trailing episode and learner strings.
   Checkpoint c = sample();
   c.episode_state.clear();
   c.learner_state.clear();
@@ -233,22 +233,46 @@ TEST(Checkpoint, AVersion2FileStillLoadsAsACheckpointWithoutItsEpisode) {
   EXPECT_TRUE(r.episode_state.empty());
   EXPECT_EQ(r.parameters, c.parameters);
   EXPECT_EQ(r.replay.rng_state, c.replay.rng_state);
-  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-4 file
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-5 file
+}
+
+/// sample() with an episode whose step count, searched area and policy memory (its last 24
+/// bytes: u64, str, str) are 0 and empty.
+Checkpoint sample_at_step_zero() {
+  Checkpoint c = sample();
+  c.episode_state += std::string(24, '\0');
+  return c;
+}
+
+/// The bytes of checkpoint c (sample_at_step_zero) in format version 3 or 4: its episode without
+/// those trailing fields and, in version 3, without the learner state (empty in c).
+std::string older_version(const Checkpoint& c, int version) {
+  Checkpoint old = c;
+  old.episode_state.resize(old.episode_state.size() - 24);
+  std::string bytes = encode_checkpoint_unchecked(old);
+  if (version == 3) bytes.erase(bytes.size() - 4 - 8, 8);  // the empty learner string's count
+  bytes[8] = static_cast<char>(version);
+  put_u64(bytes, 12, bytes.size());
+  reseal(bytes);
+  return bytes;
 }
 
 TEST(Checkpoint, AVersion3FileStillLoadsAsACheckpointWithoutALearnerState) {
-  // Version 3 is version 4 without the trailing learner string.
-  Checkpoint c = sample();
+  Checkpoint c = sample_at_step_zero();
   c.learner_state.clear();
-  std::string bytes = encode_checkpoint(c);
-  bytes.erase(bytes.size() - 4 - 8, 8);  // the empty learner string's count
-  bytes[8] = 3;
-  put_u64(bytes, 12, bytes.size());
-  reseal(bytes);
-  const Checkpoint r = decode_checkpoint(bytes, "old.ckpt");
+  const Checkpoint r = decode_checkpoint(older_version(c, 3), "old.ckpt");
   EXPECT_TRUE(r.learner_state.empty());
   EXPECT_EQ(r.episode_state, c.episode_state);
   EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));
+}
+
+TEST(Checkpoint, AVersion4EpisodeLoadsAtStepZeroWithoutASearchedAreaOrPolicyMemory) {
+  Checkpoint c = sample_at_step_zero();
+  c.learner_state = "learner";
+  const Checkpoint r = decode_checkpoint(older_version(c, 4), "old.ckpt");
+  EXPECT_EQ(r.episode_state, c.episode_state);
+  EXPECT_EQ(r.learner_state, "learner");
+  EXPECT_EQ(encode_checkpoint(r), encode_checkpoint(c));  // saved again, it is a version-5 file
 }
 
 TEST(Checkpoint, TheLearnerStateRoundTrips) {
