@@ -2,7 +2,7 @@
 """png_grid.py COLUMNS OUT.png IN.png...: tiles 8-bit RGB PNGs (sar render's output) into a grid,
 row by row, each halved (2 x 2 mean); no dependencies beyond Python's standard library.
 
-Used for docs/images/camera_levels.png (docs/robustness.md)."""
+Used for docs/images/camera_levels.png (docs/results.md, "Robustness")."""
 import struct
 import sys
 import zlib

@@ -1,5 +1,5 @@
 // sar experiment generalise: does a learned agent explore worlds it was not trained in?
-// (README "Beyond the paper's room").
+// (docs/results.md "Beyond the paper's room").
 //
 // For each world set (a set file: generator parameters, training seeds, held-out test seeds) the
 // parent generates the set's worlds, then runs one worker per (set, arm, seed): rl-paper trains in

@@ -1,6 +1,7 @@
 // sar experiment noise: how victim discovery degrades when detection is imperfect
-// (docs/robustness.md). The paper: "it was not possible to evaluate the robustness of the victim
-// discovery learning to uncertainties in feature detection or to feature misclassification".
+// (docs/results.md, "Robustness"). The paper: "it was not possible to evaluate the robustness of
+// the victim discovery learning to uncertainties in feature detection or to feature
+// misclassification".
 //
 // The parent writes one evaluation config per condition — the camera levels (kinect.rgb.level,
 // through the geometric backend's measured detection rates) and each detection fault swept on

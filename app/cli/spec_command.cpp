@@ -1,5 +1,5 @@
 // sar experiment run SPEC --out DIR: an experiment as a file (docs/architecture.md §10,
-// README "Experiments as files").
+// docs/experiments.md).
 //
 // The parent plans the spec's runs, keeps those whose result DIR/runs/<id>.json already holds
 // (the id is the hash of the run's key: an edit of the spec changes exactly the ids of the runs

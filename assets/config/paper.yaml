@@ -99,7 +99,7 @@ rewards:                      # reward terms (paper §III.III-§III.V give their
   proximity_distance: 1.0     # m: forward with the nearest sector mean closer than this is penalised ...
   proximity_penalty: -0.5     # ... by this much at 0 m, linearly less up to proximity_distance
   forward: 0.2                # forward otherwise: small positive, so the policy does not just spin (with 0.05
-                              #   3 of 10 seeds stall; README "Where the learning stands" has the numbers)
+                              #   3 of 10 seeds stall; docs/results.md "Where the learning stands" has the numbers)
   exploration: 1.0            # per grid cell (4 m2) of unexplored cleared nearby + gained in the sensing ring
   victim: 1.0                 # a valid pair discovered for the first time in the episode
   frontier_progress: 0.0      # the paper's rewards; > 0 with learning.frontier_cue: paid for nearing a frontier (departure 10)

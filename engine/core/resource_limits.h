@@ -1,5 +1,5 @@
 #pragma once
-/// The sizes sar refuses before it allocates (README "What is guaranteed"): beyond them an input
+/// The sizes sar refuses before it allocates (docs/guarantees.md): beyond them an input
 /// would run for minutes and then fail with std::bad_alloc, or could never fit the machine.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 /// What a run that did not finish leaves of its outputs, and where: the rule that a failed or
-/// interrupted run never replaces a user's file (README "What is guaranteed").
+/// interrupted run never replaces a user's file (docs/guarantees.md).
 ///
 /// A writer whose run ends early moves what it wrote to "<target>.partial" and notes it here;
 /// the CLI appends unfinished_outputs_note() to its error or interruption line. Files being

@@ -1,7 +1,7 @@
 #pragma once
 /// RunFootprint: what one run in a world under a config will hold in memory, computed before
 /// anything is allocated, so that a world or config that cannot fit is refused at once with the
-/// number (README "What is guaranteed").
+/// number (docs/guarantees.md).
 
 #include <cstdint>
 #include <string>

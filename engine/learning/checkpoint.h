@@ -54,7 +54,7 @@ inline constexpr std::uint32_t kCheckpointVersion = 5;
 inline constexpr std::uint32_t kOldestCheckpointVersion = 2;
 /// Every number a checkpoint holds (weights, momentum, the table, replay states and rewards) lies
 /// within this: a network whose weights pass it has diverged, and training stops before saving
-/// one (README "What is guaranteed").
+/// one (docs/guarantees.md).
 inline constexpr double kMaxCheckpointMagnitude = 1e12;
 /// Steps, episodes and the schedule's length a checkpoint may count (what a long holds safely).
 inline constexpr std::int64_t kMaxCheckpointSteps = std::int64_t{1} << 62;

@@ -5,7 +5,7 @@
 #
 # Needs on every node: the same sar build (or the same Debian packages), the spec, its config
 # and its world files at the same paths (a shared file system); only rank 0 writes, under OUT.
-# Rendered specs also need EGL on every node (README "Experiments as files": how to check).
+# Rendered specs also need EGL on every node (docs/experiments.md: how to check).
 # Run the same command again after a timeout or a lost node: finished runs are kept.
 #SBATCH --job-name=sar-experiment
 #SBATCH --nodes=2

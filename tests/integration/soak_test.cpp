@@ -1,5 +1,5 @@
 // Soak: long training runs must not leak — resident memory levels off, and the open files and
-// the GL objects stay flat (README "What is guaranteed"). Both backends, through the same
+// the GL objects stay flat (docs/guarantees.md). Both backends, through the same
 // EpisodeRunner as `sar train`.
 #include <dirent.h>
 

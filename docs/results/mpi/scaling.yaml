@@ -1,4 +1,4 @@
-# The scaling measurement of README "Experiments as files": 48 geometric runs, timed on 1 and 2
+# The scaling measurement of docs/experiments.md "Measured": 48 geometric runs, timed on 1 and 2
 # MPI ranks of one 2-core machine (docs/results/mpi/README.md has the commands and numbers).
 name: scaling
 config: ../../../assets/config/paper.yaml
