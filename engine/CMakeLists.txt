@@ -11,7 +11,7 @@ target_include_directories(sar_engine PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(sar_engine
   PUBLIC Eigen3::Eigen
   PRIVATE SimTKsimbody SimTKmath SimTKcommon apriltag::apriltag apriltag::apriltag-utils
-          yaml-cpp opencv_core opencv_imgproc Threads::Threads)
+          yaml-cpp opencv_core opencv_imgproc ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(sar_engine PUBLIC SAR_SOURCE_DIR="${SAR_SOURCE_DIR}")
 sar_warnings(sar_engine)
 sar_no_ndebug(sar_engine)

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 # openmpi-bin for mpirun) for sweeps across ranks and their test.
 packages=(
   g++ cmake make pkg-config clang libclang-rt-14-dev clang-format
-  libsimbody-dev libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev libpng-dev
+  libsimbody-dev libeigen3-dev libopencv-dev libapriltag-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libgl-dev libegl-dev libopengl-dev libglfw3-dev libimgui-dev libstb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   libgl1 libegl1 libegl-mesa0 libgl1-mesa-dri

@@ -1,5 +1,5 @@
 #pragma once
-/// CRC-32 (IEEE 802.3, the zlib/PNG polynomial), table-driven, for checkpoint files.
+/// CRC-32 (IEEE 802.3, the zlib/PNG polynomial) for checkpoint files, computed by zlib.
 
 #include <cstdint>
 #include <string_view>

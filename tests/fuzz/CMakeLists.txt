@@ -23,6 +23,7 @@ include(SarTargets)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(apriltag REQUIRED CONFIG)
+find_package(ZLIB REQUIRED)
 
 # Asserts stay on (no NDEBUG). The engine sources get coverage instrumentation (fuzzer-no-link),
 # the targets also the libFuzzer main.
@@ -53,6 +54,7 @@ sar_fuzz_library(sar_fuzz_checkpoint engine/learning/checkpoint.cpp engine/learn
                  engine/core/atomic_file.cpp engine/core/bounded_read.cpp
                  engine/core/resource_limits.cpp engine/core/unfinished_outputs.cpp
                  engine/experiment/episode_snapshot.cpp)
+target_link_libraries(sar_fuzz_checkpoint PUBLIC ZLIB::ZLIB)
 
 foreach(reader config world checkpoint)
   add_executable(${reader}_fuzz ${reader}_fuzz.cpp)
