@@ -2,6 +2,44 @@
 # tests that need OpenGL (unit/render, screenshot, integration) use the headless EGL context.
 include(GoogleTest)
 
+# Labels: `ctest -L quick` is the edit-build-test loop; `slow` holds the soaks, the calibrations,
+# the generator and frontier sweeps over many worlds, whole training runs and the end-to-end
+# experiment and signal scripts (each of them 3 s or more of the 2-core machine, most 10-100 s).
+# The README's test command runs both. A test is slow when its name matches one of these.
+set(SAR_SLOW_GTESTS
+    "Soak.*"
+    "FrontierCompleteness.*"
+    "FrontierSearch.FindsEveryVictimTagThatExplorationAt5MetresPassesBy"
+    "TagRegionDetection.EqualsTheWholeFrameAlongRealTrajectories"
+    "TagDecisionCalibration.*"
+    "TrainingRun.RlAgentTrainedFor1000StepsCoversMoreBy300StepsThanTheRandomWalk"
+    "TrainingRun.TabularLearnerBumpsLessAtTheEndThanAtTheStart"
+    "BackendAgreement.SameTagsAndPairsAtThePosesOfRealEpisodes"
+    "PaperProtocolOutcome.*"
+    "WorldGenerator.FiveHundredSeeds*")
+set(SAR_SLOW_TESTS
+    Build.SourcesAreFormatted
+    Cli.ExperimentRunIsResumableAndEqualsThePaperCommand
+    Cli.ExperimentRunOnThreeMpiRanksEqualsOneProcess
+    Cli.SearchExperimentRunsEveryArmAndWritesTheSearchColumns
+    Cli.KilledOrInterruptedTrainingLosesNothing
+    Cli.AFailedOrInterruptedRunReplacesNoUserFile
+    Cli.ExperimentNoiseRunsEndToEnd
+    Cli.ExperimentPaperRunsEndToEnd
+    Cli.CalibratePhysicsComparesSettingsWithTheReference
+    Cli.CalibrateDetectorMeasuresRatesTheGeometricBackendDrawsOn)
+
+# gtest_discover_tests for target, twice: its slow tests labelled "slow", the rest "quick"; the
+# arguments after the target (PROPERTIES ENVIRONMENT ...) go to both.
+function(sar_discover_tests target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PROPERTIES")
+  list(JOIN SAR_SLOW_GTESTS ":" slow)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow}"
+                       PROPERTIES LABELS slow ${arg_PROPERTIES})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${slow}"
+                       PROPERTIES LABELS quick ${arg_PROPERTIES})
+endfunction()
+
 file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
 list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report|image|gui)/")
 file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
@@ -26,7 +64,7 @@ target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main
 sar_warnings(sar_engine_tests)
 sar_no_ndebug(sar_engine_tests)
 sar_forbid_graphics_headers(sar_engine_tests)
-gtest_discover_tests(sar_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+sar_discover_tests(sar_engine_tests)
 
 add_executable(sar_gl_tests ${SAR_GL_TEST_SOURCES})
 target_link_libraries(sar_gl_tests PRIVATE sar_test_support sar::render GTest::gtest_main
@@ -37,7 +75,7 @@ target_compile_definitions(sar_gl_tests PRIVATE SAR_BINARY="$<TARGET_FILE:sar>")
 add_dependencies(sar_gl_tests sar)
 sar_warnings(sar_gl_tests)
 sar_no_ndebug(sar_gl_tests)
-gtest_discover_tests(sar_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+sar_discover_tests(sar_gl_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The GUI's worker, command queue and simulation run (app/gui, sar_gui), in process: geometric
 # sensors need no GL, rendered ones the same headless EGL context as the CLI.
@@ -45,7 +83,7 @@ file(GLOB SAR_GUI_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/un
 add_executable(sar_gui_tests ${SAR_GUI_TEST_SOURCES})
 target_link_libraries(sar_gui_tests PRIVATE sar::gui GTest::gtest_main)
 sar_warnings(sar_gui_tests)
-gtest_discover_tests(sar_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT "LP_NUM_THREADS=2")
+sar_discover_tests(sar_gui_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The figure library (app/report) renders on the CPU; its tests need neither GL nor Simbody.
 file(GLOB_RECURSE SAR_REPORT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/report/*_test.cpp")
@@ -54,7 +92,7 @@ target_link_libraries(sar_report_tests PRIVATE sar::report GTest::gtest_main)
 target_compile_definitions(sar_report_tests PRIVATE SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_report_tests)
 sar_no_ndebug(sar_report_tests)
-gtest_discover_tests(sar_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS report)
+sar_discover_tests(sar_report_tests)
 
 # PNG I/O (image/) needs no GL either.
 file(GLOB SAR_IMAGE_TEST_SOURCES CONFIGURE_DEPENDS
@@ -65,7 +103,7 @@ target_compile_definitions(sar_image_tests PRIVATE
                            SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_image_tests)
 sar_forbid_graphics_headers(sar_image_tests)
-gtest_discover_tests(sar_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS image)
+sar_discover_tests(sar_image_tests)
 
 # "No GL" holds for the linked binaries too, not only for their headers: a GL library that comes in
 # through a link dependency (as sar_render once brought it into sar_report) fails these.
@@ -297,3 +335,18 @@ sar_warnings(sar_bench)
 set_target_properties(sar_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 add_test(NAME Bench.EveryBenchmarkRuns COMMAND sar_bench --benchmark_min_time=0.01)
 set_tests_properties(Bench.EveryBenchmarkRuns PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
+
+# Every test added here (not the discovered gtests, labelled above) is quick unless listed slow.
+get_property(sar_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS sar_tests)
+  if(t IN_LIST SAR_SLOW_TESTS)
+    set_property(TEST ${t} APPEND PROPERTY LABELS slow)
+  else()
+    set_property(TEST ${t} APPEND PROPERTY LABELS quick)
+  endif()
+endforeach()
+foreach(t IN LISTS SAR_SLOW_TESTS)
+  if(NOT t IN_LIST sar_tests)
+    message(FATAL_ERROR "SAR_SLOW_TESTS names ${t}, which is no test")
+  endif()
+endforeach()
