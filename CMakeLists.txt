@@ -55,4 +55,6 @@ if(SAR_BUILD_TESTS)
   find_package(GTest REQUIRED CONFIG)
   find_package(benchmark REQUIRED CONFIG)
   add_subdirectory(tests)
+  # tests/fuzz is a project of its own; tests/build holds fixtures the build checks compile alone.
+  sar_check_sources_listed("^tests/(fuzz|build)/" engine image render app tests)
 endif()

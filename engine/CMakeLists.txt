@@ -1,8 +1,81 @@
 # sar_engine: simulation, sensing, mapping, learning. No OpenGL, EGL, GLFW or ImGui (enforced).
-# Sources are collected per module directory so that adding a file needs no edit here.
-file(GLOB_RECURSE SAR_ENGINE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+# Sources are listed; a .cpp file no target builds stops the configuration (SarTargets.cmake).
+set(SAR_ENGINE_SOURCES
+    agents/frontier_policy.cpp
+    agents/goal_driver.cpp
+    agents/rl_policy.cpp
+    agents/searcher_policy.cpp
+    agents/tabular_policy.cpp
+    config/config_fields.cpp
+    config/config_hash.cpp
+    config/config_loader.cpp
+    core/atomic_file.cpp
+    core/bounded_read.cpp
+    core/resource_limits.cpp
+    core/stage_clock.cpp
+    core/unfinished_outputs.cpp
+    core/yaml_reader.cpp
+    experiment/agent_checkpoint.cpp
+    experiment/agent_factory.cpp
+    experiment/episode_runner.cpp
+    experiment/episode_snapshot.cpp
+    experiment/evaluation_episode.cpp
+    experiment/experiment_spec.cpp
+    experiment/frontier_cue.cpp
+    experiment/paper_protocol.cpp
+    experiment/reward_model.cpp
+    experiment/run_footprint.cpp
+    experiment/run_statistics.cpp
+    experiment/state_encoder.cpp
+    experiment/step_csv.cpp
+    experiment/step_sensing.cpp
+    experiment/training_run.cpp
+    experiment/victim_tally.cpp
+    learning/boltzmann.cpp
+    learning/checkpoint.cpp
+    learning/crc32.cpp
+    learning/goal_learner.cpp
+    learning/mlp.cpp
+    learning/q_learner.cpp
+    learning/replay_buffer.cpp
+    learning/tabular_q.cpp
+    mapping/costmap.cpp
+    mapping/exploration_grid.cpp
+    mapping/exploration_tracker.cpp
+    mapping/frontier.cpp
+    mapping/ground_truth.cpp
+    mapping/path_planner.cpp
+    sensors/camera_effects.cpp
+    sensors/camera_model.cpp
+    sensors/detection_faults.cpp
+    sensors/detection_rates.cpp
+    sensors/geometric_sensors.cpp
+    sensors/kinect_noise.cpp
+    sensors/laser_scan.cpp
+    sensors/rendered_sensors.cpp
+    sensors/tag_detector.cpp
+    sensors/tag_pose.cpp
+    sensors/tag_regions.cpp
+    sensors/tag_visibility.cpp
+    sim/action.cpp
+    sim/contact_geometry.cpp
+    sim/drive_force.cpp
+    sim/obstacle_contact.cpp
+    sim/robot.cpp
+    world/ray_cast.cpp
+    world/tag_bitmap.cpp
+    world/world.cpp
+    world/world_generator.cpp
+    world/world_loader.cpp
+)
 
-file(GLOB SAR_SIMBODY_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp")
+set(SAR_SIMBODY_SOURCES
+    sim/action.cpp
+    sim/contact_geometry.cpp
+    sim/drive_force.cpp
+    sim/obstacle_contact.cpp
+    sim/robot.cpp
+)
 sar_simbody_sources(${SAR_SIMBODY_SOURCES})
 
 add_library(sar_engine STATIC ${SAR_ENGINE_SOURCES})

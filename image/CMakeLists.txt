@@ -1,6 +1,8 @@
 # sar_image: the 8-bit Image and its PNG I/O (libpng). No OpenGL, EGL, GLFW or ImGui (enforced),
 # so that CPU-only code (the report figures) writes PNGs without linking GL.
-file(GLOB SAR_IMAGE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+set(SAR_IMAGE_SOURCES
+    png_io.cpp
+)
 
 add_library(sar_image STATIC ${SAR_IMAGE_SOURCES})
 add_library(sar::image ALIAS sar_image)

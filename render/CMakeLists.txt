@@ -1,6 +1,20 @@
 # sar_render: headless EGL context, scene renderer, the RgbdSource implementation.
 # It draws into whatever GL context is current; it never creates windows.
-file(GLOB_RECURSE SAR_RENDER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+set(SAR_RENDER_SOURCES
+    color_target.cpp
+    depth_colormap.cpp
+    egl_context.cpp
+    framebuffer.cpp
+    kinect_renderer.cpp
+    mesh_builder.cpp
+    orbit_camera.cpp
+    overlay_renderer.cpp
+    overview_renderer.cpp
+    scene_renderer.cpp
+    shader_program.cpp
+    texture2d.cpp
+    view_camera.cpp
+)
 
 add_library(sar_render STATIC ${SAR_RENDER_SOURCES})
 add_library(sar::render ALIAS sar_render)

@@ -40,13 +40,108 @@ function(sar_discover_tests target)
                        PROPERTIES LABELS quick ${arg_PROPERTIES})
 endfunction()
 
-file(GLOB_RECURSE SAR_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp")
-list(FILTER SAR_ENGINE_TEST_SOURCES EXCLUDE REGEX "/unit/(render|report|image|gui)/")
-file(GLOB_RECURSE SAR_GL_TEST_SOURCES CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/unit/render/*_test.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/screenshot/*_test.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/integration/*_test.cpp")
-file(GLOB SAR_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+set(SAR_ENGINE_TEST_SOURCES
+    unit/agents/frontier_completeness_test.cpp
+    unit/agents/frontier_policy_test.cpp
+    unit/agents/rl_policy_test.cpp
+    unit/agents/searcher_policy_test.cpp
+    unit/agents/tabular_policy_test.cpp
+    unit/config/config_fields_test.cpp
+    unit/config/config_hash_test.cpp
+    unit/config/config_loader_test.cpp
+    unit/core/aggregate_fields_test.cpp
+    unit/core/atomic_file_test.cpp
+    unit/core/bounded_read_test.cpp
+    unit/core/error_test.cpp
+    unit/core/resource_limits_test.cpp
+    unit/core/stage_clock_test.cpp
+    unit/core/unfinished_outputs_test.cpp
+    unit/core/yaml_reader_test.cpp
+    unit/experiment/agent_checkpoint_test.cpp
+    unit/experiment/agent_factory_test.cpp
+    unit/experiment/episode_resume_test.cpp
+    unit/experiment/episode_runner_test.cpp
+    unit/experiment/episode_snapshot_test.cpp
+    unit/experiment/evaluation_episode_test.cpp
+    unit/experiment/experiment_spec_test.cpp
+    unit/experiment/frontier_cue_test.cpp
+    unit/experiment/paper_protocol_test.cpp
+    unit/experiment/physics_reset_test.cpp
+    unit/experiment/reward_model_test.cpp
+    unit/experiment/run_footprint_test.cpp
+    unit/experiment/run_statistics_test.cpp
+    unit/experiment/state_encoder_test.cpp
+    unit/experiment/step_csv_test.cpp
+    unit/experiment/step_sensing_test.cpp
+    unit/experiment/training_run_test.cpp
+    unit/experiment/victim_tally_test.cpp
+    unit/learning/boltzmann_test.cpp
+    unit/learning/checkpoint_test.cpp
+    unit/learning/crc32_test.cpp
+    unit/learning/mlp_test.cpp
+    unit/learning/q_learner_test.cpp
+    unit/learning/replay_buffer_test.cpp
+    unit/learning/tabular_q_test.cpp
+    unit/mapping/costmap_test.cpp
+    unit/mapping/coverage_test.cpp
+    unit/mapping/exploration_grid_test.cpp
+    unit/mapping/exploration_tracker_test.cpp
+    unit/mapping/frontier_test.cpp
+    unit/mapping/ground_truth_test.cpp
+    unit/mapping/path_planner_test.cpp
+    unit/sensors/camera_effects_test.cpp
+    unit/sensors/camera_model_test.cpp
+    unit/sensors/detection_faults_test.cpp
+    unit/sensors/detection_rates_test.cpp
+    unit/sensors/geometric_sensors_test.cpp
+    unit/sensors/kinect_noise_test.cpp
+    unit/sensors/laser_scan_test.cpp
+    unit/sensors/tag_detector_test.cpp
+    unit/sensors/tag_pose_test.cpp
+    unit/sensors/tag_regions_test.cpp
+    unit/sensors/tag_visibility_test.cpp
+    unit/sim/action_test.cpp
+    unit/sim/contact_geometry_test.cpp
+    unit/sim/drive_force_test.cpp
+    unit/sim/obstacle_contact_test.cpp
+    unit/sim/robot_contact_test.cpp
+    unit/sim/robot_divergence_test.cpp
+    unit/sim/robot_state_test.cpp
+    unit/sim/robot_test.cpp
+    unit/sim/simbody_smoke_test.cpp
+    unit/world/ray_cast_test.cpp
+    unit/world/tag_bitmap_test.cpp
+    unit/world/world_generator_test.cpp
+    unit/world/world_loader_test.cpp
+    unit/world/world_test.cpp
+)
+set(SAR_GL_TEST_SOURCES
+    integration/backend_agreement_test.cpp
+    integration/cli_bench_test.cpp
+    integration/cli_hostile_inputs_test.cpp
+    integration/cli_sense_drive_test.cpp
+    integration/imperfect_detection_test.cpp
+    integration/rendered_depth_test.cpp
+    integration/rendered_sensors_test.cpp
+    integration/rendered_tag_detection_test.cpp
+    integration/sensor_backends_test.cpp
+    integration/soak_test.cpp
+    integration/tag_decision_calibration_test.cpp
+    integration/tag_regions_test.cpp
+    screenshot/generated_world_golden_test.cpp
+    screenshot/gui_golden_test.cpp
+    screenshot/render_golden_test.cpp
+    unit/render/depth_colormap_test.cpp
+    unit/render/framebuffer_test.cpp
+    unit/render/kinect_renderer_test.cpp
+    unit/render/mesh_builder_test.cpp
+    unit/render/orbit_camera_test.cpp
+)
+set(SAR_TEST_SUPPORT_SOURCES
+    support/gl_scene.cpp
+    support/golden.cpp
+    support/poses.cpp
+)
 
 add_library(sar_test_support STATIC ${SAR_TEST_SUPPORT_SOURCES})
 target_link_libraries(sar_test_support PUBLIC sar::render GTest::gtest)
@@ -55,7 +150,17 @@ target_compile_definitions(sar_test_support PUBLIC
   SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_test_support)
 
-file(GLOB SAR_SIMBODY_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/sim/*_test.cpp")
+set(SAR_SIMBODY_TEST_SOURCES
+    unit/sim/action_test.cpp
+    unit/sim/contact_geometry_test.cpp
+    unit/sim/drive_force_test.cpp
+    unit/sim/obstacle_contact_test.cpp
+    unit/sim/robot_contact_test.cpp
+    unit/sim/robot_divergence_test.cpp
+    unit/sim/robot_state_test.cpp
+    unit/sim/robot_test.cpp
+    unit/sim/simbody_smoke_test.cpp
+)
 sar_simbody_sources(${SAR_SIMBODY_TEST_SOURCES})
 add_executable(sar_engine_tests ${SAR_ENGINE_TEST_SOURCES})
 target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main
@@ -79,14 +184,23 @@ sar_discover_tests(sar_gl_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The GUI's worker, command queue and simulation run (app/gui, sar_gui), in process: geometric
 # sensors need no GL, rendered ones the same headless EGL context as the CLI.
-file(GLOB SAR_GUI_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/gui/*_test.cpp")
+set(SAR_GUI_TEST_SOURCES
+    unit/gui/command_queue_test.cpp
+    unit/gui/row_tracker_test.cpp
+    unit/gui/sim_run_test.cpp
+    unit/gui/sim_worker_test.cpp
+)
 add_executable(sar_gui_tests ${SAR_GUI_TEST_SOURCES})
 target_link_libraries(sar_gui_tests PRIVATE sar::gui GTest::gtest_main)
 sar_warnings(sar_gui_tests)
 sar_discover_tests(sar_gui_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 
 # The figure library (app/report) renders on the CPU; its tests need neither GL nor Simbody.
-file(GLOB_RECURSE SAR_REPORT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/report/*_test.cpp")
+set(SAR_REPORT_TEST_SOURCES
+    unit/report/axis_ticks_test.cpp
+    unit/report/canvas_test.cpp
+    unit/report/line_plot_test.cpp
+)
 add_executable(sar_report_tests ${SAR_REPORT_TEST_SOURCES})
 target_link_libraries(sar_report_tests PRIVATE sar::report GTest::gtest_main)
 target_compile_definitions(sar_report_tests PRIVATE SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
@@ -95,8 +209,9 @@ sar_no_ndebug(sar_report_tests)
 sar_discover_tests(sar_report_tests)
 
 # PNG I/O (image/) needs no GL either.
-file(GLOB SAR_IMAGE_TEST_SOURCES CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/unit/image/*_test.cpp")
+set(SAR_IMAGE_TEST_SOURCES
+    unit/image/png_io_test.cpp
+)
 add_executable(sar_image_tests ${SAR_IMAGE_TEST_SOURCES})
 target_link_libraries(sar_image_tests PRIVATE sar::image sar::engine GTest::gtest_main)
 target_compile_definitions(sar_image_tests PRIVATE
@@ -328,7 +443,13 @@ set_tests_properties(Gui.WindowedInputUnderXvfb PROPERTIES SKIP_RETURN_CODE 77 T
 
 # Benchmarks (Google Benchmark) of the hot pieces and of whole steps; `sar bench` gives the
 # per-stage breakdown. CTest only runs them briefly so they cannot rot: no timing is asserted.
-file(GLOB SAR_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp")
+set(SAR_BENCH_SOURCES
+    bench/learning_bench.cpp
+    bench/mapping_bench.cpp
+    bench/sensors_bench.cpp
+    bench/sim_bench.cpp
+    bench/step_bench.cpp
+)
 add_executable(sar_bench ${SAR_BENCH_SOURCES})
 target_link_libraries(sar_bench PRIVATE sar_test_support sar::render benchmark::benchmark_main)
 sar_warnings(sar_bench)
