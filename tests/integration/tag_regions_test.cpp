@@ -31,7 +31,7 @@ namespace sar::test {
 namespace {
 
 /// The worlds: three drawn by hand and one generated (where a whole rendered episode once
-/// parted from the whole frame's; docs/results/regions_check).
+/// parted from the whole frame's; docs/results/tag_regions_check).
 std::vector<std::pair<std::string, GlWorld*>> worlds() {
   return {{"paper_room", &gl_world("paper_room")},
           {"two_rooms", &gl_world("two_rooms")},

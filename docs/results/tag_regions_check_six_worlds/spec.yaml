@@ -1,4 +1,4 @@
-name: regions_check_2
+name: tag_tag_regions_check_six_worlds
 config: ../../../assets/config/paper.yaml
 sensors: rendered
 seeds: {first: 701, count: 4}

@@ -1,4 +1,4 @@
-name: regions_check
+name: tag_regions_check
 config: ../../../assets/config/paper.yaml
 sensors: rendered
 seeds: {first: 611, count: 2}
