@@ -69,13 +69,9 @@ set(SAR_ENGINE_SOURCES
     world/world_loader.cpp
 )
 
-set(SAR_SIMBODY_SOURCES
-    sim/action.cpp
-    sim/contact_geometry.cpp
-    sim/drive_force.cpp
-    sim/obstacle_contact.cpp
-    sim/robot.cpp
-)
+# The Simbody sources (compiled as C++17, SarTargets.cmake): those under sim/.
+set(SAR_SIMBODY_SOURCES ${SAR_ENGINE_SOURCES})
+list(FILTER SAR_SIMBODY_SOURCES INCLUDE REGEX "^sim/")
 sar_simbody_sources(${SAR_SIMBODY_SOURCES})
 
 add_library(sar_engine STATIC ${SAR_ENGINE_SOURCES})

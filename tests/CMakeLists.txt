@@ -150,17 +150,9 @@ target_compile_definitions(sar_test_support PUBLIC
   SAR_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output")
 sar_warnings(sar_test_support)
 
-set(SAR_SIMBODY_TEST_SOURCES
-    unit/sim/action_test.cpp
-    unit/sim/contact_geometry_test.cpp
-    unit/sim/drive_force_test.cpp
-    unit/sim/obstacle_contact_test.cpp
-    unit/sim/robot_contact_test.cpp
-    unit/sim/robot_divergence_test.cpp
-    unit/sim/robot_state_test.cpp
-    unit/sim/robot_test.cpp
-    unit/sim/simbody_smoke_test.cpp
-)
+# The Simbody sources (compiled as C++17, SarTargets.cmake): those under unit/sim/.
+set(SAR_SIMBODY_TEST_SOURCES ${SAR_ENGINE_TEST_SOURCES})
+list(FILTER SAR_SIMBODY_TEST_SOURCES INCLUDE REGEX "^unit/sim/")
 sar_simbody_sources(${SAR_SIMBODY_TEST_SOURCES})
 add_executable(sar_engine_tests ${SAR_ENGINE_TEST_SOURCES})
 target_link_libraries(sar_engine_tests PRIVATE sar::engine GTest::gtest_main

@@ -10,6 +10,20 @@ rm -rf "$dir"; mkdir -p "$dir"
 fail() { echo "FAIL: $*"; exit 1; }
 loads() { "$sar" eval --policy rl --load "$1" --max-steps 1 --sensors geometric >/dev/null 2>&1; }
 
+# Checks a resumed run against the unbroken one: the resume said where it starts (in ERR), the
+# resumed CSV holds the unbroken CSV's rows from there on, and the final checkpoints are equal.
+# Prints the first resumed step.
+#   resumed_equals WHAT UNBROKEN_CSV UNBROKEN_CKPT ERR RESUMED_CSV RESUMED_CKPT LAST_STEP
+resumed_equals() {
+  local what=$1 u_csv=$2 u_ckpt=$3 err=$4 r_csv=$5 r_ckpt=$6 last=$7 first
+  first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$err")
+  test -n "$first" || fail "$what: the resume did not say where it starts: $(cat "$err")"
+  tail -n +$((first + 1)) "$u_csv" | cmp -s - <(tail -n +2 "$r_csv") ||
+    fail "$what: steps $first-$last of the resumed run differ from the unbroken run's"
+  cmp -s "$u_ckpt" "$r_ckpt" || fail "$what: the resumed run's final checkpoint differs from the unbroken run's"
+  echo "$first"
+}
+
 # Waits (up to 60 s) until a file exists.
 await() { for _ in $(seq 600); do test -e "$1" && return 0; sleep 0.1; done; fail "$1 never appeared"; }
 
@@ -34,12 +48,8 @@ for delay in 0 0.3 0.9; do
   test -e "$dir/k.csv" && fail "a killed run must not leave a half-written CSV in place"
   "$sar" train --steps $steps --sensors geometric --seed 2 --save "$dir/k.ckpt" --resume "$dir/k.ckpt.partial" \
     --log "$dir/r.csv" 2> "$dir/r.err" || fail "--resume after SIGKILL at ${delay} s failed"
-  first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$dir/r.err")
-  test -n "$first" || fail "after SIGKILL at ${delay} s: the resume did not say where it starts: $(cat "$dir/r.err")"
-  tail -n +$((first + 1)) "$dir/u.csv" | cmp -s - <(tail -n +2 "$dir/r.csv") ||
-    fail "after SIGKILL at ${delay} s: steps $first-$steps of the resumed run differ from the unbroken run's"
-  cmp -s "$dir/u.ckpt" "$dir/k.ckpt" ||
-    fail "after SIGKILL at ${delay} s: the resumed run's final checkpoint differs from the unbroken run's"
+  first=$(resumed_equals "after SIGKILL at ${delay} s" "$dir/u.csv" "$dir/u.ckpt" "$dir/r.err" \
+    "$dir/r.csv" "$dir/k.ckpt" $steps) || { echo "$first"; exit 1; }
   test -e "$dir/k.ckpt.partial" && fail "after SIGKILL at ${delay} s: the run that finished left its .partial checkpoint"
   echo "SIGKILL after ${delay} s: resumed at step $first, steps $first-$steps identical to the unbroken run"
 done
@@ -60,12 +70,8 @@ kill -KILL "$pid"; wait "$pid" 2>/dev/null
 "$sar" train "${search[@]}" --save "$dir/sk.ckpt" --resume "$dir/sk.ckpt.partial" --log "$dir/sr.csv" \
   2> "$dir/sr.err" || fail "the searcher's --resume failed: $(cat "$dir/sr.err")"
 grep -q "^note:" "$dir/sr.err" && fail "the searcher's resume says it differs: $(cat "$dir/sr.err")"
-first=$(sed -n 's/.*resuming .* at step \([0-9]*\), episode [0-9]*$/\1/p' "$dir/sr.err")
-test -n "$first" || fail "the searcher's resume did not say where it starts: $(cat "$dir/sr.err")"
-tail -n +$((first + 1)) "$dir/su.csv" | cmp -s - <(tail -n +2 "$dir/sr.csv") ||
-  fail "steps $first-600 of the resumed searcher run differ from the unbroken run's"
-cmp -s "$dir/su.ckpt" "$dir/sk.ckpt" ||
-  fail "the resumed searcher run's final checkpoint differs from the unbroken run's"
+first=$(resumed_equals "the searcher killed" "$dir/su.csv" "$dir/su.ckpt" "$dir/sr.err" \
+  "$dir/sr.csv" "$dir/sk.ckpt" 600) || { echo "$first"; exit 1; }
 echo "searcher killed and resumed at step $first: steps $first-600 identical to the unbroken run"
 
 # A checkpoint of a run in another world is refused with one line and exit status 2.
