@@ -608,9 +608,6 @@ void SearcherPolicy::learn(const Transition& t) {
   ++option_steps_;
 }
 
-}  // namespace sar::agents
-
-namespace sar::agents {
 namespace {
 
 void write_candidate(BinaryWriter& out, const SearcherPolicy::Candidate& c) {
@@ -683,15 +680,7 @@ std::string SearcherPolicy::episode_memory() const {
   out.i32(bumps_);
   out.u(faced_aim_ ? 1 : 0, 1);
   out.u(pending_ ? 1 : 0, 1);
-  if (pending_) {
-    write_vector(out, pending_->chosen);
-    out.f64(pending_->reward);
-    out.i32(pending_->steps);
-    out.u(static_cast<std::uint64_t>(pending_->next.cols()), 8);
-    for (Eigen::Index j = 0; j < pending_->next.cols(); ++j)
-      for (Eigen::Index i = 0; i < pending_->next.rows(); ++i) out.f64(pending_->next(i, j));
-    out.u(pending_->terminal ? 1 : 0, 1);
-  }
+  if (pending_) learning::write_option(out, *pending_);
   for (const int n : {judgements_.true_positives, judgements_.false_positives,
                       judgements_.false_negatives, judgements_.true_negatives})
     out.i32(n);
@@ -772,18 +761,7 @@ void SearcherPolicy::restore_episode_memory(const std::string& bytes, const mapp
   const int bumps = r.count("bumps");
   const bool faced_aim = r.flag("faced aim");
   std::optional<learning::OptionTransition> pending;
-  if (r.flag("pending")) {
-    learning::OptionTransition t;
-    t.chosen = r.vector("pending chosen", kInputs);
-    t.reward = r.finite("pending reward");
-    t.steps = r.count("pending steps");
-    const std::uint64_t cols = in.count("pending next", 8 * kInputs);
-    t.next.resize(kInputs, static_cast<Eigen::Index>(cols));
-    for (Eigen::Index j = 0; j < t.next.cols(); ++j)
-      for (Eigen::Index i = 0; i < kInputs; ++i) t.next(i, j) = r.finite("pending next");
-    t.terminal = r.flag("pending terminal");
-    pending = std::move(t);
-  }
+  if (r.flag("pending")) pending = learning::read_option(in, kInputs);
   Judgements judgements;
   for (int* n : {&judgements.true_positives, &judgements.false_positives,
                  &judgements.false_negatives, &judgements.true_negatives})

@@ -78,14 +78,7 @@ std::string GoalLearner::save() const {
   BinaryWriter w;
   w.doubles(std::vector<double>(classifier_.begin(), classifier_.end()));
   w.u(replay_.size(), 8);
-  for (const OptionTransition& t : replay_) {
-    w.doubles(std::vector<double>(t.chosen.data(), t.chosen.data() + t.chosen.size()));
-    w.f64(t.reward);
-    w.i32(t.steps);
-    w.u(static_cast<std::uint64_t>(t.next.cols()), 8);
-    w.doubles(std::vector<double>(t.next.data(), t.next.data() + t.next.size()));
-    w.u(t.terminal ? 1 : 0, 1);
-  }
+  for (const OptionTransition& t : replay_) write_option(w, t);
   w.u(cursor_, 8);
   w.str(rng_state(rng_));
   return std::move(w.bytes());
@@ -103,26 +96,7 @@ void GoalLearner::restore(const std::string& bytes, const std::string& where) {
            std::to_string(config_.replay_capacity));
   std::vector<OptionTransition> replay;
   const int inputs = network_.inputs();
-  for (std::uint64_t i = 0; i < n; ++i) {
-    OptionTransition t;
-    const std::vector<double> chosen = r.doubles("option inputs");
-    if (chosen.size() != static_cast<std::size_t>(inputs))
-      r.fail("an option of " + std::to_string(chosen.size()) + " inputs, not " +
-             std::to_string(inputs));
-    t.chosen = Eigen::Map<const Eigen::VectorXd>(chosen.data(), inputs);
-    t.reward = r.f64("option reward");
-    t.steps = r.i32("option steps");
-    const std::uint64_t cols = r.u(8, "next candidates");
-    const std::vector<double> next = r.doubles("next candidate inputs");
-    if (next.size() != cols * static_cast<std::uint64_t>(inputs))
-      r.fail("next candidates of the wrong size");
-    t.next =
-        Eigen::Map<const Eigen::MatrixXd>(next.data(), inputs, static_cast<Eigen::Index>(cols));
-    t.terminal = r.u(1, "terminal") != 0;
-    if (!std::isfinite(t.reward) || t.steps < 0 || !t.chosen.allFinite() || !t.next.allFinite())
-      r.fail("an option with a non-finite reward, inputs, or negative steps");
-    replay.push_back(std::move(t));
-  }
+  for (std::uint64_t i = 0; i < n; ++i) replay.push_back(read_option(r, inputs));
   const std::uint64_t cursor = r.u(8, "replay cursor");
   if (n > 0 ? cursor >= n : cursor != 0) r.fail("replay cursor out of range");
   const std::string rng = r.str("replay rng");
@@ -133,6 +107,37 @@ void GoalLearner::restore(const std::string& bytes, const std::string& where) {
   replay_ = std::move(replay);
   cursor_ = static_cast<std::size_t>(cursor);
   rng_ = gen;
+}
+
+void write_option(BinaryWriter& out, const OptionTransition& t) {
+  out.doubles(std::vector<double>(t.chosen.data(), t.chosen.data() + t.chosen.size()));
+  out.f64(t.reward);
+  out.i32(t.steps);
+  out.u(static_cast<std::uint64_t>(t.next.cols()), 8);
+  out.doubles(std::vector<double>(t.next.data(), t.next.data() + t.next.size()));
+  out.u(t.terminal ? 1 : 0, 1);
+}
+
+OptionTransition read_option(BinaryReader& r, int inputs) {
+  OptionTransition t;
+  const std::vector<double> chosen = r.doubles("option inputs");
+  if (chosen.size() != static_cast<std::size_t>(inputs))
+    r.fail("an option of " + std::to_string(chosen.size()) + " inputs, not " +
+           std::to_string(inputs));
+  t.chosen = Eigen::Map<const Eigen::VectorXd>(chosen.data(), inputs);
+  t.reward = r.f64("option reward");
+  t.steps = r.i32("option steps");
+  const std::uint64_t cols = r.u(8, "next candidates");
+  const std::vector<double> next = r.doubles("next candidate inputs");
+  if (next.size() != cols * static_cast<std::uint64_t>(inputs))
+    r.fail("next candidates of the wrong size");
+  t.next = Eigen::Map<const Eigen::MatrixXd>(next.data(), inputs, static_cast<Eigen::Index>(cols));
+  const std::uint64_t terminal = r.u(1, "terminal");
+  if (terminal > 1) r.fail("an option's terminal flag is " + std::to_string(terminal));
+  t.terminal = terminal == 1;
+  if (!std::isfinite(t.reward) || t.steps < 0 || !t.chosen.allFinite() || !t.next.allFinite())
+    r.fail("an option with a non-finite reward, inputs, or negative steps");
+  return t;
 }
 
 }  // namespace sar::learning

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "engine/config/config.h"
+#include "engine/core/binary_io.h"
 #include "engine/learning/mlp.h"
 
 namespace sar::learning {
@@ -35,6 +36,15 @@ struct OptionTransition {
   Eigen::MatrixXd next;    ///< the next decision's candidates, one column each (none: terminal)
   bool terminal = false;   ///< the option ended the episode: no value follows
 };
+
+/// An option's bytes, as checkpoints carry them (the learner's replay, the searcher's option
+/// waiting to be learned): [f64] chosen, f64 reward, i32 steps, u64 columns, [f64] next (column
+/// by column), u8 terminal.
+void write_option(BinaryWriter& out, const OptionTransition& t);
+/// Reads write_option's bytes for candidates of `inputs` inputs; fails through `in` (sar::Error
+/// "<where>: corrupt ...") for another width, a non-finite number, negative steps or a terminal
+/// byte other than 0 or 1.
+OptionTransition read_option(BinaryReader& in, int inputs);
 
 class GoalLearner {
  public:
