@@ -52,10 +52,10 @@ set(SAR_GUI_SOURCES
     gui/modes.cpp
     gui/plots_panel.cpp
     gui/qvalues_panel.cpp
-    gui/run_settings.cpp
     gui/scan_panel.cpp
-    gui/sim_run.cpp
     gui/sim_worker.cpp
+    gui/simulation.cpp
+    gui/simulation_settings.cpp
     gui/status_bar.cpp
     gui/step_history.cpp
     gui/ui_target.cpp

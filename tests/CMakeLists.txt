@@ -179,8 +179,8 @@ sar_discover_tests(sar_gl_tests PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2")
 set(SAR_GUI_TEST_SOURCES
     unit/gui/command_queue_test.cpp
     unit/gui/row_tracker_test.cpp
-    unit/gui/sim_run_test.cpp
     unit/gui/sim_worker_test.cpp
+    unit/gui/simulation_test.cpp
 )
 add_executable(sar_gui_tests ${SAR_GUI_TEST_SOURCES})
 target_link_libraries(sar_gui_tests PRIVATE sar::gui GTest::gtest_main)

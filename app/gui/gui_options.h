@@ -5,7 +5,7 @@
 
 #include "app/common/scene.h"
 #include "app/common/sensor_stack.h"
-#include "app/gui/sim_run.h"
+#include "app/gui/simulation.h"
 
 namespace sar::gui {
 
@@ -29,7 +29,7 @@ struct GuiOptions {
 };
 
 /// The simulation settings the options ask for.
-RunSettings run_settings(const GuiOptions& options);
+SimulationSettings simulation_settings(const GuiOptions& options);
 /// --speed as steps per frame (0 = as fast as possible).
 int steps_per_frame(const GuiOptions& options);
 

@@ -48,7 +48,7 @@ void run_headless(const app::Scene& scene, const GuiOptions& o) {
 
   CommandQueue queue;
   SnapshotBuffer snapshots;
-  SimWorker worker(scene, run_settings(o), false, false, queue, snapshots);
+  SimWorker worker(scene, simulation_settings(o), false, false, queue, snapshots);
   if (!o.load.empty()) queue.push(cmd::Load{o.load});
   if (steps_per_frame(o) != 1) queue.push(cmd::SetSpeed{steps_per_frame(o)});
   queue.push(cmd::RunSteps{o.steps});

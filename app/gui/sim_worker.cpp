@@ -15,8 +15,8 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 }  // namespace
 
-SimWorker::SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose,
-                     CommandQueue& queue, SnapshotBuffer& out)
+SimWorker::SimWorker(const app::Scene& scene, const SimulationSettings& settings, bool play,
+                     bool verbose, CommandQueue& queue, SnapshotBuffer& out)
     : scene_(scene),
       settings_(settings),
       queue_(queue),
@@ -47,18 +47,18 @@ void SimWorker::log(const std::string& what) {
 }
 
 std::string SimWorker::state_text() const {
-  if (!run_) return "not running";
-  const Pose2 p = run_->pose();
+  if (!sim_) return "not running";
+  const Pose2 p = sim_->pose();
   char buf[200];
   std::snprintf(buf, sizeof buf, "mode %s, %s, step %ld, episode %d, pose (%.3f, %.3f, %.3f)",
-                mode_info(run_->mode()).id, running_ ? "running" : "paused", run_->steps(),
-                run_->episode(), p.x, p.y, p.yaw);
+                mode_info(sim_->mode()).id, running_ ? "running" : "paused", sim_->steps(),
+                sim_->episode(), p.x, p.y, p.yaw);
   return buf;
 }
 
 bool SimWorker::busy() const {
   if (!teleop_.empty() || single_steps_ > 0 || run_remaining_ > 0) return true;
-  return running_ && run_->mode() != Mode::Teleop;
+  return running_ && sim_->mode() != Mode::Teleop;
 }
 
 bool SimWorker::apply(const Command& c) {
@@ -69,10 +69,10 @@ bool SimWorker::apply(const Command& c) {
   try {
     std::visit(Overloaded{
                    [&](const cmd::Play&) {
-                     if (run_->mode() == Mode::Teleop) {
+                     if (sim_->mode() == Mode::Teleop) {
                        message_ = "teleop: drive with the arrow keys or WASD";
                      } else {
-                       if (run_->evaluation_done()) run_->reset_episode();
+                       if (sim_->evaluation_done()) sim_->reset_episode();
                        running_ = true;
                      }
                    },
@@ -83,14 +83,14 @@ bool SimWorker::apply(const Command& c) {
                    [&](const cmd::TogglePause&) {
                      if (running_) {
                        running_ = false;
-                     } else if (run_->mode() != Mode::Teleop) {
-                       if (run_->evaluation_done()) run_->reset_episode();
+                     } else if (sim_->mode() != Mode::Teleop) {
+                       if (sim_->evaluation_done()) sim_->reset_episode();
                        running_ = true;
                      }
                    },
                    [&](const cmd::Step&) {
                      running_ = false;
-                     if (run_->mode() == Mode::Teleop) {
+                     if (sim_->mode() == Mode::Teleop) {
                        message_ = "teleop: drive with the arrow keys or WASD";
                        return;
                      }
@@ -102,26 +102,26 @@ bool SimWorker::apply(const Command& c) {
                      run_remaining_ += r.count;
                      deferred = r.count > 0;
                    },
-                   [&](const cmd::ResetEpisode&) { run_->reset_episode(); },
+                   [&](const cmd::ResetEpisode&) { sim_->reset_episode(); },
                    [&](const cmd::Restart& r) {
                      running_ = false;
-                     run_->restart(r.seed);
+                     sim_->restart(r.seed);
                    },
                    [&](const cmd::SetMode& m) {
-                     run_->set_mode(m.mode);
+                     sim_->set_mode(m.mode);
                      if (m.mode == Mode::Teleop) running_ = false;
                    },
                    [&](const cmd::SetSpeed& s) { steps_per_frame_ = s.steps_per_frame; },
-                   [&](const cmd::SetTau& t) { run_->set_tau_override(t.tau); },
+                   [&](const cmd::SetTau& t) { sim_->set_tau_override(t.tau); },
                    [&](const cmd::SetLearningRates& r) {
-                     run_->set_learning_rates(r.alpha_nn, r.alpha_rl);
+                     sim_->set_learning_rates(r.alpha_nn, r.alpha_rl);
                    },
-                   [&](const cmd::SetSensors& s) { run_->set_sensors(s.backend); },
-                   [&](const cmd::SetScheduleSteps& s) { run_->set_schedule_steps(s.steps); },
-                   [&](const cmd::Save& s) { message_ = run_->save(s.path); },
-                   [&](const cmd::Load& l) { message_ = run_->load(l.path); },
+                   [&](const cmd::SetSensors& s) { sim_->set_sensors(s.backend); },
+                   [&](const cmd::SetScheduleSteps& s) { sim_->set_schedule_steps(s.steps); },
+                   [&](const cmd::Save& s) { message_ = sim_->save(s.path); },
+                   [&](const cmd::Load& l) { message_ = sim_->load(l.path); },
                    [&](const cmd::Teleop& t) {
-                     if (run_->mode() != Mode::Teleop) {
+                     if (sim_->mode() != Mode::Teleop) {
                        message_ = "teleop keys drive the robot in teleop mode only";
                        return;
                      }
@@ -154,7 +154,7 @@ void SimWorker::step_once() {
   bool log_after = false;
   std::string teleop_log;
   if (!teleop_.empty()) {
-    run_->set_teleop(teleop_.front());
+    sim_->set_teleop(teleop_.front());
     teleop_log = std::string("teleop ") + sim::action_name(teleop_.front());
     teleop_.pop_front();
   } else if (single_steps_ > 0) {
@@ -166,12 +166,12 @@ void SimWorker::step_once() {
   } else if (steps_per_frame_ > 0) {
     --credit_;
   }
-  const double sim_before = run_->sim_time();
+  const double sim_before = sim_->sim_time();
   try {
-    const experiment::StepRecord r = run_->step();
+    const experiment::StepRecord r = sim_->step();
     // A diverged step is a warning and an episode reset; the run goes on (docs/architecture.md §4).
     if (r.physics_reset) {
-      notice_ = "warning: " + experiment::physics_reset_message(r, run_->physics_resets());
+      notice_ = "warning: " + experiment::physics_reset_message(r, sim_->physics_resets());
       error_ = nullptr;
       log(notice_);
     }
@@ -186,7 +186,7 @@ void SimWorker::step_once() {
     return;
   }
   // Episode resets drop the robot's clock to 0; count only forward time.
-  const double dsim = std::max(0.0, run_->sim_time() - sim_before);
+  const double dsim = std::max(0.0, sim_->sim_time() - sim_before);
   ++window_steps_;
   window_sim_ += dsim;
   {
@@ -195,13 +195,13 @@ void SimWorker::step_once() {
     totals_.sim_seconds += dsim;
   }
   dirty_ = true;
-  if (run_->evaluation_done() && (running_ || run_remaining_ > 0)) {
+  if (sim_->evaluation_done() && (running_ || run_remaining_ > 0)) {
     running_ = false;
     if (run_remaining_ > 0) {
       run_remaining_ = 0;
       log_after = true;
     }
-    notice_ = run_->evaluation_summary();
+    notice_ = sim_->evaluation_summary();
     error_ = nullptr;
     log(notice_);
   }
@@ -214,7 +214,7 @@ void SimWorker::step_once() {
 
 void SimWorker::publish() {
   const auto now = Clock::now();
-  run_->fill(back_);
+  sim_->fill(back_);
   back_.version = ++version_;
   back_.running = running_;
   back_.busy = busy();
@@ -232,7 +232,7 @@ void SimWorker::publish() {
 
 void SimWorker::run() {
   try {
-    run_ = std::make_unique<SimRun>(scene_, settings_);
+    sim_ = std::make_unique<Simulation>(scene_, settings_);
   } catch (const std::exception& e) {
     // Nothing to simulate: report it and wait for the UI to quit.
     Snapshot s;
@@ -250,7 +250,7 @@ void SimWorker::run() {
   }
   if (verbose_) {
     std::fprintf(stderr, "gui: worker ready (%s sensors, seed %llu) -> %s\n",
-                 run_->sensors().c_str(), static_cast<unsigned long long>(run_->seed()),
+                 sim_->sensors().c_str(), static_cast<unsigned long long>(sim_->seed()),
                  state_text().c_str());
     std::fflush(stderr);
   }

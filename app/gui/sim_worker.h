@@ -11,7 +11,7 @@
 
 #include "app/common/scene.h"
 #include "app/gui/command_queue.h"
-#include "app/gui/sim_run.h"
+#include "app/gui/simulation.h"
 #include "app/gui/snapshot_buffer.h"
 
 namespace sar::gui {
@@ -23,12 +23,12 @@ struct WorkerTotals {
   double sim_seconds = 0.0;   ///< simulated time of those steps
 };
 
-/// Runs a SimRun on its own thread.
+/// Runs a Simulation on its own thread.
 class SimWorker {
  public:
   /// Starts the thread; the simulation is built there. `play` starts it running; `verbose`
   /// prints one "gui: <command> -> <state>" line on stderr per command applied.
-  SimWorker(const app::Scene& scene, const RunSettings& settings, bool play, bool verbose,
+  SimWorker(const app::Scene& scene, const SimulationSettings& settings, bool play, bool verbose,
             CommandQueue& queue, SnapshotBuffer& out);
   /// Asks the thread to quit and joins it.
   ~SimWorker();
@@ -50,10 +50,10 @@ class SimWorker {
   std::string state_text() const;
 
   const app::Scene& scene_;
-  RunSettings settings_;
+  SimulationSettings settings_;
   CommandQueue& queue_;
   SnapshotBuffer& out_;
-  std::unique_ptr<SimRun> run_;
+  std::unique_ptr<Simulation> sim_;
   Snapshot back_;
 
   bool running_;

@@ -141,7 +141,7 @@ void run_window(const app::Scene& scene, const GuiOptions& o) {
   CommandQueue queue;
   SnapshotBuffer snapshots;
   std::optional<SimWorker> worker;
-  worker.emplace(scene, run_settings(o), o.play, true, queue, snapshots);
+  worker.emplace(scene, simulation_settings(o), o.play, true, queue, snapshots);
   if (!o.load.empty()) queue.push(cmd::Load{o.load});
   if (steps_per_frame(o) != 1) queue.push(cmd::SetSpeed{steps_per_frame(o)});
   {

@@ -14,8 +14,8 @@
 namespace sar::gui {
 namespace {
 
-RunSettings geometric() {
-  RunSettings s;
+SimulationSettings geometric() {
+  SimulationSettings s;
   s.sensors = "geometric";
   s.seed = 5;
   return s;
@@ -85,7 +85,7 @@ TEST(SimWorker, AFailedCommandComesBackAsItsOwnErrorType) {
 TEST(SimWorker, ASimulationThatCannotBeBuiltIsReportedFatalWithItsType) {
   CommandQueue queue;
   SnapshotBuffer out;
-  RunSettings bad = geometric();
+  SimulationSettings bad = geometric();
   bad.sensors = "sonar";
   SimWorker worker(test::paper_scene(), bad, false, false, queue, out);
   const Snapshot s = wait_for(out, [](const Snapshot& x) { return x.fatal != nullptr; });

@@ -1,7 +1,7 @@
 #pragma once
-/// SimRun: the simulation the GUI drives — sensors, learners, episode runner and the bookkeeping
-/// the panels show. Lives on the worker thread only (a rendered backend's GL context is current
-/// there); the UI sees it through Snapshots.
+/// Simulation: the simulation the GUI drives — sensors, learners, episode runner and the
+/// bookkeeping the panels show. Lives on the worker thread only (a rendered backend's GL context is
+/// current there); the UI sees it through Snapshots.
 
 #include <cstdint>
 #include <memory>
@@ -22,7 +22,7 @@
 namespace sar::gui {
 
 /// How a run starts.
-struct RunSettings {
+struct SimulationSettings {
   Mode mode = Mode::Train;
   std::string sensors = "rendered";
   std::uint64_t seed = 1;
@@ -30,11 +30,11 @@ struct RunSettings {
 };
 
 /// One GUI session's simulation; every method runs on the thread that built it.
-class SimRun {
+class Simulation {
  public:
   /// Builds sensors (with their GL context when rendered), learners and the first episode.
-  SimRun(const app::Scene& scene, const RunSettings& settings);
-  ~SimRun();
+  Simulation(const app::Scene& scene, const SimulationSettings& settings);
+  ~Simulation();
 
   /// One step in the current mode; in train mode a completed exploration starts a new episode.
   experiment::StepRecord step();
@@ -90,7 +90,7 @@ class SimRun {
   void episode_started();
 
   const app::Scene& scene_;
-  RunSettings settings_;
+  SimulationSettings settings_;
   Mode mode_;
   std::unique_ptr<AgentSet> agents_;
   PolicySwitch policy_;

@@ -1,4 +1,4 @@
-#include "app/gui/sim_run.h"
+#include "app/gui/simulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,7 @@ void check_backend(const std::string& backend) {
 
 }  // namespace
 
-SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
+Simulation::Simulation(const app::Scene& scene, const SimulationSettings& settings)
     : scene_(scene), settings_(settings), mode_(settings.mode) {
   if (!mode_info(mode_).available)
     throw InputError(std::string("--mode: ") + mode_info(mode_).unavailable);
@@ -38,13 +38,13 @@ SimRun::SimRun(const app::Scene& scene, const RunSettings& settings)
   new_episode();
 }
 
-SimRun::~SimRun() {
+Simulation::~Simulation() {
   evaluation_.reset();
   runner_.reset();  // before the sensors it holds, and the GL context they own
   stack_.reset();
 }
 
-void SimRun::build_runner() {
+void Simulation::build_runner() {
   app::SimOptions o;
   o.sensors = settings_.sensors;
   o.seed = settings_.seed;
@@ -63,7 +63,7 @@ void SimRun::build_runner() {
   });
 }
 
-void SimRun::new_episode() {
+void Simulation::new_episode() {
   if (evaluates(mode_)) {
     evaluation_ = std::make_unique<experiment::EvaluationEpisode>(
         *runner_, scene_.config.episode.eval_max_steps);
@@ -75,7 +75,7 @@ void SimRun::new_episode() {
   episode_started();
 }
 
-void SimRun::episode_started() {
+void Simulation::episode_started() {
   episode_step_ = 0;
   trail_.clear();
   trail_.emplace_back(static_cast<float>(pose().x), static_cast<float>(pose().y));
@@ -85,9 +85,9 @@ void SimRun::episode_started() {
   if (settings_.sensors == "rendered") ++frames_;
 }
 
-void SimRun::reset_episode() { new_episode(); }
+void Simulation::reset_episode() { new_episode(); }
 
-void SimRun::restart(std::uint64_t seed) {
+void Simulation::restart(std::uint64_t seed) {
   evaluation_.reset();
   runner_.reset();
   stack_.reset();
@@ -103,7 +103,7 @@ void SimRun::restart(std::uint64_t seed) {
   new_episode();
 }
 
-void SimRun::set_sensors(const std::string& backend) {
+void Simulation::set_sensors(const std::string& backend) {
   check_backend(backend);
   if (backend == settings_.sensors) return;
   // Tear the old backend down first: a rendered one owns a GL context, and its GL objects must
@@ -125,7 +125,7 @@ void SimRun::set_sensors(const std::string& backend) {
   new_episode();
 }
 
-void SimRun::set_mode(Mode mode) {
+void Simulation::set_mode(Mode mode) {
   const ModeInfo& info = mode_info(mode);
   if (!info.available) throw InputError(info.unavailable);
   mode_ = mode;
@@ -137,12 +137,12 @@ void SimRun::set_mode(Mode mode) {
     evaluation_.reset();  // the episode goes on, under the new mode's policy
 }
 
-void SimRun::set_schedule_steps(long steps) {
+void Simulation::set_schedule_steps(long steps) {
   if (steps < 1) throw InputError("tau decay: needs at least 1 step");
   settings_.schedule_steps = steps;
 }
 
-double SimRun::tau_for(Mode mode) const {
+double Simulation::tau_for(Mode mode) const {
   const LearningConfig& lc = scene_.config.learning;
   switch (mode) {
     case Mode::RandomWalk:
@@ -160,7 +160,7 @@ double SimRun::tau_for(Mode mode) const {
       .at(training_steps_);
 }
 
-experiment::StepRecord SimRun::step() {
+experiment::StepRecord Simulation::step() {
   const double tau = tau_for(mode_);
   const double runner_tau = std::isnan(tau) ? scene_.config.learning.tau_min : tau;
   const long number = step_ + 1;
@@ -184,9 +184,9 @@ experiment::StepRecord SimRun::step() {
   return r;
 }
 
-bool SimRun::evaluation_done() const { return evaluation_ && evaluation_->done(); }
+bool Simulation::evaluation_done() const { return evaluation_ && evaluation_->done(); }
 
-std::string SimRun::evaluation_summary() const {
+std::string Simulation::evaluation_summary() const {
   if (!evaluation_) return std::string(mode_info(mode_).id) + ": not evaluating";
   const experiment::EvaluationMeasures& m = evaluation_->measures();
   auto at = [](long s) { return s > 0 ? std::to_string(s) : std::string("never"); };
@@ -199,7 +199,7 @@ std::string SimRun::evaluation_summary() const {
          at(m.steps_to_explore) + ", all pairs at " + at(m.steps_to_all_pairs);
 }
 
-std::string SimRun::save(const std::string& path) {
+std::string Simulation::save(const std::string& path) {
   if (path.empty()) throw InputError("save: give a checkpoint path");
   const std::string learner = AgentSet::uses_table(mode_) ? "tabular"
                               : mode_ == Mode::Search     ? "searcher"
@@ -214,7 +214,7 @@ std::string SimRun::save(const std::string& path) {
          " training steps)";
 }
 
-std::string SimRun::load(const std::string& path) {
+std::string Simulation::load(const std::string& path) {
   const learning::Checkpoint ckpt = learning::load_checkpoint(path);
   if (ckpt.policy != "rl" && ckpt.policy != "tabular" && ckpt.policy != "searcher")
     throw InputError(path + ": a checkpoint of a '" + ckpt.policy +
@@ -228,7 +228,7 @@ std::string SimRun::load(const std::string& path) {
          " training steps)";
 }
 
-void SimRun::fill(Snapshot& s) {
+void Simulation::fill(Snapshot& s) {
   s.mode = mode_;
   s.sensors = settings_.sensors;
   s.seed = settings_.seed;

@@ -4,8 +4,8 @@
 
 namespace sar::gui {
 
-RunSettings run_settings(const GuiOptions& o) {
-  RunSettings s;
+SimulationSettings simulation_settings(const GuiOptions& o) {
+  SimulationSettings s;
   s.mode = parse_mode(o.mode).value_or(Mode::Train);
   s.sensors = o.sim.sensors;
   s.seed = o.sim.seed;
