@@ -11,6 +11,7 @@ set(SAR_ENGINE_SOURCES
     config/config_loader.cpp
     core/atomic_file.cpp
     core/bounded_read.cpp
+    core/csv.cpp
     core/resource_limits.cpp
     core/stage_clock.cpp
     core/unfinished_outputs.cpp

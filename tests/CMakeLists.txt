@@ -52,6 +52,7 @@ set(SAR_ENGINE_TEST_SOURCES
     unit/core/aggregate_fields_test.cpp
     unit/core/atomic_file_test.cpp
     unit/core/bounded_read_test.cpp
+    unit/core/csv_test.cpp
     unit/core/error_test.cpp
     unit/core/resource_limits_test.cpp
     unit/core/stage_clock_test.cpp

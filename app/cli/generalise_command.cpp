@@ -28,6 +28,7 @@
 #include "app/cli/worker_pool.h"
 #include "app/report/line_plot.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/csv.h"
 #include "engine/core/error.h"
 #include "engine/experiment/paper_protocol.h"
 #include "engine/experiment/run_statistics.h"
@@ -151,9 +152,9 @@ void write_results(const std::vector<Job>& jobs, const std::vector<SetPlan>& pla
   for (const Row& r : rows) {
     const auto f = frontier.find({r.job->plan, r.world, r.job->seed});
     const Row* fr = f == frontier.end() ? nullptr : f->second;
-    runs << r.job->plan->set.name << "," << r.job->arm.name << "," << r.job->seed << "," << r.world
-         << "," << r.kind << "," << r.job->arm.train_steps << "," << r.j.at("steps").get<long>()
-         << "," << steps_cell(r.j, "steps_to_explore") << ","
+    runs << csv_field(r.job->plan->set.name) << "," << r.job->arm.name << "," << r.job->seed << ","
+         << csv_field(r.world) << "," << r.kind << "," << r.job->arm.train_steps << ","
+         << r.j.at("steps").get<long>() << "," << steps_cell(r.j, "steps_to_explore") << ","
          << (fr ? steps_cell(fr->j, "steps_to_explore") : std::string()) << ","
          << steps_cell(r.j, "steps_to_all_pairs") << ","
          << fixed(r.j.at("coverage").get<double>(), 4) << "," << r.job->plan->budget << ","
@@ -208,7 +209,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<SetPlan>& pla
         const experiment::Quartiles vi = experiment::steps_quartiles(pairs);
         const double within_rate = static_cast<double>(within) / n;
         const double ratio = median_or_nan(ratios), fraction = median_or_nan(fractions);
-        summary << plan.set.name << "," << kind << "," << arm.name << "," << n << ","
+        summary << csv_field(plan.set.name) << "," << kind << "," << arm.name << "," << n << ","
                 << fixed(ex.success_rate()) << "," << fixed_or_blank(ex.median, 1) << ","
                 << fixed(within_rate) << "," << fixed_or_blank(ratio) << ","
                 << fixed(vi.success_rate()) << "," << fixed_or_blank(vi.median, 1) << ","

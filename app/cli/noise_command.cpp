@@ -30,6 +30,7 @@
 #include "app/report/line_plot.h"
 #include "engine/config/config_loader.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/csv.h"
 #include "engine/core/error.h"
 #include "engine/core/yaml_reader.h"
 #include "engine/experiment/paper_protocol.h"
@@ -157,7 +158,7 @@ void write_results(const std::vector<Job>& jobs, const std::vector<Condition>& c
     }
     runs << job.condition->axis << "," << format_number(job.condition->value) << ","
          << job.condition->name << "," << job.arm << "," << job.seed << ","
-         << j.at("world").get<std::string>() << "," << j.at("steps").get<long>() << ","
+         << csv_field(j.at("world").get<std::string>()) << "," << j.at("steps").get<long>() << ","
          << steps_cell(j, "steps_to_explore") << "," << steps_cell(j, "steps_to_all_pairs") << ","
          << j.at("pairs_found").get<int>() << "," << j.at("valid_pairs").get<int>() << ","
          << j.at("victim_reports").get<long>() << "," << j.at("false_reports").get<long>() << ","

@@ -43,6 +43,7 @@
 #include "app/report/line_plot.h"
 #include "engine/config/config_hash.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/csv.h"
 #include "engine/core/error.h"
 #include "engine/core/unfinished_outputs.h"
 #include "engine/experiment/agent_checkpoint.h"
@@ -252,16 +253,6 @@ struct ResultFiles {
   }
 };
 
-std::string csv_text(std::string s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char ch : s) {
-    if (ch == '"') q += '"';
-    q += ch == '\n' ? ' ' : ch;
-  }
-  return q + "\"";
-}
-
 std::string number_cell(const nlohmann::json& v) {
   return v.is_null() ? std::string() : fixed(v.get<double>(), 4);
 }
@@ -284,9 +275,10 @@ void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
        "victims_missed_by_stopping,feature_precision,feature_recall,error\n";
   for (const Row& r : rows) {
     const PlannedRun& p = *r.run;
-    s << p.id() << "," << p.arm->name << "," << p.arm->policy << "," << p.world->name() << ","
-      << p.condition->name << "," << p.seed << "," << p.arm->train_steps << "," << spec.sensors
-      << "," << (r.stored->ok ? "ok" : "failed") << ",";
+    s << p.id() << "," << csv_field(p.arm->name) << "," << p.arm->policy << ","
+      << csv_field(p.world->name()) << "," << csv_field(p.condition->name) << "," << p.seed << ","
+      << p.arm->train_steps << "," << spec.sensors << "," << (r.stored->ok ? "ok" : "failed")
+      << ",";
     if (r.stored->ok) {
       const nlohmann::json& j = r.stored->result;
       const nlohmann::json& c = j.at("classifier");
@@ -306,7 +298,7 @@ void write_runs_csv(const ResultFiles& out, const std::vector<Row>& rows,
       s << (f ? fixed_or_blank(f->precision(), 4) : "") << ","
         << (f ? fixed_or_blank(f->recall(), 4) : "") << ",\n";
     } else {
-      s << ",,,,,,,,,,,,,,,,,,,,," << csv_text(r.stored->error) << "\n";
+      s << ",,,,,,,,,,,,,,,,,,,,," << csv_field(r.stored->error) << "\n";
     }
   }
   write_file_atomic(out("runs.csv"), s.str());
@@ -378,8 +370,9 @@ std::string summary_line(const Group& g, bool by_world) {
   const GroupStats st = stats_of(g);
   const bool ok = st.ok > 0;
   std::ostringstream s;
-  s << g.arm << "," << g.condition << "," << (by_world ? g.world + "," : "") << st.ok << ","
-    << st.failed << "," << (ok ? fixed(st.explore.success_rate(), 4) : "") << ","
+  s << csv_field(g.arm) << "," << csv_field(g.condition) << ","
+    << (by_world ? csv_field(g.world) + "," : "") << st.ok << "," << st.failed << ","
+    << (ok ? fixed(st.explore.success_rate(), 4) : "") << ","
     << fixed_or_blank(st.explore.median, 1) << "," << (ok ? fixed(st.pairs.success_rate(), 4) : "")
     << "," << fixed_or_blank(st.pairs.median, 1) << "," << (ok ? fixed(st.coverage_median, 4) : "")
     << "," << (ok ? fixed(st.found_median, 4) : "") << ","
@@ -430,10 +423,11 @@ void write_timing_csv(const ResultFiles& out, const std::vector<Row>& rows) {
     auto cell = [&](const char* key) {
       return t.contains(key) ? fixed(t.at(key).get<double>(), 3) : std::string();
     };
-    s << r.run->id() << "," << r.run->arm->name << "," << r.run->world->name() << ","
-      << r.run->condition->name << "," << r.run->seed << "," << (r.stored->ok ? "ok" : "failed")
-      << "," << (t.contains("rank") ? std::to_string(t.at("rank").get<int>()) : std::string())
-      << "," << cell("wall_s") << "," << cell("child_s") << "," << cell("run_s") << "\n";
+    s << r.run->id() << "," << csv_field(r.run->arm->name) << "," << csv_field(r.run->world->name())
+      << "," << csv_field(r.run->condition->name) << "," << r.run->seed << ","
+      << (r.stored->ok ? "ok" : "failed") << ","
+      << (t.contains("rank") ? std::to_string(t.at("rank").get<int>()) : std::string()) << ","
+      << cell("wall_s") << "," << cell("child_s") << "," << cell("run_s") << "\n";
   }
   write_file_atomic(out("timing.csv"), s.str());
 }

@@ -11,6 +11,7 @@
 #     are .partial; fixed, the next run computes only the failed runs.
 #  6. A run whose process is killed (as a crash ends it) is one failed run; retried, it completes
 #     the outputs of an unbroken sweep.
+#  7. Arm and condition names with commas and quotes are quoted in every table.
 set -eu
 sar=$1; dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -191,4 +192,31 @@ set -e
   { cat "$dir/d2.log"; fail "the retried sweep"; }
 [ "$(planned "$dir/d2.log")" = "23 1" ] || { cat "$dir/d2.log"; fail "the retry's plan"; }
 same "$dir/a_first" "$dir/d"
+
+# 7. Names with commas and quotes are quoted as RFC 4180 says: every table reads back with its
+# header's columns, and the names come back whole.
+cat > "$dir/names.yaml" <<EOF
+name: names
+config: $assets/config/paper.yaml
+sensors: geometric
+seeds: [311]
+max_steps: 20
+arms:
+  - {name: 'frontier, "fast"', policy: frontier}
+worlds:
+  - $assets/worlds/paper_room.yaml
+conditions:
+  - {name: 'clean, no faults'}
+EOF
+"$sar" experiment run "$dir/names.yaml" --out "$dir/n" > /dev/null 2> "$dir/n.log" ||
+  { cat "$dir/n.log"; fail "the sweep with commas in its names"; }
+python3 - "$dir/n" <<'PY' || fail "a table with commas in its names does not read back"
+import csv, sys
+for name in ["runs.csv", "summary.csv", "summary_by_world.csv", "timing.csv"]:
+    rows = list(csv.reader(open(sys.argv[1] + "/" + name, newline="")))
+    assert len(rows) == 2, (name, rows)
+    assert len(rows[1]) == len(rows[0]), (name, rows)
+    row = dict(zip(rows[0], rows[1]))
+    assert row["arm"] == 'frontier, "fast"' and row["condition"] == "clean, no faults", (name, row)
+PY
 echo ok
